@@ -1,0 +1,60 @@
+# Navigation maths: plain C++ on Eigen, no runtime dependency.
+# A library whose folder is still empty builds from one generated empty unit,
+# so each area can grow independently.
+function(imanav_sources var dir)
+  file(GLOB found CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${dir}/*.cpp)
+  if(NOT found)
+    set(found ${CMAKE_CURRENT_BINARY_DIR}/empty_${dir}.cpp)
+    file(WRITE ${found} "")
+  endif()
+  set(${var} ${found} PARENT_SCOPE)
+endfunction()
+
+imanav_sources(IMANAV_NAV_SOURCES nav)
+add_library(imanav_nav SHARED ${IMANAV_NAV_SOURCES})
+add_library(imanav::nav ALIAS imanav_nav)
+target_include_directories(imanav_nav PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(imanav_nav PUBLIC Eigen3::Eigen yaml-cpp)
+set_target_properties(imanav_nav PROPERTIES EXPORT_NAME nav)
+
+# Estimators: plain C++ on Eigen, independent of the navigation code.
+imanav_sources(IMANAV_FILTER_SOURCES filters)
+add_library(imanav_filters SHARED ${IMANAV_FILTER_SOURCES})
+add_library(imanav::filters ALIAS imanav_filters)
+target_include_directories(imanav_filters PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(imanav_filters PUBLIC Eigen3::Eigen)
+set_target_properties(imanav_filters PROPERTIES EXPORT_NAME filters)
+
+# Graph runtime: messages, parameters, plugins, YAML pipelines, executors.
+imanav_sources(IMANAV_RUNTIME_SOURCES runtime)
+add_library(imanav_core SHARED ${IMANAV_RUNTIME_SOURCES})
+add_library(imanav::core ALIAS imanav_core)
+target_include_directories(imanav_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(imanav_core
+  PUBLIC imanav_nav imanav_filters Eigen3::Eigen spdlog::spdlog
+  PRIVATE yaml-cpp Boost::filesystem ${CMAKE_DL_LIBS})
+target_compile_definitions(imanav_core PUBLIC BOOST_DLL_USE_STD_FS)
+set_target_properties(imanav_core PROPERTIES EXPORT_NAME core)
+
+install(TARGETS imanav_nav imanav_filters imanav_core EXPORT imanavTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/imanav DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES cmake/ImanavPlugin.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/imanav)
+
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/imanavConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/imanavConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/imanav)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/imanavConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/imanavConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/imanavConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/imanav)
+install(EXPORT imanavTargets NAMESPACE imanav:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/imanav)

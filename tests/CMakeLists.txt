@@ -1,0 +1,26 @@
+include(Catch)
+
+add_library(imanav_catch_main OBJECT catch_main.cpp)
+target_link_libraries(imanav_catch_main PUBLIC Catch2::Catch2)
+
+# One Catch2 executable per area; every TEST_CASE becomes a ctest test.
+function(imanav_add_test_area area)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(test_${area} ${sources} $<TARGET_OBJECTS:imanav_catch_main>)
+  target_link_libraries(test_${area} PRIVATE Catch2::Catch2 ${ARG_LIBS})
+  target_compile_definitions(test_${area} PRIVATE
+    IMANAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    IMANAV_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  catch_discover_tests(test_${area}
+    TEST_PREFIX "${area}: "
+    WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
+    PROPERTIES TIMEOUT 600)
+endfunction()
+
+imanav_add_test_area(nav LIBS imanav::nav)
+imanav_add_test_area(filters LIBS imanav::filters)
+imanav_add_test_area(runtime LIBS imanav::core yaml-cpp)
