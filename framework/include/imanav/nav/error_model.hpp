@@ -1,0 +1,88 @@
+#pragma once
+// Error-state model of one local filter, eqs. (2)-(4), and its 6-state
+// reduction without attitude, eqs. (24)-(25).
+//
+// State (eq. 2): X = [phi_E phi_N phi_U, dV_E dV_N dV_U, dL dlambda dh] with
+// every error defined as computed minus true (dV = V_est - V, dL = L_est - L)
+// and phi the misalignment C_b^n,est = exp(-[phi x]) C_b^n (attitude.hpp).
+//
+// errorDynamics() is the continuous nonlinear form f~(X) + B u of eq. (5): the
+// position/velocity-dependent terms of eq. (3) are evaluated as exact
+// differences between the nominal (computed) state and the true state implied
+// by X (nominal minus X), while the attitude terms are the first-order ones of
+// eq. (3). Its linearization at X = 0 is eq. (3) with eq. (4) after fixing the
+// paper's typos (see error_model.cpp). Conventions:
+//  - the radii R_M, R_N are frozen at the nominal latitude (their latitude
+//    derivative is O(e^2) and is neglected in eq. (3) as well);
+//  - gravity error dg = g(L,h) - g(L,h-dh) is included when
+//    ErrorModelContext::gravity_error is true (not in eq. 3; it is the vertical
+//    channel's positive feedback, ~2g/R dh);
+//  - the calibration residuals (B u in eq. 5) enter as C_b^n(M_G w + eps) and
+//    C_b^n(M_A f + nabla), with M = [dK] + [dA] (first order of eq. 1).
+#include <Eigen/Core>
+
+namespace imanav::nav {
+
+using Vector9d = Eigen::Matrix<double, 9, 1>;
+using Matrix9d = Eigen::Matrix<double, 9, 9>;
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+
+// Residual (uncompensated) deterministic sensor errors, body frame.
+struct SensorErrorResidual {
+  Eigen::Matrix3d accel_matrix = Eigen::Matrix3d::Zero();  // [dK_A] + [dA]
+  Eigen::Vector3d accel_bias = Eigen::Vector3d::Zero();    // nabla [m/s^2]
+  Eigen::Matrix3d gyro_matrix = Eigen::Matrix3d::Zero();   // [dK_G] + [dG]
+  Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero();     // epsilon [rad/s]
+};
+
+// Nominal trajectory and inputs the error dynamics are linearized about.
+struct ErrorModelContext {
+  Eigen::Vector3d llh = Eigen::Vector3d::Zero();      // nominal L, lambda, h
+  Eigen::Vector3d vel_enu = Eigen::Vector3d::Zero();  // nominal V^n
+  Eigen::Matrix3d c_bn = Eigen::Matrix3d::Identity(); // nominal C_b^n
+  Eigen::Vector3d f_b = Eigen::Vector3d::Zero();      // specific force [m/s^2]
+  Eigen::Vector3d w_ib_b = Eigen::Vector3d::Zero();   // angular rate [rad/s]
+  SensorErrorResidual residual;
+  bool gravity_error = true;
+};
+
+// dX/dt = f(X; context), eq. (3)/(5).
+Vector9d errorDynamics(const Vector9d& x, const ErrorModelContext& ctx);
+
+// Analytic Jacobian dF = d f / d X at x.
+Matrix9d errorJacobian(const Vector9d& x, const ErrorModelContext& ctx);
+
+// Improved Euler (Heun) step of eq. (6) over dt, with the context at the start
+// (ctx0) and at the end (ctx1) of the interval.
+Vector9d errorPropagateHeun(const Vector9d& x, const ErrorModelContext& ctx0, const ErrorModelContext& ctx1,
+                            double dt);
+inline Vector9d errorPropagateHeun(const Vector9d& x, const ErrorModelContext& ctx, double dt) {
+  return errorPropagateHeun(x, ctx, ctx, dt);
+}
+
+// Transition matrix Phi = d X(k) / d X(k-1) of the Heun step at x (for a
+// linear model: I + F dt + F^2 dt^2 / 2).
+Matrix9d errorTransition(const Vector9d& x, const ErrorModelContext& ctx0, const ErrorModelContext& ctx1, double dt);
+inline Matrix9d errorTransition(const ErrorModelContext& ctx, double dt) {
+  return errorTransition(Vector9d::Zero(), ctx, ctx, dt);
+}
+
+// 6-state reduction, eqs. (24)-(25): X' = [dV_E dV_N dV_U dL dlambda dh], i.e.
+// eq. (3) with the attitude error removed (phi = 0).
+Vector6d errorDynamics6(const Vector6d& x, const ErrorModelContext& ctx);
+Matrix6d errorJacobian6(const Vector6d& x, const ErrorModelContext& ctx);
+Vector6d errorPropagateHeun6(const Vector6d& x, const ErrorModelContext& ctx0, const ErrorModelContext& ctx1,
+                             double dt);
+Matrix6d errorTransition6(const Vector6d& x, const ErrorModelContext& ctx0, const ErrorModelContext& ctx1,
+                          double dt);
+
+// Measurement matrix of eq. (7): diag(1,1,1,1,1,1, R_M, R_N cos L, 1). The
+// paper writes R_M, R_N; the exact metric is R_M + h, R_N + h, used when a
+// height is given (height = 0 reproduces the paper's matrix).
+Matrix9d measurementMatrixLocal(double lat, double height = 0.0);
+
+// Measurement matrix of eq. (26): diag(1,1,1, R_M, R_N cos L, 1).
+Matrix6d measurementMatrixGlobal(double lat, double height = 0.0);
+
+}  // namespace imanav::nav

@@ -1,0 +1,203 @@
+#include "imanav/nav/error_model.hpp"
+
+#include <cmath>
+
+#include "imanav/nav/attitude.hpp"
+#include "imanav/nav/earth.hpp"
+
+// Linearized at X = 0, errorDynamics() gives eq. (3) with eq. (4) except for
+// three evident typos of the printed equations, corrected here:
+//  1. delta omega_en^n, first row: the paper prints "+ dh dV_N/(R_M+h)^2"; the
+//     derivative of -V_N/(R_M+h) w.r.t. h is "+ dh V_N/(R_M+h)^2".
+//  2. delta omega_ie^n: the paper prints [0, dL w_ie sin L, dL w_ie cos L]; the
+//     derivative of w_ie cos L is -w_ie sin L, so the north term is negative.
+//  3. d(dlambda)/dt: the paper prints "- dh V_E/(R_N+h)"; the derivative of
+//     V_E sec L/(R_N+h) w.r.t. h is "- dh V_E sec L/(R_N+h)^2".
+
+namespace imanav::nav {
+namespace {
+
+// Quantities of the true state implied by X, with the radii frozen at the
+// nominal latitude.
+struct TrueState {
+  double lat;              // L - dL
+  Eigen::Vector3d vel;     // V - dV
+  double rm;               // R_M(L) + h - dh
+  double rn;               // R_N(L) + h - dh
+  Eigen::Vector3d w_ie;    // omega_ie^n at the true latitude
+  Eigen::Vector3d w_en;    // omega_en^n of the true state
+};
+
+TrueState trueState(const Eigen::Vector3d& dv, double dlat, double dh, const ErrorModelContext& c) {
+  TrueState t;
+  t.lat = c.llh.x() - dlat;
+  t.vel = c.vel_enu - dv;
+  const double h = c.llh.z() - dh;
+  t.rm = meridianRadius(c.llh.x()) + h;
+  t.rn = normalRadius(c.llh.x()) + h;
+  t.w_ie = earthRateEnu(t.lat);
+  t.w_en = Eigen::Vector3d(-t.vel.y() / t.rm, t.vel.x() / t.rn, t.vel.x() * std::tan(t.lat) / t.rn);
+  return t;
+}
+
+struct NominalState {
+  Eigen::Vector3d w_ie, w_en, f_n;
+  double rm, rn;
+};
+
+NominalState nominalState(const ErrorModelContext& c) {
+  NominalState n;
+  n.rm = meridianRadius(c.llh.x()) + c.llh.z();
+  n.rn = normalRadius(c.llh.x()) + c.llh.z();
+  n.w_ie = earthRateEnu(c.llh.x());
+  n.w_en = Eigen::Vector3d(-c.vel_enu.y() / n.rm, c.vel_enu.x() / n.rn, c.vel_enu.x() * std::tan(c.llh.x()) / n.rn);
+  n.f_n = c.c_bn * c.f_b;
+  return n;
+}
+
+// Velocity/position rows (3..8) of f for a given attitude error.
+void translationalDynamics(const Eigen::Vector3d& phi, const Eigen::Vector3d& dv, double dlat, double dh,
+                           const ErrorModelContext& c, const NominalState& n, double* out) {
+  const TrueState t = trueState(dv, dlat, dh, c);
+  const Eigen::Vector3d omega_nom = 2.0 * n.w_ie + n.w_en;
+  const Eigen::Vector3d omega_true = 2.0 * t.w_ie + t.w_en;
+  const SensorErrorResidual& r = c.residual;
+  // eq. (3), velocity: -phi x f^n + C_b^n([dK_A]+[dA]) f^b + nabla^n + Coriolis difference.
+  Eigen::Vector3d dv_dot = -phi.cross(n.f_n) + c.c_bn * (r.accel_matrix * c.f_b + r.accel_bias) -
+                           omega_nom.cross(c.vel_enu) + omega_true.cross(t.vel);
+  if (c.gravity_error) dv_dot.z() += -normalGravity(c.llh.x(), c.llh.z()) + normalGravity(c.llh.x(), c.llh.z() - dh);
+  out[0] = dv_dot.x();
+  out[1] = dv_dot.y();
+  out[2] = dv_dot.z();
+  // eq. (3), position.
+  out[3] = c.vel_enu.y() / n.rm - t.vel.y() / t.rm;
+  out[4] = c.vel_enu.x() / (n.rn * std::cos(c.llh.x())) - t.vel.x() / (t.rn * std::cos(t.lat));
+  out[5] = dv.z();
+}
+
+// d(omega_ie + omega_en)_true / d[dV (3), dL, dh] as a 3x5 block, and the
+// same for 2 omega_ie + omega_en.
+struct RateDerivatives {
+  Eigen::Matrix<double, 3, 5> w_in;
+  Eigen::Matrix<double, 3, 5> omega;
+};
+
+RateDerivatives rateDerivatives(const TrueState& t) {
+  const double sl = std::sin(t.lat), cl = std::cos(t.lat), tl = std::tan(t.lat);
+  const double we = wgs84::kOmegaIe;
+  Eigen::Matrix<double, 3, 5> d_ie = Eigen::Matrix<double, 3, 5>::Zero();
+  d_ie(1, 3) = we * sl;  // d/d(dL) of w cos(L - dL)
+  d_ie(2, 3) = -we * cl;
+  Eigen::Matrix<double, 3, 5> d_en = Eigen::Matrix<double, 3, 5>::Zero();
+  d_en(0, 1) = 1.0 / t.rm;
+  d_en(1, 0) = -1.0 / t.rn;
+  d_en(2, 0) = -tl / t.rn;
+  d_en(2, 3) = -t.vel.x() / (t.rn * cl * cl);
+  d_en(0, 4) = -t.vel.y() / (t.rm * t.rm);
+  d_en(1, 4) = t.vel.x() / (t.rn * t.rn);
+  d_en(2, 4) = t.vel.x() * tl / (t.rn * t.rn);
+  return {d_ie + d_en, 2.0 * d_ie + d_en};
+}
+
+}  // namespace
+
+Vector9d errorDynamics(const Vector9d& x, const ErrorModelContext& c) {
+  const Eigen::Vector3d phi = x.segment<3>(0);
+  const Eigen::Vector3d dv = x.segment<3>(3);
+  const NominalState n = nominalState(c);
+  const TrueState t = trueState(dv, x(6), x(8), c);
+  const Eigen::Vector3d d_w_in = (n.w_ie + n.w_en) - (t.w_ie + t.w_en);
+  const SensorErrorResidual& r = c.residual;
+  Vector9d out;
+  // eq. (3), attitude: phi x w_in^n + dw_in^n - C_b^n([dK_G]+[dG]) w_ib^b - eps^n.
+  out.segment<3>(0) = phi.cross(n.w_ie + n.w_en) + d_w_in - c.c_bn * (r.gyro_matrix * c.w_ib_b + r.gyro_bias);
+  translationalDynamics(phi, dv, x(6), x(8), c, n, out.data() + 3);
+  return out;
+}
+
+Matrix9d errorJacobian(const Vector9d& x, const ErrorModelContext& c) {
+  const Eigen::Vector3d dv = x.segment<3>(3);
+  const NominalState n = nominalState(c);
+  const TrueState t = trueState(dv, x(6), x(8), c);
+  const RateDerivatives d = rateDerivatives(t);
+  // Columns of the 3x5 blocks: dV_E dV_N dV_U dL dh -> state indices 3 4 5 6 8.
+  constexpr int kCols[5] = {3, 4, 5, 6, 8};
+  Matrix9d F = Matrix9d::Zero();
+  F.block<3, 3>(0, 0) = -skew(n.w_ie + n.w_en);
+  F.block<3, 3>(3, 0) = skew(n.f_n);
+  // Coriolis term Omega_t x V_t = -V_t x Omega_t.
+  const Eigen::Vector3d omega_true = 2.0 * t.w_ie + t.w_en;
+  const Eigen::Matrix<double, 3, 5> coriolis = -skew(t.vel) * d.omega;
+  for (int k = 0; k < 5; ++k) {
+    F.block<3, 1>(0, kCols[k]) = -d.w_in.col(k);
+    F.block<3, 1>(3, kCols[k]) = coriolis.col(k);
+  }
+  F.block<3, 3>(3, 3) += -skew(omega_true);  // d(Omega_t x (V - dV))/d dV, direct part
+  if (c.gravity_error) F(5, 8) += -normalGravityHeightDerivative(c.llh.x(), c.llh.z() - x(8));
+  // Position rows.
+  const double cl = std::cos(t.lat), tl = std::tan(t.lat);
+  F(6, 4) = 1.0 / t.rm;
+  F(6, 8) = -t.vel.y() / (t.rm * t.rm);
+  F(7, 3) = 1.0 / (t.rn * cl);
+  F(7, 6) = t.vel.x() * tl / (t.rn * cl);
+  F(7, 8) = -t.vel.x() / (t.rn * t.rn * cl);
+  F(8, 5) = 1.0;
+  return F;
+}
+
+Vector9d errorPropagateHeun(const Vector9d& x, const ErrorModelContext& ctx0, const ErrorModelContext& ctx1,
+                            double dt) {
+  const Vector9d k1 = errorDynamics(x, ctx0);
+  const Vector9d k2 = errorDynamics(x + dt * k1, ctx1);
+  return x + 0.5 * dt * (k1 + k2);
+}
+
+Matrix9d errorTransition(const Vector9d& x, const ErrorModelContext& ctx0, const ErrorModelContext& ctx1,
+                         double dt) {
+  const Matrix9d f0 = errorJacobian(x, ctx0);
+  const Matrix9d f1 = errorJacobian(x + dt * errorDynamics(x, ctx0), ctx1);
+  return Matrix9d::Identity() + 0.5 * dt * (f0 + f1 + dt * f1 * f0);
+}
+
+Vector6d errorDynamics6(const Vector6d& x, const ErrorModelContext& c) {
+  const NominalState n = nominalState(c);
+  Vector6d out;
+  translationalDynamics(Eigen::Vector3d::Zero(), x.head<3>(), x(3), x(5), c, n, out.data());
+  return out;
+}
+
+Matrix6d errorJacobian6(const Vector6d& x, const ErrorModelContext& c) {
+  Vector9d x9 = Vector9d::Zero();
+  x9.tail<6>() = x;
+  return errorJacobian(x9, c).block<6, 6>(3, 3);
+}
+
+Vector6d errorPropagateHeun6(const Vector6d& x, const ErrorModelContext& ctx0, const ErrorModelContext& ctx1,
+                             double dt) {
+  const Vector6d k1 = errorDynamics6(x, ctx0);
+  const Vector6d k2 = errorDynamics6(x + dt * k1, ctx1);
+  return x + 0.5 * dt * (k1 + k2);
+}
+
+Matrix6d errorTransition6(const Vector6d& x, const ErrorModelContext& ctx0, const ErrorModelContext& ctx1,
+                          double dt) {
+  const Matrix6d f0 = errorJacobian6(x, ctx0);
+  const Matrix6d f1 = errorJacobian6(x + dt * errorDynamics6(x, ctx0), ctx1);
+  return Matrix6d::Identity() + 0.5 * dt * (f0 + f1 + dt * f1 * f0);
+}
+
+Matrix9d measurementMatrixLocal(double lat, double height) {
+  Vector9d d = Vector9d::Ones();
+  d(6) = meridianRadius(lat) + height;
+  d(7) = (normalRadius(lat) + height) * std::cos(lat);
+  return d.asDiagonal();
+}
+
+Matrix6d measurementMatrixGlobal(double lat, double height) {
+  Vector6d d = Vector6d::Ones();
+  d(3) = meridianRadius(lat) + height;
+  d(4) = (normalRadius(lat) + height) * std::cos(lat);
+  return d.asDiagonal();
+}
+
+}  // namespace imanav::nav
