@@ -33,20 +33,6 @@ ImuMount readMount(const YAML::Node& node, const std::string& source) {
   return mount;
 }
 
-YAML::Node loadYamlFile(const std::filesystem::path& file) {
-  if (!std::filesystem::exists(file)) {
-    throw DataError(file.string(), 0, 0, "file not found", "an imanav dataset folder must contain meta.yaml");
-  }
-  try {
-    return YAML::LoadFile(file.string());
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(file.string(), static_cast<std::size_t>(e.mark.line + 1),
-                      static_cast<std::size_t>(e.mark.column + 1), "YAML syntax error: " + e.msg);
-  } catch (const YAML::BadFile&) {
-    throw DataError(file.string(), 0, 0, "cannot open file", "check the file permissions");
-  }
-}
-
 }  // namespace
 
 void writeDatasetMeta(const std::filesystem::path& file, const DatasetMeta& meta) {
@@ -78,6 +64,9 @@ void writeDatasetMeta(const std::filesystem::path& file, const DatasetMeta& meta
 
 DatasetMeta readDatasetMeta(const std::filesystem::path& file) {
   const std::string source = file.string();
+  if (!std::filesystem::exists(file)) {
+    throw DataError(source, 0, 0, "file not found", "an imanav dataset folder must contain meta.yaml");
+  }
   const YAML::Node root = loadYamlFile(file);
   const YamlMapReader map(root, source, "dataset meta");
   map.rejectUnknownKeys({"format", "version", "imu_count", "imu_rate_hz", "gnss_rate_hz", "description", "imu_mounts"});

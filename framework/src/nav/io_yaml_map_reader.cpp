@@ -21,6 +21,17 @@ void requireScalar(const YAML::Node& node, const std::string& source, const char
 
 }  // namespace
 
+YAML::Node loadYamlFile(const std::filesystem::path& file) {
+  if (!std::filesystem::exists(file)) throw DataError(file.string(), 0, 0, "file not found");
+  try {
+    return YAML::LoadFile(file.string());
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(file.string(), oneBased(e.mark.line), oneBased(e.mark.column), "YAML syntax error: " + e.msg);
+  } catch (const YAML::BadFile&) {
+    throw DataError(file.string(), 0, 0, "cannot open file", "check the file permissions");
+  }
+}
+
 ConfigError configErrorAt(const std::string& source, const YAML::Node& node, std::string message, std::string hint) {
   const YAML::Mark mark = node.IsDefined() ? node.Mark() : YAML::Mark::null_mark();
   return ConfigError(source, oneBased(mark.line), oneBased(mark.column), std::move(message), std::move(hint));

@@ -4,6 +4,7 @@
 // SOURCE:LINE:COLUMN of the offending node (YAML::Node::Mark()).
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
 #include <initializer_list>
 #include <string>
 #include <string_view>
@@ -14,6 +15,10 @@
 #include "imanav/nav/io/data_error.hpp"
 
 namespace imanav::nav::io {
+
+// Parses a YAML file: DataError when it is missing, ConfigError (with line
+// and column) for a syntax error.
+YAML::Node loadYamlFile(const std::filesystem::path& file);
 
 // A ConfigError located at node (at its parent's position when node has no mark).
 ConfigError configErrorAt(const std::string& source, const YAML::Node& node, std::string message,
