@@ -1,0 +1,30 @@
+#pragma once
+// Cubature Kalman filter (Arasaratnam & Haykin 2009): third-degree
+// spherical-radial rule, 2n points x +/- sqrt(n) L_j with equal weights 1/(2n).
+#include "imanav/filters/detail/sigma_point_filter.hpp"
+
+namespace imanav::filters {
+
+struct CkfParams {
+  // The cubature rule has no tuning parameters; only the input checks.
+  CheckParams checks;
+
+  const char* validate() const { return checks.validate(); }
+};
+
+class Ckf : public detail::SigmaPointFilter {
+ public:
+  // Throws std::invalid_argument if params.validate() fails.
+  explicit Ckf(const CkfParams& params = {});
+
+  std::string_view name() const override { return "ckf"; }
+  const CkfParams& params() const { return params_; }
+
+ protected:
+  FilterStatus configure(int n) override;
+
+ private:
+  CkfParams params_;
+};
+
+}  // namespace imanav::filters

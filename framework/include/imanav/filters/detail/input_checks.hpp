@@ -1,0 +1,84 @@
+#pragma once
+// Validation of every filter input, shared by all filters. The factorisation
+// objects are members with fixed maximum size, so checking never allocates,
+// and a successful check leaves the factor ready for reuse.
+#include <Eigen/Cholesky>
+#include <cmath>
+
+#include "imanav/filters/models.hpp"
+#include "imanav/filters/status.hpp"
+#include "imanav/filters/types.hpp"
+
+namespace imanav::filters {
+
+// Tolerances of the input checks (part of every filter's params struct).
+struct CheckParams {
+  // A matrix is symmetric if max|A - A^T| <= symmetry_tolerance * max|A|.
+  double symmetry_tolerance = 1e-9;
+  // Q is positive semi-definite if every LDL^T pivot >= -psd_tolerance * max|Q|.
+  double psd_tolerance = 1e-12;
+
+  // Empty string if valid, otherwise the reason.
+  const char* validate() const;
+};
+
+namespace detail {
+
+// max|A - A^T| / max|A| (0 for the zero matrix).
+template <class M>
+double relativeAsymmetry(const M& A) {
+  const double scale = A.cwiseAbs().maxCoeff();
+  if (!(scale > 0.0)) return 0.0;
+  double worst = 0.0;
+  for (Eigen::Index j = 0; j < A.cols(); ++j)
+    for (Eigen::Index i = j + 1; i < A.rows(); ++i) {
+      const double d = std::abs(A(i, j) - A(j, i));
+      if (d > worst) worst = d;
+    }
+  return worst / scale;
+}
+
+// A <- (A + A^T) / 2 in place.
+template <class M>
+void symmetrize(M& A) {
+  for (Eigen::Index j = 0; j < A.cols(); ++j)
+    for (Eigen::Index i = j + 1; i < A.rows(); ++i) {
+      const double v = 0.5 * (A(i, j) + A(j, i));
+      A(i, j) = v;
+      A(j, i) = v;
+    }
+}
+
+class InputChecks {
+ public:
+  explicit InputChecks(const CheckParams& params = {});
+
+  // x finite with 1 <= size <= kMaxState; P size x size, finite, symmetric, PD.
+  // On success stateLlt() holds the Cholesky factor of P.
+  FilterStatus stateAndCovariance(const StateVector& x, const StateMatrix& P);
+  // x finite with the given size.
+  FilterStatus state(const StateVector& x, int n) const;
+  // dt finite and > 0; model.dim() == n; Q n x n, finite, symmetric, PSD.
+  FilterStatus process(const ProcessModel& model, const StateMatrix& Q, double dt, int n);
+  // m = model.dim() in [1, kMaxMeas]; model.stateDim() in {0, n}; z size m and
+  // finite; R m x m, finite, symmetric, PD. On success measLlt() holds chol(R).
+  FilterStatus measurement(const MeasurementModel& model, const MeasVector& z, const MeasMatrix& R,
+                           int n);
+  // Symmetrise P in place and test it is positive definite (stateLlt() then holds chol(P)).
+  bool symmetricPositiveDefinite(StateMatrix& P);
+
+  const Eigen::LLT<StateMatrix>& stateLlt() const { return llt_state_; }
+  const Eigen::LLT<MeasMatrix>& measLlt() const { return llt_meas_; }
+  // A square root G of the last Q accepted by process(): G G^T = Q (from LDL^T,
+  // so Q may be singular).
+  void processNoiseSqrt(StateMatrix& G) const;
+
+ private:
+  CheckParams params_;
+  Eigen::LLT<StateMatrix> llt_state_;
+  Eigen::LDLT<StateMatrix> ldlt_q_;
+  Eigen::LLT<MeasMatrix> llt_meas_;
+};
+
+}  // namespace detail
+}  // namespace imanav::filters

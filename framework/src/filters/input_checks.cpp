@@ -1,0 +1,112 @@
+#include "imanav/filters/detail/input_checks.hpp"
+
+#include <cmath>
+
+namespace imanav::filters {
+
+const char* CheckParams::validate() const {
+  if (!(symmetry_tolerance >= 0.0 && std::isfinite(symmetry_tolerance)))
+    return "symmetry_tolerance must be finite and >= 0";
+  if (!(psd_tolerance >= 0.0 && std::isfinite(psd_tolerance)))
+    return "psd_tolerance must be finite and >= 0";
+  return "";
+}
+
+namespace detail {
+
+InputChecks::InputChecks(const CheckParams& params)
+    : params_(params),
+      llt_state_(kMaxState),
+      ldlt_q_(kMaxState),
+      llt_meas_(kMaxMeas) {}
+
+FilterStatus InputChecks::state(const StateVector& x, int n) const {
+  if (x.size() != n)
+    return FilterStatus::error(StatusCode::DimensionMismatch, "state has size %d, filter has %d",
+                               static_cast<int>(x.size()), n);
+  if (!x.allFinite()) return FilterStatus::error(StatusCode::NonFiniteInput, "state not finite");
+  return FilterStatus::success();
+}
+
+FilterStatus InputChecks::stateAndCovariance(const StateVector& x, const StateMatrix& P) {
+  const int n = static_cast<int>(x.size());
+  if (n < 1 || n > kMaxState)
+    return FilterStatus::error(StatusCode::DimensionMismatch, "state size %d not in [1, %d]", n,
+                               kMaxState);
+  if (P.rows() != n || P.cols() != n)
+    return FilterStatus::error(StatusCode::DimensionMismatch, "P is %dx%d, state has size %d",
+                               static_cast<int>(P.rows()), static_cast<int>(P.cols()), n);
+  if (!x.allFinite()) return FilterStatus::error(StatusCode::NonFiniteInput, "state not finite");
+  if (!P.allFinite()) return FilterStatus::error(StatusCode::NonFiniteInput, "P not finite");
+  if (relativeAsymmetry(P) > params_.symmetry_tolerance)
+    return FilterStatus::error(StatusCode::NotPositiveDefinite, "P not symmetric");
+  llt_state_.compute(P);
+  if (llt_state_.info() != Eigen::Success)
+    return FilterStatus::error(StatusCode::NotPositiveDefinite, "P not positive definite");
+  return FilterStatus::success();
+}
+
+FilterStatus InputChecks::process(const ProcessModel& model, const StateMatrix& Q, double dt,
+                                  int n) {
+  if (!std::isfinite(dt) || dt <= 0.0)
+    return FilterStatus::error(StatusCode::InvalidTimeStep, "dt = %g, must be finite and > 0", dt);
+  if (n < 1) return FilterStatus::error(StatusCode::DimensionMismatch, "filter not initialised");
+  if (model.dim() != n)
+    return FilterStatus::error(StatusCode::DimensionMismatch, "process model dim %d, state %d",
+                               model.dim(), n);
+  if (Q.rows() != n || Q.cols() != n)
+    return FilterStatus::error(StatusCode::DimensionMismatch, "Q is %dx%d, state has size %d",
+                               static_cast<int>(Q.rows()), static_cast<int>(Q.cols()), n);
+  if (!Q.allFinite()) return FilterStatus::error(StatusCode::NonFiniteInput, "Q not finite");
+  if (relativeAsymmetry(Q) > params_.symmetry_tolerance)
+    return FilterStatus::error(StatusCode::NotPositiveDefinite, "Q not symmetric");
+  ldlt_q_.compute(Q);
+  const double floor = -params_.psd_tolerance * Q.cwiseAbs().maxCoeff();
+  if (ldlt_q_.info() != Eigen::Success || ldlt_q_.vectorD().minCoeff() < floor)
+    return FilterStatus::error(StatusCode::NotPositiveDefinite, "Q not positive semi-definite");
+  return FilterStatus::success();
+}
+
+FilterStatus InputChecks::measurement(const MeasurementModel& model, const MeasVector& z,
+                                      const MeasMatrix& R, int n) {
+  if (n < 1) return FilterStatus::error(StatusCode::DimensionMismatch, "filter not initialised");
+  const int m = model.dim();
+  if (m < 1 || m > kMaxMeas)
+    return FilterStatus::error(StatusCode::DimensionMismatch, "measurement dim %d not in [1, %d]",
+                               m, kMaxMeas);
+  if (model.stateDim() != 0 && model.stateDim() != n)
+    return FilterStatus::error(StatusCode::DimensionMismatch,
+                               "measurement model expects state %d, filter has %d",
+                               model.stateDim(), n);
+  if (z.size() != m)
+    return FilterStatus::error(StatusCode::DimensionMismatch, "z has size %d, model dim %d",
+                               static_cast<int>(z.size()), m);
+  if (R.rows() != m || R.cols() != m)
+    return FilterStatus::error(StatusCode::DimensionMismatch, "R is %dx%d, model dim %d",
+                               static_cast<int>(R.rows()), static_cast<int>(R.cols()), m);
+  if (!z.allFinite()) return FilterStatus::error(StatusCode::NonFiniteInput, "z not finite");
+  if (!R.allFinite()) return FilterStatus::error(StatusCode::NonFiniteInput, "R not finite");
+  if (relativeAsymmetry(R) > params_.symmetry_tolerance)
+    return FilterStatus::error(StatusCode::NotPositiveDefinite, "R not symmetric");
+  llt_meas_.compute(R);
+  if (llt_meas_.info() != Eigen::Success)
+    return FilterStatus::error(StatusCode::NotPositiveDefinite, "R not positive definite");
+  return FilterStatus::success();
+}
+
+bool InputChecks::symmetricPositiveDefinite(StateMatrix& P) {
+  if (!P.allFinite()) return false;
+  symmetrize(P);
+  llt_state_.compute(P);
+  return llt_state_.info() == Eigen::Success;
+}
+
+void InputChecks::processNoiseSqrt(StateMatrix& G) const {
+  const Eigen::Index n = ldlt_q_.rows();
+  G = ldlt_q_.matrixL();
+  for (Eigen::Index j = 0; j < n; ++j) G.col(j) *= std::sqrt(std::max(ldlt_q_.vectorD()(j), 0.0));
+  G = ldlt_q_.transpositionsP().transpose() * G;
+}
+
+}  // namespace detail
+}  // namespace imanav::filters
