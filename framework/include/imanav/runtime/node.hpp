@@ -1,0 +1,95 @@
+#pragma once
+// The node interface: declared typed ports (in the plugin descriptor) and a
+// lifecycle: configure (from validated parameters) -> start -> process* ->
+// finish -> stop. Node code never knows whether its messages travel through
+// an in-process queue or a DDS topic.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <spdlog/logger.h>
+
+#include "imanav/runtime/messages.hpp"
+#include "imanav/runtime/params.hpp"
+#include "imanav/runtime/ports.hpp"
+
+namespace imanav::filters {
+class Filter;
+}
+
+namespace imanav {
+
+class PluginRegistry;
+
+// What a node gets at configure time.
+struct NodeContext {
+  std::string id;            // instance id, e.g. "local_3"
+  int replica = -1;          // index of a replicated node, -1 if not replicated
+  std::string graph_name;
+  std::string output_dir;    // empty when the run writes no files
+  ParamSet params;
+  std::shared_ptr<spdlog::logger> log;
+  const PluginRegistry* registry = nullptr;
+  const PortList* ports = nullptr;
+  SourceLocation location;   // of the node in the graph file
+
+  int inputPort(const std::string& name) const;   // throws if unknown
+  int outputPort(const std::string& name) const;  // throws if unknown
+
+  // Builds a filter plugin instance by name, validating `params` (a YAML
+  // map, may be null) against that plugin's schema.
+  std::unique_ptr<filters::Filter> createFilter(const std::string& plugin,
+                                                const ConfigNodePtr& params,
+                                                const SourceLocation& where) const;
+};
+
+// A message handed to a node: which input port and channel it came in on.
+struct Input {
+  int port = 0;
+  int channel = 0;
+  const Message& message;
+
+  template <class T>
+  const T& as() const { return std::get<T>(message); }
+  Timestamp time() const { return header(message).t; }
+};
+
+// Where a node puts its results. Implemented by the executors.
+class Output {
+ public:
+  virtual ~Output() = default;
+  virtual void emit(int port, const Message& message, int channel = 0) = 0;
+  // Simulation time the executor is at (the input being processed).
+  virtual Timestamp now() const = 0;
+};
+
+class SourceNode;
+
+class Node {
+ public:
+  virtual ~Node() = default;
+  virtual void configure(NodeContext& context) = 0;
+  virtual void start() {}
+  virtual void process(const Input& in, Output& out) {}
+  // All inputs have ended: flush buffered work, write files. Emitting is
+  // not possible any more (downstream nodes have been told the stream ended).
+  virtual void finish() {}
+  virtual void stop() {}
+  // Number of channels of a multi output port once configured, or -1 if
+  // any index is acceptable.
+  virtual int outputChannels(int port) const { return -1; }
+  virtual SourceNode* asSource() { return nullptr; }
+};
+
+// A node that produces data: the executor asks for the time of its next
+// message and then lets it emit everything stamped with that time.
+class SourceNode : public Node {
+ public:
+  // Timestamp of the next emission, or nullopt at end of data.
+  virtual std::optional<Timestamp> nextTime() = 0;
+  // Emits the messages of the next epoch; each stamped >= nextTime().
+  virtual void emitNext(Output& out) = 0;
+  SourceNode* asSource() final { return this; }
+};
+
+}  // namespace imanav

@@ -1,0 +1,38 @@
+#pragma once
+// Declared, typed ports of a node.
+#include <string>
+#include <vector>
+
+#include "imanav/runtime/messages.hpp"
+
+namespace imanav {
+
+enum class PortDirection { Input, Output };
+
+struct PortSpec {
+  std::string name;
+  PortDirection direction = PortDirection::Input;
+  MessageType type = MessageType::Imu;
+  // Input: accepts any number of connections (fan-in), each its own channel.
+  // Output: an array of channels addressed as `port[k]` (e.g. one per IMU).
+  bool multi = false;
+  bool required = true;  // inputs only: must be connected
+  std::string doc;
+
+  static PortSpec input(std::string name, MessageType type, std::string doc, bool required = true) {
+    return {std::move(name), PortDirection::Input, type, false, required, std::move(doc)};
+  }
+  static PortSpec inputs(std::string name, MessageType type, std::string doc, bool required = true) {
+    return {std::move(name), PortDirection::Input, type, true, required, std::move(doc)};
+  }
+  static PortSpec output(std::string name, MessageType type, std::string doc) {
+    return {std::move(name), PortDirection::Output, type, false, false, std::move(doc)};
+  }
+  static PortSpec outputs(std::string name, MessageType type, std::string doc) {
+    return {std::move(name), PortDirection::Output, type, true, false, std::move(doc)};
+  }
+};
+
+using PortList = std::vector<PortSpec>;
+
+}  // namespace imanav

@@ -1,0 +1,134 @@
+// Single-thread executor: one global queue ordered by (time, destination
+// rank, destination input, arrival). Same input, bit-identical output.
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <vector>
+
+#include "executor_common.hpp"
+
+namespace imanav::detail {
+
+class DeterministicExecutor final : public Executor, private Output {
+ public:
+  RunStats run(Graph& graph, const RunOptions& options) override {
+    graph_ = &graph;
+    stats_ = RunStats{};
+    const auto wall_start = std::chrono::steady_clock::now();
+    indices_.clear();
+    for (const auto& n : graph.nodes()) indices_.emplace_back(n);
+    std::vector<int> sources;
+    for (int i : graph.topologicalOrder()) {
+      if (graph.nodes()[i].node->asSource()) sources.push_back(i);
+    }
+    bool first = true;
+    startAll(graph);
+    try {
+      for (;;) {
+        if (!stats_.interrupted && stopRequested()) {
+          stats_.interrupted = true;  // stop reading sources, drain the rest
+          sources.clear();
+        }
+        int src = -1;
+        Timestamp src_t = std::numeric_limits<Timestamp>::max();
+        for (int s : sources) {
+          if (auto t = graph.nodes()[s].node->asSource()->nextTime(); t && *t < src_t) {
+            src_t = *t;
+            src = s;
+          }
+        }
+        if (src >= 0 && (heap_.empty() || src_t <= heap_.front().t)) {
+          current_ = src;
+          now_ = src_t;
+          if (first) stats_.first_time = src_t, first = false;
+          graph.nodes()[src].node->asSource()->emitNext(*this);
+          if (options.progress && (++ticks_ & 0x3ff) == 0) options.progress(now_);
+          continue;
+        }
+        if (heap_.empty()) break;
+        deliverTop();
+      }
+      for (int i : graph.topologicalOrder()) graph.nodes()[i].node->finish();
+    } catch (...) {
+      stopAll(graph);
+      throw;
+    }
+    stopAll(graph);
+    stats_.last_time = now_;
+    stats_.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    return stats_;
+  }
+
+ private:
+  struct Pending {
+    Timestamp t;
+    int rank;
+    int input;  // flat input index at the destination
+    std::uint64_t arrival;
+    int node;
+    int port;
+    int channel;
+    std::uint32_t slot;
+  };
+  static bool later(const Pending& a, const Pending& b) {
+    if (a.t != b.t) return a.t > b.t;
+    if (a.rank != b.rank) return a.rank > b.rank;
+    if (a.input != b.input) return a.input > b.input;
+    return a.arrival > b.arrival;
+  }
+
+  void deliverTop() {
+    std::pop_heap(heap_.begin(), heap_.end(), later);
+    const Pending p = heap_.back();
+    heap_.pop_back();
+    current_ = p.node;
+    now_ = p.t;
+    Input in{p.port, p.channel, slab_[p.slot]};
+    graph_->nodes()[p.node].node->process(in, *this);
+    free_.push_back(p.slot);
+    ++stats_.delivered;
+  }
+
+  void emit(int port, const Message& m, int channel) override {
+    const NodeInstance& n = graph_->nodes()[current_];
+    checkEmission(n, port, m, now_);
+    ++stats_.emitted;
+    const auto& routes = n.outputs[port];
+    if (channel >= 0 && channel < static_cast<int>(routes.by_channel.size())) {
+      for (const Route& r : routes.by_channel[channel]) enqueue(r, m);
+    }
+    for (const Route& r : routes.every_channel) enqueue(r, m);
+  }
+
+  void enqueue(const Route& r, const Message& m) {
+    std::uint32_t slot;
+    if (free_.empty()) {
+      slot = static_cast<std::uint32_t>(slab_.size());
+      slab_.push_back(m);
+    } else {
+      slot = free_.back();
+      free_.pop_back();
+      slab_[slot] = m;
+    }
+    heap_.push_back(Pending{header(m).t, graph_->nodes()[r.node].rank, indices_[r.node].flat(r.port, r.channel),
+                            arrival_++, r.node, r.port, r.channel, slot});
+    std::push_heap(heap_.begin(), heap_.end(), later);
+  }
+
+  Timestamp now() const override { return now_; }
+
+  Graph* graph_ = nullptr;
+  RunStats stats_;
+  std::vector<InputIndex> indices_;
+  std::vector<Pending> heap_;
+  std::vector<Message> slab_;
+  std::vector<std::uint32_t> free_;
+  std::uint64_t arrival_ = 0;
+  std::uint64_t ticks_ = 0;
+  int current_ = -1;
+  Timestamp now_ = 0;
+};
+
+std::unique_ptr<Executor> makeDeterministicExecutor() { return std::make_unique<DeterministicExecutor>(); }
+
+}  // namespace imanav::detail

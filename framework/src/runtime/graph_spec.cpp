@@ -1,0 +1,528 @@
+#include "imanav/runtime/graph_spec.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+#include "imanav/runtime/logging.hpp"
+
+namespace imanav {
+
+namespace fs = std::filesystem;
+
+std::string Endpoint::str() const {
+  return node + "." + port + (index >= 0 ? "[" + std::to_string(index) + "]" : "");
+}
+
+namespace {
+
+const std::vector<std::string> kTopLevelKeys = {"graph", "include", "plugin_paths", "vars", "executor",
+                                                "logging", "nodes", "connections", "processes"};
+const std::vector<std::string> kNodeKeys = {"plugin", "count", "params", "log_level", "process"};
+const std::vector<std::string> kExecutorKeys = {"type", "queue_capacity", "overflow", "realtime", "speed"};
+
+std::string formatNumber(double v) {
+  if (std::abs(v - std::round(v)) < 1e-9 && std::abs(v) < 9e15) return std::to_string(static_cast<long long>(std::llround(v)));
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+
+// ---- includes -------------------------------------------------------------
+
+ConfigNodePtr loadWithIncludes(const std::string& path, std::vector<std::string>& stack) {
+  const std::string canonical = fs::weakly_canonical(path).string();
+  if (std::find(stack.begin(), stack.end(), canonical) != stack.end()) {
+    SourceLocation where;
+    where.file = std::make_shared<const std::string>(path);
+    throw ConfigError(where, "include cycle: " + path + " includes itself (directly or indirectly)",
+                      "remove one of the include entries");
+  }
+  stack.push_back(canonical);
+  ConfigNodePtr doc = ConfigNode::loadFile(path);
+  if (doc->isNull()) doc = ConfigNode::makeMap(doc->location());
+  if (!doc->isMap()) throw ConfigError(doc->location(), "a graph file must be a YAML map", "start with `graph: NAME`");
+  ConfigNodePtr merged;
+  if (const auto* inc = doc->entry("include")) {
+    std::vector<ConfigNodePtr> files;
+    if (inc->value->isScalar()) files.push_back(inc->value);
+    else if (inc->value->isSequence()) files = inc->value->items();
+    else throw ConfigError(inc->value->location(), "include must be a file name or a list of file names");
+    for (const auto& f : files) {
+      if (!f->isScalar()) throw ConfigError(f->location(), "include entries must be file names");
+      fs::path p = f->scalar();
+      if (p.is_relative()) p = fs::path(path).parent_path() / p;
+      std::error_code ec;
+      if (!fs::exists(p, ec)) {
+        throw ConfigError(f->location(), "included file '" + f->scalar() + "' not found (looked for " + p.string() + ")",
+                          "include paths are relative to the including file");
+      }
+      merged = ConfigNode::merge(merged, loadWithIncludes(p.string(), stack));
+    }
+    doc->erase("include");
+  }
+  stack.pop_back();
+  return merged ? ConfigNode::merge(merged, doc) : doc;
+}
+
+// ---- overrides ------------------------------------------------------------
+
+void applyOverride(ConfigNodePtr& root, const std::string& text, int index) {
+  const std::string origin = "<command line --set #" + std::to_string(index + 1) + " '" + text + "'>";
+  SourceLocation where;
+  where.file = std::make_shared<const std::string>(origin);
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw ConfigError(where, "override must be KEY.PATH=VALUE", "e.g. --set nodes.ima.params.imu_count=8");
+  }
+  const std::string path = text.substr(0, eq);
+  ConfigNodePtr value = ConfigNode::loadString(text.substr(eq + 1), origin);
+  std::vector<std::string> parts;
+  std::stringstream s(path);
+  std::string part;
+  while (std::getline(s, part, '.')) parts.push_back(part);
+  ConfigNodePtr cur = root;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    ConfigNodePtr next = cur->get(parts[i]);
+    if (!next || !next->isMap()) {
+      if (next && !next->isNull()) {
+        throw ConfigError(where, "cannot set '" + path + "': '" + parts[i] + "' is a " + next->kindName() + ", not a map");
+      }
+      auto created = ConfigNode::makeMap(where);
+      cur->erase(parts[i]);
+      cur->set(parts[i], created, where);
+      next = created;
+    }
+    cur = next;
+  }
+  cur->erase(parts.back());
+  cur->set(parts.back(), value, where);
+}
+
+// ---- placeholders ---------------------------------------------------------
+
+// Replaces every `${expr}` (vars) or, when `with_index`, every `{expr}` by its
+// value. A scalar that is exactly one placeholder becomes the plain number.
+std::string substitute(const std::string& text, const std::map<std::string, double>& vars, bool braces_only_dollar,
+                       const SourceLocation& where) {
+  std::string out;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    std::size_t open = text.find(braces_only_dollar ? "${" : "{", pos);
+    if (!braces_only_dollar) {
+      // skip "${" occurrences here: they were handled in the vars pass
+      while (open != std::string::npos && open > 0 && text[open - 1] == '$') open = text.find('{', open + 1);
+    }
+    if (open == std::string::npos) {
+      out += text.substr(pos);
+      break;
+    }
+    const std::size_t body = open + (braces_only_dollar ? 2 : 1);
+    const std::size_t close = text.find('}', body);
+    if (close == std::string::npos) throw ConfigError(where, "unterminated placeholder in '" + text + "'", "close it with '}'");
+    out += text.substr(pos, open - pos);
+    try {
+      out += formatNumber(evaluateExpression(text.substr(body, close - body), vars));
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError(where, e.what(), "placeholders use numbers, variables from `vars:` and + - * / % ( )");
+    }
+    pos = close + 1;
+  }
+  return out;
+}
+
+ConfigNodePtr substituteTree(const ConfigNodePtr& n, const std::map<std::string, double>& vars, bool dollar) {
+  if (!n) return n;
+  auto out = n->clone();
+  std::vector<ConfigNode*> stack{out.get()};
+  while (!stack.empty()) {
+    ConfigNode* cur = stack.back();
+    stack.pop_back();
+    if (cur->isScalar()) {
+      cur->setScalar(substitute(cur->scalar(), vars, dollar, cur->location()));
+    } else if (cur->isSequence()) {
+      for (const auto& i : cur->items()) stack.push_back(i.get());
+    } else if (cur->isMap()) {
+      for (const auto& e : cur->entries()) stack.push_back(e.value.get());
+    }
+  }
+  return out;
+}
+
+std::string scalarOf(const ConfigNodePtr& n, const std::string& what, IssueList& issues) {
+  if (!n || !n->isScalar()) {
+    issues.add(n ? n->location() : SourceLocation{}, what + " must be a plain value" + (n ? ", got a " + n->kindName() : ""));
+    return {};
+  }
+  return n->scalar();
+}
+
+bool validId(const std::string& id) {
+  if (id.empty()) return false;
+  return std::all_of(id.begin(), id.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '{' || c == '}' ||
+           c == '+' || c == '*' || c == ' ';
+  });
+}
+
+bool parseEndpoint(const std::string& text, Endpoint& ep) {
+  const std::string t = [&] {
+    auto b = text.find_first_not_of(" \t");
+    auto e = text.find_last_not_of(" \t");
+    return b == std::string::npos ? std::string() : text.substr(b, e - b + 1);
+  }();
+  const auto dot = t.find('.');
+  if (dot == std::string::npos || dot == 0 || dot + 1 >= t.size()) return false;
+  ep.node = t.substr(0, dot);
+  std::string port = t.substr(dot + 1);
+  ep.index = -1;
+  if (const auto lb = port.find('['); lb != std::string::npos) {
+    if (port.back() != ']') return false;
+    const std::string idx = port.substr(lb + 1, port.size() - lb - 2);
+    try {
+      std::size_t used = 0;
+      ep.index = std::stoi(idx, &used);
+      if (used != idx.size() || ep.index < 0) return false;
+    } catch (...) {
+      return false;
+    }
+    port = port.substr(0, lb);
+  }
+  ep.port = port;
+  return !ep.port.empty();
+}
+
+struct Group {
+  std::string id_template;
+  int count = 1;
+};
+
+}  // namespace
+
+GraphSpec loadGraphSpec(const std::string& file, const std::vector<std::string>& overrides) {
+  std::vector<std::string> stack;
+  ConfigNodePtr root = loadWithIncludes(file, stack);
+  for (std::size_t i = 0; i < overrides.size(); ++i) applyOverride(root, overrides[i], static_cast<int>(i));
+
+  GraphSpec spec;
+  spec.file = file;
+  spec.root = root;
+  IssueList issues;
+
+  std::set<std::string> seen_top;
+  for (const auto& e : root->entries()) {
+    if (!seen_top.insert(e.key).second) {
+      issues.add(e.key_location, "top-level key '" + e.key + "' is given twice", "merge the two sections");
+    }
+    if (std::find(kTopLevelKeys.begin(), kTopLevelKeys.end(), e.key) == kTopLevelKeys.end()) {
+      const std::string near = closestMatch(e.key, kTopLevelKeys);
+      issues.add(e.key_location, "unknown top-level key '" + e.key + "'",
+                 near.empty() ? "known keys: graph, include, plugin_paths, vars, executor, logging, nodes, connections, processes"
+                              : "did you mean '" + near + "'?");
+    }
+  }
+
+  spec.name = root->get("graph") ? scalarOf(root->get("graph"), "graph", issues) : fs::path(file).stem().string();
+
+  // vars: evaluated in order, each may use the ones before it.
+  if (auto vars = root->get("vars")) {
+    if (!vars->isMap()) {
+      issues.add(vars->location(), "vars must be a map of name: number");
+    } else {
+      for (const auto& e : vars->entries()) {
+        try {
+          const std::string text = substitute(scalarOf(e.value, "var '" + e.key + "'", issues), spec.vars, true, e.value->location());
+          spec.vars[e.key] = evaluateExpression(text, spec.vars);
+        } catch (const std::invalid_argument& ex) {
+          issues.add(e.value->location(), "var '" + e.key + "': " + ex.what(), "vars are numbers or expressions of earlier vars");
+        } catch (const ConfigError& ex) {
+          for (const auto& i : ex.issues()) issues.add(i.where, i.message, i.hint);
+        }
+      }
+    }
+  }
+  issues.throwIfAny();
+
+  // ${...} everywhere except vars itself.
+  try {
+    for (const auto& key : {"nodes", "connections", "executor", "logging", "plugin_paths", "processes"}) {
+      if (auto n = root->get(key)) {
+        auto replaced = substituteTree(n, spec.vars, true);
+        const auto loc = root->entry(key)->key_location;
+        root->erase(key);
+        root->set(key, replaced, loc);
+      }
+    }
+  } catch (const ConfigError& e) {
+    throw;
+  }
+
+  // plugin paths, relative to the top-level file.
+  if (auto paths = root->get("plugin_paths")) {
+    if (!paths->isSequence()) {
+      issues.add(paths->location(), "plugin_paths must be a list of directories");
+    } else {
+      for (const auto& p : paths->items()) {
+        fs::path dir = scalarOf(p, "plugin path", issues);
+        if (dir.is_relative()) dir = fs::path(p->location().file ? *p->location().file : file).parent_path() / dir;
+        spec.plugin_paths.push_back(dir.lexically_normal().string());
+      }
+    }
+  }
+
+  // executor
+  if (auto ex = root->get("executor")) {
+    spec.executor.where = ex->location();
+    if (ex->isScalar()) {
+      spec.executor.type = ex->scalar();
+    } else if (ex->isMap()) {
+      for (const auto& e : ex->entries()) {
+        if (std::find(kExecutorKeys.begin(), kExecutorKeys.end(), e.key) == kExecutorKeys.end()) {
+          issues.add(e.key_location, "unknown executor key '" + e.key + "'", "known: type, queue_capacity, overflow, realtime, speed");
+          continue;
+        }
+        const std::string v = scalarOf(e.value, "executor." + e.key, issues);
+        try {
+          if (e.key == "type") spec.executor.type = v;
+          else if (e.key == "queue_capacity") spec.executor.queue_capacity = std::stoi(v);
+          else if (e.key == "overflow") spec.executor.overflow = v;
+          else if (e.key == "realtime") spec.executor.realtime = (v == "true" || v == "yes" || v == "on");
+          else if (e.key == "speed") spec.executor.speed = std::stod(v);
+        } catch (const std::exception&) {
+          issues.add(e.value->location(), "executor." + e.key + ": '" + v + "' is not a number");
+        }
+      }
+    } else {
+      issues.add(ex->location(), "executor must be a name or a map");
+    }
+    if (spec.executor.type != "deterministic" && spec.executor.type != "threaded") {
+      issues.add(ex->isMap() && ex->get("type") ? ex->get("type")->location() : ex->location(),
+                 "unknown executor type '" + spec.executor.type + "'", "use deterministic or threaded");
+    }
+    if (spec.executor.overflow != "block" && spec.executor.overflow != "drop_oldest") {
+      issues.add(ex->location(), "unknown overflow policy '" + spec.executor.overflow + "'",
+                 "use block (never drops) or drop_oldest (real time only, counted and logged)");
+    }
+    if (spec.executor.queue_capacity < 2) issues.add(ex->location(), "executor.queue_capacity must be at least 2");
+    if (!(spec.executor.speed > 0)) issues.add(ex->location(), "executor.speed must be positive");
+  }
+
+  // logging
+  if (auto lg = root->get("logging")) {
+    if (lg->isScalar()) {
+      spec.logging.level = lg->scalar();
+    } else if (lg->isMap()) {
+      if (auto l = lg->get("level")) spec.logging.level = scalarOf(l, "logging.level", issues);
+      if (auto nodes = lg->get("nodes")) {
+        if (!nodes->isMap()) issues.add(nodes->location(), "logging.nodes must map node id to level");
+        else {
+          for (const auto& e : nodes->entries()) {
+            const std::string lv = scalarOf(e.value, "log level", issues);
+            if (!logging::isLevelName(lv)) issues.add(e.value->location(), "unknown log level '" + lv + "'", "use trace, debug, info, warn, error, critical or off");
+            spec.logging.node_levels[e.key] = lv;
+          }
+        }
+      }
+    }
+    if (!logging::isLevelName(spec.logging.level)) {
+      issues.add(lg->location(), "unknown log level '" + spec.logging.level + "'", "use trace, debug, info, warn, error, critical or off");
+    }
+  }
+
+  // nodes
+  std::map<std::string, SourceLocation> ids;
+  std::vector<Group> groups;
+  auto nodes = root->get("nodes");
+  if (!nodes) {
+    issues.add(root->location(), "the graph has no `nodes:` section", "add `nodes:` mapping node ids to {plugin: NAME, params: {...}}");
+  } else if (!nodes->isMap()) {
+    issues.add(nodes->location(), "`nodes:` must map node ids to node definitions", "e.g. nodes: {sim: {plugin: sim_ima}}");
+  } else {
+    for (const auto& e : nodes->entries()) {
+      if (!validId(e.key)) {
+        issues.add(e.key_location, "invalid node id '" + e.key + "'", "ids use letters, digits, '_' and '-' (and {i} for replicated nodes)");
+        continue;
+      }
+      if (!e.value->isMap()) {
+        issues.add(e.value->location(), "node '" + e.key + "' must be a map with at least `plugin:`");
+        continue;
+      }
+      for (const auto& ne : e.value->entries()) {
+        if (std::find(kNodeKeys.begin(), kNodeKeys.end(), ne.key) == kNodeKeys.end()) {
+          const std::string near = closestMatch(ne.key, kNodeKeys);
+          issues.add(ne.key_location, "unknown key '" + ne.key + "' in node '" + e.key + "'",
+                     near.empty() ? "node keys: plugin, count, params, log_level, process" : "did you mean '" + near + "'?");
+        }
+      }
+      NodeSpec base;
+      base.where = e.key_location;
+      const auto* plugin = e.value->entry("plugin");
+      if (!plugin) {
+        issues.add(e.key_location, "node '" + e.key + "' has no `plugin:`", "name the plugin type, e.g. plugin: ukf");
+        continue;
+      }
+      base.plugin = scalarOf(plugin->value, "plugin", issues);
+      base.plugin_where = plugin->value->location();
+      base.params = e.value->get("params");
+      if (auto l = e.value->get("log_level")) {
+        base.log_level = scalarOf(l, "log_level", issues);
+        if (!logging::isLevelName(base.log_level)) issues.add(l->location(), "unknown log level '" + base.log_level + "'");
+      }
+      if (auto p = e.value->get("process")) base.process = scalarOf(p, "process", issues);
+
+      int count = -1;
+      if (auto c = e.value->get("count")) {
+        const std::string text = scalarOf(c, "count", issues);
+        try {
+          const double v = evaluateExpression(text, spec.vars);
+          if (v < 1 || v != std::floor(v) || v > 4096) {
+            issues.add(c->location(), "count of node '" + e.key + "' must be a whole number from 1 to 4096, got " + text);
+            continue;
+          }
+          count = static_cast<int>(v);
+        } catch (const std::invalid_argument& ex) {
+          issues.add(c->location(), ex.what(), "count is a number or an expression over vars");
+          continue;
+        }
+        if (e.key.find('{') == std::string::npos) {
+          issues.add(e.key_location, "replicated node '" + e.key + "' needs an index placeholder in its id",
+                     "write e.g. `local_{i}` so each copy gets its own id");
+          continue;
+        }
+        groups.push_back({e.key, count});
+      } else if (e.key.find('{') != std::string::npos) {
+        issues.add(e.key_location, "node '" + e.key + "' has an index placeholder but no `count:`", "add count: N");
+        continue;
+      }
+
+      const int copies = count < 0 ? 1 : count;
+      for (int i = 0; i < copies; ++i) {
+        NodeSpec n = base;
+        try {
+          if (count >= 0) {
+            auto vars = spec.vars;
+            vars["i"] = i;
+            n.id = substitute(e.key, vars, false, e.key_location);
+            n.params = substituteTree(base.params, vars, false);
+            n.replica = i;
+            n.group = e.key;
+          } else {
+            n.id = e.key;
+          }
+        } catch (const ConfigError& ex) {
+          for (const auto& is : ex.issues()) issues.add(is.where, is.message, is.hint);
+          break;
+        }
+        if (auto it = ids.find(n.id); it != ids.end()) {
+          issues.add(e.key_location, "duplicate node id '" + n.id + "'", "first defined at " + it->second.str() + "; node ids must be unique");
+          continue;
+        }
+        ids[n.id] = e.key_location;
+        spec.nodes.push_back(std::move(n));
+      }
+    }
+  }
+
+  // connections
+  if (auto conns = root->get("connections")) {
+    if (!conns->isSequence()) {
+      issues.add(conns->location(), "`connections:` must be a list of \"node.port -> node.port\"");
+    } else {
+      for (const auto& c : conns->items()) {
+        std::string text;
+        ConfigNodePtr qos;
+        int explicit_count = -1;
+        if (c->isScalar()) {
+          text = c->scalar();
+        } else if (c->isMap()) {
+          const auto from = c->get("from");
+          const auto to = c->get("to");
+          if (!from || !to) {
+            issues.add(c->location(), "a connection map needs `from:` and `to:`");
+            continue;
+          }
+          text = scalarOf(from, "from", issues) + " -> " + scalarOf(to, "to", issues);
+          qos = c->get("qos");
+          if (auto n = c->get("count")) {
+            try {
+              explicit_count = static_cast<int>(evaluateExpression(scalarOf(n, "count", issues), spec.vars));
+            } catch (const std::invalid_argument& ex) {
+              issues.add(n->location(), ex.what());
+              continue;
+            }
+          }
+          for (const auto& ce : c->entries()) {
+            if (ce.key != "from" && ce.key != "to" && ce.key != "qos" && ce.key != "count") {
+              issues.add(ce.key_location, "unknown connection key '" + ce.key + "'", "use from, to, qos, count");
+            }
+          }
+        } else {
+          issues.add(c->location(), "a connection is \"node.port -> node.port\" or {from:, to:, qos:}");
+          continue;
+        }
+        const auto arrow = text.find("->");
+        if (arrow == std::string::npos) {
+          issues.add(c->location(), "connection '" + text + "' has no '->'", "write \"source.port -> target.port\"");
+          continue;
+        }
+        const std::string lhs = text.substr(0, arrow);
+        const std::string rhs = text.substr(arrow + 2);
+        int copies = 1;
+        const bool templated = text.find('{') != std::string::npos;
+        if (templated) {
+          if (explicit_count > 0) {
+            copies = explicit_count;
+          } else {
+            std::set<int> counts;
+            for (const auto& g : groups) {
+              const auto matches = [&](const std::string& side) {
+                const auto t = side.find_first_not_of(" \t");
+                return t != std::string::npos && side.compare(t, g.id_template.size() + 1, g.id_template + ".") == 0;
+              };
+              if (matches(lhs) || matches(rhs)) counts.insert(g.count);
+            }
+            if (counts.size() != 1) {
+              issues.add(c->location(),
+                         counts.empty() ? "connection '" + text + "' uses {i} but names no replicated node"
+                                        : "connection '" + text + "' joins replicated groups of different counts",
+                         "write it as {from: ..., to: ..., count: N}");
+              continue;
+            }
+            copies = *counts.begin();
+          }
+        }
+        for (int i = 0; i < copies; ++i) {
+          ConnectionSpec conn;
+          conn.where = c->location();
+          conn.qos = qos;
+          std::string l = lhs, r = rhs;
+          try {
+            if (templated) {
+              auto vars = spec.vars;
+              vars["i"] = i;
+              l = substitute(lhs, vars, false, c->location());
+              r = substitute(rhs, vars, false, c->location());
+            }
+          } catch (const ConfigError& ex) {
+            for (const auto& is : ex.issues()) issues.add(is.where, is.message, is.hint);
+            break;
+          }
+          if (!parseEndpoint(l, conn.from) || !parseEndpoint(r, conn.to)) {
+            issues.add(c->location(), "cannot read connection '" + text + "'",
+                       "endpoints are node.port or node.port[index], e.g. \"sim.imu[0] -> ins.imu\"");
+            break;
+          }
+          spec.connections.push_back(std::move(conn));
+        }
+      }
+    }
+  }
+
+  issues.throwIfAny();
+  return spec;
+}
+
+}  // namespace imanav

@@ -1,0 +1,1 @@
+imanav_add_plugin(ckf SOURCES ckf_plugin.cpp LIBS imanav::filters)

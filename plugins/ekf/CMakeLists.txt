@@ -1,0 +1,1 @@
+imanav_add_plugin(ekf SOURCES ekf_plugin.cpp LIBS imanav::filters)

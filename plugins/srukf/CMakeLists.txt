@@ -1,0 +1,1 @@
+imanav_add_plugin(srukf SOURCES srukf_plugin.cpp LIBS imanav::filters)

@@ -1,0 +1,30 @@
+// imanav: command-line entry point.
+#include <iostream>
+
+#include "commands.hpp"
+#include "imanav/runtime/config_error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"imanav: GPS-aided IMU-array navigation framework"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "imanav 0.1.0");
+  imanav::cli::Action action;
+  imanav::cli::addRunCommand(app, action);
+  imanav::cli::addValidateCommand(app, action);
+  imanav::cli::addPluginsCommand(app, action);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : imanav::cli::kExitConfigError;
+  }
+  try {
+    return action ? action() : imanav::cli::kExitConfigError;
+  } catch (const imanav::ConfigError& e) {
+    std::cerr << e.what() << "\n";
+    return imanav::cli::kExitConfigError;
+  } catch (const std::exception& e) {
+    std::cerr << "imanav: error: " << e.what() << "\n";
+    return imanav::cli::kExitFailure;
+  }
+}
