@@ -80,7 +80,7 @@ ImuColumnSet imuFrom(const YAML::Node& node, const std::string& source, const Ei
 
 ImuCsvOptions ImuCsvOptions::fromYaml(const YAML::Node& node, const std::string& source) {
   const YamlMapReader map(node, source, "IMU CSV options");
-  map.rejectUnknownKeys({"file", "delimiter", "header", "time_column", "time_unit", "time_offset_s", "gyro_unit",
+  map.rejectUnknownKeys({"file", "delimiter", "header", "column_count", "time_column", "time_unit", "time_offset_s", "gyro_unit",
                          "accel_unit", "standard_gravity", "axes", "imu_index", "gyro", "accel", "imus", "validation"});
   ImuCsvOptions options;
   options.file = map.text("file");
@@ -93,6 +93,9 @@ ImuCsvOptions ImuCsvOptions::fromYaml(const YAML::Node& node, const std::string&
     map.fail(map.required("delimiter"), "delimiter: unknown value '" + delimiter + "'", "use comma or whitespace");
   }
   options.has_header = map.flag("header", true);
+  const std::int64_t column_count = map.integer("column_count", 0);
+  if (column_count < 0 || column_count > 100000) map.fail(map.required("column_count"), "column_count out of range");
+  options.column_count = static_cast<std::size_t>(column_count);
   if (map.has("time_column")) options.time_column = columnFrom(map.required("time_column"), source);
   options.time_unit = unitFrom(map, "time_unit", TimeUnit::Seconds, timeUnitFromName, "s, ms, us, ns");
   options.time_offset_s = map.number("time_offset_s", 0.0);

@@ -16,6 +16,7 @@ TableLayout layoutOf(const ImuCsvOptions& options) {
   TableLayout layout;
   layout.delimiter = options.delimiter;
   layout.has_header = options.has_header;
+  layout.column_count = options.column_count;
   return layout;
 }
 

@@ -2,6 +2,7 @@
 // How to read a user's recorded IMU CSV file: one file per IMU, or one wide
 // file with several IMUs side by side (see docs/data-formats.md, "IMU CSV").
 #include <array>
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -36,6 +37,9 @@ struct ImuCsvOptions {
   std::filesystem::path file;
   Delimiter delimiter = Delimiter::Comma;
   bool has_header = true;
+  // Required fields per row; 0 takes the header's count, or without a header
+  // the first data row's count.
+  std::size_t column_count = 0;
   ColumnRef time_column = ColumnRef::byIndex(0);
   TimeUnit time_unit = TimeUnit::Seconds;
   double time_offset_s = 0.0;  // added to every file time

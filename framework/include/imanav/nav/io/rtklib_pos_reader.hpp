@@ -1,0 +1,64 @@
+#pragma once
+// Streams GNSS solutions from an RTKLIB .pos file (RTKPOST / RNX2RTKP output)
+// in the lat/lon/height-in-degrees format, optionally with velocity columns.
+// Supported and rejected variants: docs/data-formats.md, "RTKLIB .pos".
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+#include "imanav/nav/io/read_report.hpp"
+#include "imanav/nav/io/text_table.hpp"
+#include "imanav/nav/io/validation.hpp"
+#include "imanav/nav/types.hpp"
+
+namespace imanav::nav::io {
+
+struct RtklibPosOptions {
+  // Quality flags Q that make a fix valid (1 fix, 2 float, 3 sbas, 4 dgps,
+  // 5 single, 6 ppp); other records are kept with valid = false.
+  std::vector<int> valid_quality{1, 2, 3, 4, 5, 6};
+  // Absolute GPS time (see gps_time.hpp) that becomes t = 0; default: the first record.
+  std::optional<Timestamp> epoch_gps;
+  ValidationOptions validation = ValidationOptions::forGnss();
+};
+
+enum class RtklibTimeFormat { Calendar, WeekSeconds };  // "2020/01/01 00:00:00.000" | "2086 259200.000"
+
+// Data field positions of one .pos file, taken from its column header line.
+struct RtklibPosColumns {
+  std::size_t field_count = 0;
+  std::size_t latitude = 0, longitude = 0, height = 0, quality = 0;
+  std::size_t sdn = 0, sde = 0, sdu = 0;
+  std::optional<std::size_t> vn, ve, vu, sdvn, sdve, sdvu;
+};
+
+class RtklibPosReader {
+ public:
+  // Reads the '%' header; throws DataError for a missing file or an
+  // unsupported variant (ECEF, ENU, deg-min-sec, UTC/JST time, no column header).
+  explicit RtklibPosReader(const std::filesystem::path& file, RtklibPosOptions options = {});
+
+  std::optional<GnssMeasurement> next();
+  const ReadReport& report() const { return table_.report(); }
+
+  bool hasVelocity() const { return columns_.vn.has_value(); }
+  // Known once the first record is read (or when configured).
+  std::optional<Timestamp> epochGps() const { return epoch_gps_; }
+  std::optional<RtklibTimeFormat> timeFormat() const { return time_format_; }
+
+ private:
+  GnssMeasurement decode(const Row& row);
+  Timestamp absoluteTime(const Row& row);
+
+  RtklibPosOptions options_;
+  RtklibPosColumns columns_;
+  TextTable table_;
+  std::optional<Timestamp> epoch_gps_;
+  std::optional<RtklibTimeFormat> time_format_;
+};
+
+std::vector<GnssMeasurement> readRtklibPos(const std::filesystem::path& file, const RtklibPosOptions& options = {},
+                                           ReadReport* report = nullptr);
+
+}  // namespace imanav::nav::io
