@@ -63,9 +63,16 @@ StrapdownStatus Strapdown::update(const ImuMeasurement& m) {
   const Eigen::Vector3d v0 = state_.vel_enu;
   const Eigen::Matrix3d c_bn0 = state_.q_nb.toRotationMatrix();
 
-  // Velocity: rotation and two-sample sculling corrections in the body frame.
+  // Velocity: rotation compensation (Savage's closed form, exact for a
+  // constant rate and specific force over the interval: the first-order term
+  // is dtheta x dv / 2, the second-order one dtheta x (dtheta x dv) / 6) and
+  // the two-sample sculling correction, in the body frame.
+  const double a2 = dth.squaredNorm();
+  const double c1 = a2 < 1e-8 ? 0.5 - a2 / 24.0 : (1.0 - std::cos(std::sqrt(a2))) / a2;
+  const double c2 = a2 < 1e-8 ? 1.0 / 6.0 - a2 / 120.0 : (1.0 - std::sin(std::sqrt(a2)) / std::sqrt(a2)) / a2;
+  const Eigen::Vector3d dth_x_dv = dth.cross(dvb);
   const Eigen::Vector3d dv_sf_b =
-      dvb + 0.5 * dth.cross(dvb) + (dth_p.cross(dvb) + dv_p.cross(dth)) / 12.0;
+      dvb + c1 * dth_x_dv + c2 * dth.cross(dth_x_dv) + (dth_p.cross(dvb) + dv_p.cross(dth)) / 12.0;
   // Pass 1: earth terms at the start, to extrapolate the interval mid-point.
   const VelocityIncrement inc0 = velocityIncrement(c_bn0, dv_sf_b, llh0, v0, dt);
   const Eigen::Vector3d v_mid = v0 + 0.5 * (inc0.specific_force + inc0.gravity_coriolis);

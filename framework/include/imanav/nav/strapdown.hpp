@@ -3,7 +3,9 @@
 //
 // Per IMU interval (t_{k-1}, t_k], with the angle and velocity increments
 // dtheta_k = gyro*dt, dv_k = accel*dt of the current and previous sample:
-//  - velocity: rotation (dtheta x dv / 2) and two-sample sculling corrections,
+//  - velocity: rotation compensation in Savage's closed form (dtheta x dv / 2
+//    + dtheta x (dtheta x dv) / 6 + ..., exact for constant rate and specific
+//    force) and the two-sample sculling correction,
 //    n-frame rotation over the interval, gravity and Coriolis at the interval
 //    mid-point (position/velocity extrapolated, then recomputed);
 //  - position: trapezoidal velocity, earth radii at the mid-point position;

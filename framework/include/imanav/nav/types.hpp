@@ -38,10 +38,14 @@ struct GnssMeasurement {
 
 // Ground truth at one IMU epoch: the navigation state plus the error-free
 // body-frame specific force and angular rate (both w.r.t. the inertial frame).
+// f_b and w_ib_b are the means over (t - dt, t], exactly what an error-free
+// ImuMeasurement at t carries; the *_instant fields are the values at t.
 struct TruthSample {
   NavState nav;
   Eigen::Vector3d f_b = Eigen::Vector3d::Zero();     // m/s^2
   Eigen::Vector3d w_ib_b = Eigen::Vector3d::Zero();  // rad/s
+  Eigen::Vector3d f_b_instant = Eigen::Vector3d::Zero();     // m/s^2
+  Eigen::Vector3d w_ib_b_instant = Eigen::Vector3d::Zero();  // rad/s
 };
 
 }  // namespace imanav::nav

@@ -1,0 +1,111 @@
+#include "imanav/nav/trajectory.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "imanav/nav/earth.hpp"
+
+namespace imanav::nav {
+
+BodyKinematics bodyKinematics(const KinematicPoint& k, const Eigen::Vector3d& llh) {
+  const double sp = std::sin(k.euler.pitch), cp = std::cos(k.euler.pitch);
+  const double sr = std::sin(k.euler.roll), cr = std::cos(k.euler.roll);
+  // w_nb^b = Ry(g)^T (Rx(t)^T (-psi_dot e_z) + theta_dot e_x) + gamma_dot e_y.
+  const Eigen::Vector3d a(k.euler_rate.pitch, -k.euler_rate.yaw * sp, -k.euler_rate.yaw * cp);  // in pitch axes
+  const Eigen::Vector3d w_nb_b(cr * a.x() - sr * a.z(), a.y() + k.euler_rate.roll, sr * a.x() + cr * a.z());
+  const Eigen::Matrix3d c_bn = dcmFromEuler(k.euler);
+  const Eigen::Vector3d v_b(0.0, k.speed, 0.0);
+  BodyKinematics out;
+  out.q_nb = Eigen::Quaterniond(c_bn).normalized();
+  out.vel_enu = c_bn * v_b;
+  const Eigen::Vector3d v_dot_n = c_bn * (w_nb_b.cross(v_b) + Eigen::Vector3d(0.0, k.speed_rate, 0.0));
+  const Eigen::Vector3d w_ie = earthRateEnu(llh.x());
+  const Eigen::Vector3d w_en = transportRateEnu(llh, out.vel_enu);
+  const Eigen::Vector3d f_n = v_dot_n + (2.0 * w_ie + w_en).cross(out.vel_enu) - gravityEnu(llh.x(), llh.z());
+  out.f_b = c_bn.transpose() * f_n;
+  out.w_ib_b = w_nb_b + c_bn.transpose() * (w_ie + w_en);
+  return out;
+}
+
+TrajectoryGenerator::TrajectoryGenerator(const MotionDefinition& def)
+    : profile_(def), llh_(def.initial_llh) {
+  if (!(def.imu_rate > 0.0)) throw MotionError(-1, "imu_rate must be positive");
+  period_ = static_cast<Timestamp>(std::llround(1e9 / def.imu_rate));
+  if (std::abs(toSeconds(period_) * def.imu_rate - 1.0) > 1e-12) {
+    throw MotionError(-1, "imu_rate must give a whole number of nanoseconds per period");
+  }
+  Timestamp total = 0;
+  for (std::size_t i = 0; i < def.segments.size(); ++i) {
+    const Timestamp d = fromSeconds(def.segments[i].duration);
+    if (d % period_ != 0 || std::abs(toSeconds(d) - def.segments[i].duration) > 1e-9) {
+      throw MotionError(static_cast<int>(i), "segment " + std::to_string(i) +
+                                                 ": duration is not a whole number of IMU periods");
+    }
+    total += d;
+  }
+  sample_count_ = static_cast<std::size_t>(total / period_) + 1;
+  const double dt = toSeconds(period_);
+  substeps_ = 2 * static_cast<int>(std::ceil(dt / 2e-3 - 1e-9));
+  if (substeps_ < 2) substeps_ = 2;
+}
+
+bool TrajectoryGenerator::next(TruthSample& out) {
+  if (index_ >= sample_count_) return false;
+  const Timestamp t_ns = static_cast<Timestamp>(index_) * period_;
+  if (index_ == 0) {
+    const BodyKinematics b = bodyKinematics(profile_.at(0.0), llh_);
+    out.f_b = b.f_b;
+    out.w_ib_b = b.w_ib_b;
+    out.f_b_instant = b.f_b;
+    out.w_ib_b_instant = b.w_ib_b;
+    out.nav.t = 0;
+    out.nav.q_nb = b.q_nb;
+    out.nav.vel_enu = b.vel_enu;
+    out.nav.llh = llh_;
+    ++index_;
+    return true;
+  }
+  const double t0 = toSeconds(t_ns - period_);
+  const double dt = toSeconds(period_);
+  const double h = dt / substeps_;
+  auto velocity = [&](double t) { return bodyKinematics(profile_.at(t), llh_).vel_enu; };
+  Eigen::Vector3d sum_w = Eigen::Vector3d::Zero(), sum_f = Eigen::Vector3d::Zero();
+  BodyKinematics b = bodyKinematics(profile_.at(t0), llh_);
+  for (int j = 0; j <= substeps_; ++j) {
+    const double t = t0 + j * h;
+    // Simpson weights 1 4 2 4 ... 4 1.
+    const double weight = (j == 0 || j == substeps_) ? 1.0 : (j % 2 == 1 ? 4.0 : 2.0);
+    sum_w += weight * b.w_ib_b;
+    sum_f += weight * b.f_b;
+    if (j == substeps_) break;
+    // RK4 step of the geodetic position over [t, t + h] (velocity is closed-form in t).
+    const Eigen::Vector3d v1 = b.vel_enu;
+    const Eigen::Vector3d v2 = velocity(t + 0.5 * h);
+    const Eigen::Vector3d v4 = velocity(t + h);
+    const Eigen::Vector3d k1 = llhRate(llh_, v1);
+    const Eigen::Vector3d k2 = llhRate(llh_ + 0.5 * h * k1, v2);
+    const Eigen::Vector3d k3 = llhRate(llh_ + 0.5 * h * k2, v2);
+    const Eigen::Vector3d k4 = llhRate(llh_ + h * k3, v4);
+    llh_ += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    b = bodyKinematics(profile_.at(t + h), llh_);
+  }
+  out.w_ib_b = sum_w * (h / 3.0) / dt;
+  out.f_b = sum_f * (h / 3.0) / dt;
+  out.w_ib_b_instant = b.w_ib_b;
+  out.f_b_instant = b.f_b;
+  out.nav.t = t_ns;
+  out.nav.q_nb = b.q_nb;
+  out.nav.vel_enu = b.vel_enu;
+  out.nav.llh = llh_;
+  ++index_;
+  return true;
+}
+
+std::vector<TruthSample> generateTrajectory(const MotionDefinition& def) {
+  TrajectoryGenerator gen(def);
+  std::vector<TruthSample> out(gen.sampleCount());
+  for (auto& s : out) gen.next(s);
+  return out;
+}
+
+}  // namespace imanav::nav
