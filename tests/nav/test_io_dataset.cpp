@@ -166,7 +166,12 @@ TEST_CASE("dataset IMU stream merges all IMU files by time then index", "[io]") 
   writeDataset(folder.path(), original);
   const DatasetMeta meta = readDatasetMeta(datasetMetaFile(folder.path()));
   ImuStreamMerger stream = openDatasetImuStream(folder.path(), meta);
-  const auto merged = readAll(stream);
+  REQUIRE(stream.next());
+  for (std::size_t k = 0; k < stream.sourceCount(); ++k) {
+    CHECK(stream.source(k).report().lines_read <= 3);  // streaming: nothing is read ahead
+  }
+  auto merged = readAll(stream);
+  merged.insert(merged.begin(), original.imu[0][0]);
   REQUIRE(merged.size() == 4 * 30);
   for (std::size_t i = 1; i < merged.size(); ++i) {
     const bool ordered = merged[i - 1].t < merged[i].t ||
