@@ -161,3 +161,29 @@ TEST_CASE("UKF update wraps the bearing residual across +-pi", "[ukf]") {
   CHECK(std::abs(ukf.lastInnovation()(1)) < 0.01);
   CHECK(std::abs(ukf.state()(1) - x0(1)) < 1.0);
 }
+
+TEST_CASE("eq. (13): the update redraws sigma points from the predicted mean and covariance",
+          "[ukf]") {
+  // The propagated points do not carry Q, so they are not the sigma points of
+  // the predicted (x, P); an update that redraws depends on (x, P) only.
+  const ConstantVelocity2D process;
+  const StateMatrix Q = ConstantVelocity2D::processNoise(0.1, 1.0);
+  StateVector x0(4);
+  x0 << 50.0, 30.0, 1.0, -0.5;
+  const StateMatrix P0 = 9.0 * StateMatrix::Identity(4, 4);
+  MeasVector z(2);
+  z << 58.0, 0.52;
+  MeasMatrix R = MeasMatrix::Zero(2, 2);
+  R.diagonal() << 1.0, 1e-3;
+
+  Ukf a;
+  REQUIRE(a.reset(x0, P0).ok());
+  REQUIRE(a.update(RangeBearing(), z, R).ok());  // nonlinear first, so P is not diagonal
+  REQUIRE(a.predict(process, Q, 1.0).ok());
+  Ukf b;
+  REQUIRE(b.reset(a.state(), a.covariance()).ok());
+  REQUIRE(a.update(RangeBearing(), z, R).ok());
+  REQUIRE(b.update(RangeBearing(), z, R).ok());
+  CHECK((a.state() - b.state()).cwiseAbs().maxCoeff() < 1e-12);
+  CHECK((a.covariance() - b.covariance()).cwiseAbs().maxCoeff() < 1e-12);
+}
