@@ -141,4 +141,8 @@ TEST_CASE("LineReader names missing files and directories, skips blank lines, se
   CHECK(reader.text() == "b");
   CHECK_FALSE(reader.endedWithNewline());
   CHECK_FALSE(reader.next());
+
+  LineReader with_bom(folder.write("bom.csv", "\xEF\xBB\xBFt,gx\n"));
+  REQUIRE(with_bom.next());
+  CHECK(with_bom.text() == "t,gx");
 }

@@ -10,6 +10,8 @@
 namespace imanav::nav::io {
 namespace {
 
+constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";
+
 bool isBlank(std::string_view text) {
   return text.find_first_not_of(" \t") == std::string_view::npos;
 }
@@ -40,6 +42,7 @@ bool LineReader::next() {
     ++number_;
     ended_with_newline_ = !in_.eof();
     if (!text_.empty() && text_.back() == '\r') text_.pop_back();
+    if (number_ == 1 && text_.rfind(kUtf8ByteOrderMark, 0) == 0) text_.erase(0, kUtf8ByteOrderMark.size());
     if (!isBlank(text_)) return true;
   }
   if (in_.bad()) {

@@ -1,6 +1,7 @@
 #pragma once
 // Reads a text file one line at a time, remembering where it is, so every
-// error can name the file and the line. Blank lines are passed over.
+// error can name the file and the line. Blank lines are passed over; line
+// ends may be \n or \r\n; a UTF-8 byte order mark at the start is dropped.
 #include <cstddef>
 #include <filesystem>
 #include <fstream>
