@@ -56,9 +56,11 @@ FilterStatus SrUkf::reset(const StateVector& x0, const StateMatrix& P0) {
                                "srukf: n + kappa must be > 0 (n = %d)", n);
   layout_ = layout;
   n_ = n;
+  x_ = x0;
+  S_ = checks_.stateLlt().matrixL();
   nu_.resize(0);
   Sz_full_.resize(0, 0);
-  return adopt(x0, P0);
+  return s;
 }
 
 FilterStatus SrUkf::setState(const StateVector& x) {
