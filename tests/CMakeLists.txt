@@ -1,5 +1,7 @@
 include(Catch)
 
+add_subdirectory(plugins)
+
 add_library(imanav_catch_main OBJECT catch_main.cpp)
 target_link_libraries(imanav_catch_main PUBLIC Catch2::Catch2)
 
@@ -24,3 +26,9 @@ endfunction()
 imanav_add_test_area(nav LIBS imanav::nav)
 imanav_add_test_area(filters LIBS imanav::filters)
 imanav_add_test_area(runtime LIBS imanav::core yaml-cpp)
+if(TARGET test_runtime)
+  add_dependencies(test_runtime ${IMANAV_TEST_PLUGINS} ukf ekf ckf srukf)
+  target_compile_definitions(test_runtime PRIVATE
+    IMANAV_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/plugins"
+    IMANAV_BUILTIN_PLUGIN_DIR="${IMANAV_PLUGIN_OUTPUT_DIR}")
+endif()

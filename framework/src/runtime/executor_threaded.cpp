@@ -19,10 +19,18 @@ namespace {
 constexpr Timestamp kNever = std::numeric_limits<Timestamp>::min();
 constexpr Timestamp kEnd = std::numeric_limits<Timestamp>::max();
 
-// Fixed-capacity ring of messages, allocated once.
+// Ring of messages, allocated once; grows only to break an artificial
+// deadlock (see push()).
 class Ring {
  public:
   explicit Ring(std::size_t capacity) : items_(capacity) {}
+  std::size_t capacity() const { return items_.size(); }
+  void grow() {
+    std::vector<Message> bigger(items_.size() * 2);
+    for (std::size_t k = 0; k < size_; ++k) bigger[k] = items_[(head_ + k) % items_.size()];
+    items_.swap(bigger);
+    head_ = 0;
+  }
   bool empty() const { return size_ == 0; }
   bool full() const { return size_ == items_.size(); }
   const Message& front() const { return items_[head_]; }
@@ -54,6 +62,7 @@ struct Channel {
 struct Inbox {
   std::mutex mutex;
   std::condition_variable changed;
+  bool consumer_waiting = false;  // the node waits for a channel to become safe
   std::vector<Channel> channels;  // by flat input index
 };
 
@@ -206,8 +215,17 @@ class ThreadedExecutor final : public Executor {
               spec_.queue_capacity, ch.dropped);
         }
       } else {
-        inbox.changed.wait(lock, [&] { return !ch.ring.full() || shouldAbort(); });
+        // Block until there is room. If the consumer itself is waiting (for a
+        // message or watermark on another input, which may be behind this very
+        // producer), blocking would deadlock: grow this queue instead (Parks'
+        // rule for bounded process networks). Nothing is ever dropped.
+        inbox.changed.wait(lock, [&] { return !ch.ring.full() || inbox.consumer_waiting || shouldAbort(); });
         if (shouldAbort()) return;
+        if (ch.ring.full()) {
+          ch.ring.grow();
+          graph_->nodes()[r.node].context.log->debug("input queue grown to {} messages to keep the graph moving",
+                                                     ch.ring.capacity());
+        }
       }
     }
     ch.ring.push(m);
@@ -306,7 +324,10 @@ class ThreadedExecutor final : public Executor {
             }
             if (safe) break;
           }
+          inbox.consumer_waiting = true;
+          inbox.changed.notify_all();
           inbox.changed.wait(lock);
+          inbox.consumer_waiting = false;
         }
         if (pick >= 0) {
           Channel& ch = inbox.channels[pick];

@@ -9,13 +9,10 @@
 
 #include <spdlog/logger.h>
 
+#include "imanav/filters/filter.hpp"
 #include "imanav/runtime/messages.hpp"
 #include "imanav/runtime/params.hpp"
 #include "imanav/runtime/ports.hpp"
-
-namespace imanav::filters {
-class Filter;
-}
 
 namespace imanav {
 

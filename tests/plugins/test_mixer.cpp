@@ -1,0 +1,55 @@
+// Test fusion node whose output depends on the exact order of its inputs:
+// a running, order-sensitive mix of everything it received.
+#include "imanav/runtime/plugin.hpp"
+
+namespace {
+
+class Mixer final : public imanav::Node {
+ public:
+  void configure(imanav::NodeContext& ctx) override {
+    gain_ = ctx.params.real("gain");
+    name_ = ctx.id;
+    nav_ = ctx.outputPort("nav");
+  }
+  void process(const imanav::Input& in, imanav::Output& out) override {
+    double v = 0;
+    if (const auto* s = std::get_if<imanav::ImuSample>(&in.message)) {
+      v = s->specific_force.sum() + 0.5 * s->angular_rate.sum() + s->imu_index;
+    } else if (const auto* g = std::get_if<imanav::GnssFix>(&in.message)) {
+      v = 10.0 * g->llh.sum();
+    } else if (const auto* n = std::get_if<imanav::NavSolution>(&in.message)) {
+      v = n->vel_enu.sum();
+    }
+    acc_ = acc_ * gain_ + v + 0.001 * (in.port * 7 + in.channel);
+    imanav::NavSolution o;
+    o.header = {in.time(), seq_++};
+    o.producer.assign(name_);
+    o.vel_enu = {acc_, v, static_cast<double>(in.channel)};
+    out.emit(nav_, o);
+  }
+
+ private:
+  double gain_ = 0.9, acc_ = 0;
+  std::uint64_t seq_ = 0;
+  std::string name_;
+  int nav_ = 0;
+};
+
+imanav::PluginDescriptor describe() {
+  imanav::PluginDescriptor d;
+  d.name = "test_mixer";
+  d.kind = imanav::PluginKind::Fusion;
+  d.version = "0.1";
+  d.summary = "order-sensitive test node";
+  d.params.real("gain").def(0.9).in(0, 1).help("memory of the running mix");
+  d.ports = {imanav::PortSpec::inputs("imu", imanav::MessageType::Imu, "IMU streams", false),
+             imanav::PortSpec::input("gnss", imanav::MessageType::Gnss, "fixes", false),
+             imanav::PortSpec::inputs("nav", imanav::MessageType::Nav, "solutions", false),
+             imanav::PortSpec::output("nav", imanav::MessageType::Nav, "the mix")};
+  d.create_node = [] { return std::make_unique<Mixer>(); };
+  return d;
+}
+
+}  // namespace
+
+IMANAV_PLUGIN(describe)

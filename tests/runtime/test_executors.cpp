@@ -1,0 +1,145 @@
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <thread>
+
+#include "runtime_fixtures.hpp"
+
+using namespace imanav;
+using imanav::test::freshDir;
+using imanav::test::readFile;
+using imanav::test::runGraphFile;
+using imanav::test::writeFile;
+
+namespace {
+
+// A diamond with fan-in and simultaneous messages on several inputs, so any
+// difference in delivery order changes the recorded numbers.
+const char* kDiamond = R"(graph: diamond
+vars: {imus: 4}
+executor: {type: deterministic, queue_capacity: 1024}
+nodes:
+  src: {plugin: test_ticker, params: {channels: "${imus}", count: 500, gnss_every: 7, seed: 3}}
+  a_{i}: {plugin: test_mixer, count: "${imus}", params: {gain: 0.7}}
+  join: {plugin: test_mixer, params: {gain: 0.95}}
+  rec: {plugin: test_recorder}
+connections:
+  - src.imu[{i}] -> a_{i}.imu
+  - src.gnss -> a_{i}.gnss
+  - a_{i}.nav -> join.nav
+  - src.gnss -> join.gnss
+  - src.imu -> join.imu
+  - join.nav -> rec.nav
+  - a_{i}.nav -> rec.nav
+)";
+
+std::string runAndRead(const std::string& file, const std::vector<std::string>& sets, RunStats* stats = nullptr) {
+  const auto out = freshDir("out");
+  const RunStats s = runGraphFile(file, out.string(), sets);
+  if (stats) *stats = s;
+  return readFile(out / "rec.txt");
+}
+
+}  // namespace
+
+TEST_CASE("the deterministic executor is bit-identical run to run", "[executor][determinism]") {
+  const auto file = writeFile(freshDir("det") / "g.yaml", kDiamond);
+  RunStats stats;
+  const std::string a = runAndRead(file, {}, &stats);
+  const std::string b = runAndRead(file, {});
+  REQUIRE(!a.empty());
+  CHECK(a == b);
+  // Each a_i mixes its 500 IMU samples and 72 fixes; join mixes those, the
+  // fixes and all 4 x 500 IMU samples; rec records a_i and join.
+  const auto lines = std::count(a.begin(), a.end(), '\n');
+  CHECK(lines == 4 * (500 + 72) + (4 * (500 + 72) + 72 + 4 * 500));
+  CHECK(stats.dropped == 0);
+  CHECK(stats.first_time == 0);
+  CHECK(stats.last_time == 499LL * 10'000'000);
+}
+
+TEST_CASE("the threaded executor gives the same output as the deterministic one", "[executor][determinism]") {
+  const auto file = writeFile(freshDir("thr") / "g.yaml", kDiamond);
+  const std::string reference = runAndRead(file, {});
+  for (const char* capacity : {"2", "3", "17", "1024"}) {
+    INFO("queue capacity " << capacity);
+    RunStats stats;
+    const std::string threaded =
+        runAndRead(file, {"executor.type=threaded", std::string("executor.queue_capacity=") + capacity}, &stats);
+    CHECK(threaded == reference);
+    CHECK(stats.dropped == 0);
+  }
+}
+
+TEST_CASE("a different seed changes the output (the comparison can fail)", "[executor][determinism]") {
+  const auto file = writeFile(freshDir("seed") / "g.yaml", kDiamond);
+  CHECK(runAndRead(file, {}) != runAndRead(file, {"nodes.src.params.seed=4"}));
+}
+
+TEST_CASE("bounded queues in replay never drop: a slow consumer slows the producer", "[executor][queues]") {
+  const auto file = writeFile(freshDir("slow") / "g.yaml", R"(graph: slow
+executor: {type: threaded, queue_capacity: 2}
+nodes:
+  src: {plugin: test_ticker, params: {channels: 1, count: 200, gnss_every: 0}}
+  mix: {plugin: test_mixer}
+  rec: {plugin: test_recorder, params: {delay: 0.0005}}
+connections:
+  - src.imu[0] -> mix.imu
+  - mix.nav -> rec.nav
+)");
+  RunStats stats;
+  const std::string out = runAndRead(file, {}, &stats);
+  CHECK(std::count(out.begin(), out.end(), '\n') == 200);
+  CHECK(stats.dropped == 0);
+}
+
+TEST_CASE("real-time overflow policy drop_oldest counts what it drops", "[executor][queues]") {
+  const auto file = writeFile(freshDir("drop") / "g.yaml", R"(graph: drop
+executor: {type: threaded, queue_capacity: 4, overflow: drop_oldest, realtime: true, speed: 1000}
+nodes:
+  src: {plugin: test_ticker, params: {channels: 1, count: 300, rate_hz: 100, gnss_every: 0}}
+  mix: {plugin: test_mixer}
+  rec: {plugin: test_recorder, params: {delay: 0.002}}
+connections:
+  - src.imu[0] -> mix.imu
+  - mix.nav -> rec.nav
+)");
+  RunStats stats;
+  const std::string out = runAndRead(file, {}, &stats);
+  const auto received = std::count(out.begin(), out.end(), '\n');
+  CHECK(stats.dropped > 0);
+  CHECK(received + static_cast<long>(stats.dropped) == 300);
+}
+
+TEST_CASE("a stop request ends the run cleanly and files are complete", "[executor]") {
+  const auto file = writeFile(freshDir("stop") / "g.yaml", R"(graph: stop
+nodes:
+  src: {plugin: test_ticker, params: {channels: 1, count: 1000000000, gnss_every: 0}}
+  mix: {plugin: test_mixer}
+  rec: {plugin: test_recorder}
+connections:
+  - src.imu[0] -> mix.imu
+  - mix.nav -> rec.nav
+)");
+  for (const char* type : {"deterministic", "threaded"}) {
+    INFO(type);
+    const auto out = freshDir("stopout");
+    PluginRegistry registry;
+    imanav::test::loadTestPlugins(registry);
+    const GraphSpec spec = loadGraphSpec(file, {std::string("executor.type=") + type});
+    auto graph = Graph::build(spec, registry, BuildOptions{out.string(), "warn"});
+    clearStopRequest();
+    std::thread stopper([] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      requestStop();
+    });
+    const RunStats stats = makeExecutor(spec.executor)->run(*graph);
+    stopper.join();
+    clearStopRequest();
+    CHECK(stats.interrupted);
+    const std::string text = readFile(out / "rec.txt");
+    REQUIRE(!text.empty());
+    CHECK(text.back() == '\n');
+    CHECK(static_cast<std::uint64_t>(std::count(text.begin(), text.end(), '\n')) * 2 == stats.delivered);
+  }
+}
