@@ -39,13 +39,15 @@ target_include_directories(imanav_core PUBLIC
 target_link_libraries(imanav_core
   PUBLIC imanav_nav imanav_filters Eigen3::Eigen spdlog::spdlog
   PRIVATE yaml-cpp Boost::filesystem ${CMAKE_DL_LIBS})
-target_compile_definitions(imanav_core PUBLIC BOOST_DLL_USE_STD_FS)
+target_compile_definitions(imanav_core PUBLIC BOOST_DLL_USE_STD_FS
+  PRIVATE IMANAV_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 set_target_properties(imanav_core PROPERTIES EXPORT_NAME core)
 
 install(TARGETS imanav_nav imanav_filters imanav_core EXPORT imanavTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/imanav DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/imanav/configs)
 install(FILES cmake/ImanavPlugin.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/imanav)
 
 include(CMakePackageConfigHelpers)

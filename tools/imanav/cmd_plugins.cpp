@@ -5,6 +5,7 @@
 
 namespace imanav::cli {
 
+namespace {
 void addPluginsCommand(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("plugins", "List the loaded plugins with their ports and parameters");
   auto markdown = std::make_shared<bool>(false);
@@ -19,5 +20,9 @@ void addPluginsCommand(CLI::App& app, Action& action) {
     };
   });
 }
+
+}  // namespace
+
+const CommandRegistration kRegistration{"plugins", addPluginsCommand};
 
 }  // namespace imanav::cli

@@ -73,6 +73,7 @@ int runGraph(const RunArgs& a) {
 
 }  // namespace
 
+namespace {
 void addRunCommand(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("run", "Run a pipeline");
   auto a = std::make_shared<RunArgs>();
@@ -83,5 +84,9 @@ void addRunCommand(CLI::App& app, Action& action) {
   cmd->add_option("--executor", a->executor, "deterministic (default) or threaded");
   cmd->callback([&action, a] { action = [a] { return runGraph(*a); }; });
 }
+
+}  // namespace
+
+const CommandRegistration kRegistration{"run", addRunCommand};
 
 }  // namespace imanav::cli

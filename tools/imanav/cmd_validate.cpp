@@ -5,6 +5,7 @@
 
 namespace imanav::cli {
 
+namespace {
 void addValidateCommand(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("validate", "Check a pipeline file without running it");
   auto file = std::make_shared<std::string>();
@@ -27,5 +28,9 @@ void addValidateCommand(CLI::App& app, Action& action) {
     };
   });
 }
+
+}  // namespace
+
+const CommandRegistration kRegistration{"validate", addValidateCommand};
 
 }  // namespace imanav::cli

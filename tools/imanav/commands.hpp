@@ -17,9 +17,16 @@ inline constexpr int kExitConfigError = 2; // invalid configuration or usage
 // was chosen; the returned int is the process exit code.
 using Action = std::function<int()>;
 
-void addRunCommand(CLI::App& app, Action& action);
-void addValidateCommand(CLI::App& app, Action& action);
-void addPluginsCommand(CLI::App& app, Action& action);
+using CommandSetup = void (*)(CLI::App& app, Action& action);
+
+// Each sub-command's file registers itself with a static CommandRegistration,
+// so adding a command touches no other file:
+//   static const CommandRegistration reg{"run", addRunCommand};
+// Commands are added to the app in name order.
+struct CommandRegistration {
+  CommandRegistration(const char* name, CommandSetup setup);
+};
+void addRegisteredCommands(CLI::App& app, Action& action);
 
 // Loads the built-in plugins and IMANAV_PLUGIN_PATH; problems are printed as
 // warnings (a broken third-party library does not stop the tool).

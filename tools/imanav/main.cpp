@@ -9,9 +9,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "imanav 0.1.0");
   imanav::cli::Action action;
-  imanav::cli::addRunCommand(app, action);
-  imanav::cli::addValidateCommand(app, action);
-  imanav::cli::addPluginsCommand(app, action);
+  imanav::cli::addRegisteredCommands(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,6 +1,7 @@
 #include "imanav/runtime/graph.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
 #include <queue>
 #include <set>
@@ -261,6 +262,7 @@ std::unique_ptr<Graph> Graph::build(const GraphSpec& spec, PluginRegistry& regis
     n.context.replica = n.spec.replica;
     n.context.graph_name = spec.name;
     n.context.output_dir = options.output_dir;
+    n.context.graph_dir = std::filesystem::absolute(spec.file).parent_path().string();
     n.context.registry = &registry;
     n.context.ports = &n.plugin->ports;
     n.context.location = n.spec.where;

@@ -1,5 +1,9 @@
 #include "imanav/runtime/node.hpp"
 
+#include <filesystem>
+
+#include "imanav/runtime/data_files.hpp"
+
 #include "imanav/filters/filter.hpp"
 #include "imanav/runtime/plugin_registry.hpp"
 
@@ -20,6 +24,27 @@ int findPort(const PortList* ports, const std::string& name, PortDirection dir, 
                           (dir == PortDirection::Input ? "input" : "output") + " port '" + name + "'");
 }
 }  // namespace
+
+std::string NodeContext::resolvePath(const std::string& param) const {
+  const std::string& value = params.text(param);
+  std::string resolved;
+  if (value.rfind("builtin:", 0) == 0) {
+    resolved = findConfigFile(value.substr(8));
+    if (resolved.empty()) {
+      throw ConfigError(params.where(param), "node '" + id + "': no shipped config file '" + value.substr(8) + "'",
+                        "shipped files live under configs/; searched " + configSearchPathText());
+    }
+    return resolved;
+  }
+  std::filesystem::path p = value;
+  if (p.is_relative() && !graph_dir.empty()) p = std::filesystem::path(graph_dir) / p;
+  std::error_code ec;
+  if (!std::filesystem::exists(p, ec)) {
+    throw ConfigError(params.where(param), "node '" + id + "': parameter '" + param + "' names a missing path: " + p.string(),
+                      "relative paths are taken from the graph file's directory; 'builtin:...' names a shipped config");
+  }
+  return p.lexically_normal().string();
+}
 
 int NodeContext::inputPort(const std::string& name) const {
   return findPort(ports, name, PortDirection::Input, id);

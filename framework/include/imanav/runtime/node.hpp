@@ -24,11 +24,18 @@ struct NodeContext {
   int replica = -1;          // index of a replicated node, -1 if not replicated
   std::string graph_name;
   std::string output_dir;    // empty when the run writes no files
+  std::string graph_dir;     // directory of the graph file (for relative paths)
   ParamSet params;
   std::shared_ptr<spdlog::logger> log;
   const PluginRegistry* registry = nullptr;
   const PortList* ports = nullptr;
   SourceLocation location;   // of the node in the graph file
+
+  // A path parameter made absolute: relative paths are taken from the graph
+  // file's directory; "builtin:NAME" names a file shipped in configs/
+  // (e.g. "builtin:motion/paper-flight.yaml"). Throws ConfigError located at
+  // the parameter if the file does not exist.
+  std::string resolvePath(const std::string& param) const;
 
   int inputPort(const std::string& name) const;   // throws if unknown
   int outputPort(const std::string& name) const;  // throws if unknown
