@@ -60,3 +60,26 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/imanavConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/imanavConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/imanav)
 install(EXPORT imanavTargets NAMESPACE imanav:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/imanav)
+
+# Three-layer IMA-GPS fusion engine: plain C++ on the navigation maths and the estimators.
+imanav_sources(IMANAV_FUSION_SOURCES fusion)
+add_library(imanav_fusion SHARED ${IMANAV_FUSION_SOURCES})
+add_library(imanav::fusion ALIAS imanav_fusion)
+target_include_directories(imanav_fusion PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(imanav_fusion PUBLIC imanav_nav imanav_filters Eigen3::Eigen)
+set_target_properties(imanav_fusion PROPERTIES EXPORT_NAME fusion)
+install(TARGETS imanav_fusion EXPORT imanavTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+
+# Plugin conformance kit (docs/conformance.md): checks any plugin library.
+imanav_sources(IMANAV_CONFORMANCE_SOURCES conformance)
+add_library(imanav_conformance SHARED ${IMANAV_CONFORMANCE_SOURCES})
+add_library(imanav::conformance ALIAS imanav_conformance)
+target_link_libraries(imanav_conformance PUBLIC imanav_core imanav_filters)
+set_target_properties(imanav_conformance PROPERTIES EXPORT_NAME conformance)
+install(TARGETS imanav_conformance EXPORT imanavTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

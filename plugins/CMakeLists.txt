@@ -6,3 +6,7 @@ foreach(dir ${plugin_dirs})
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# One target that builds every built-in plugin (tests depend on it).
+get_property(builtin GLOBAL PROPERTY IMANAV_BUILTIN_PLUGINS)
+add_custom_target(imanav_builtin_plugins DEPENDS ${builtin})

@@ -1,0 +1,11 @@
+# Fails when docs/plugins.md differs from `imanav plugins --markdown`.
+execute_process(COMMAND ${IMANAV} plugins --markdown OUTPUT_VARIABLE generated RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "imanav plugins --markdown failed (${rc})")
+endif()
+file(READ ${DOC} current)
+if(NOT generated STREQUAL current)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/plugins.generated.md "${generated}")
+  message(FATAL_ERROR "docs/plugins.md is out of date; regenerate it with:\n  build/bin/imanav plugins --markdown > docs/plugins.md\n(generated copy: ${CMAKE_CURRENT_BINARY_DIR}/plugins.generated.md)")
+endif()
+message(STATUS "docs/plugins.md is current")
