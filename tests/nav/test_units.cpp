@@ -39,6 +39,8 @@ TEST_CASE("units: random-walk and rate units", "[units]") {
   CHECK(parseQuantity("100 dph", "rad/s") == Approx(100 * kDeg / 3600).epsilon(1e-14));
   CHECK(parseQuantity("  7 (m/s)^2 / m ", "m/s^2") == 7.0);
   CHECK(convert(1.0, "deg/s", "rad/s") == Approx(kDeg).epsilon(1e-14));
+  CHECK(parseQuantity("25 \u00b5g/sqrt(Hz)", "m/s/sqrt(s)") == Approx(25e-6 * 9.80665).epsilon(1e-14));
+  CHECK(parseQuantity("3 \u00b0/h", "rad/s") == Approx(3 * kDeg / 3600).epsilon(1e-14));
   CHECK(convert(1.0, "", "rad/s") == 1.0);
 }
 

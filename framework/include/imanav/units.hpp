@@ -9,7 +9,7 @@
 // Symbols: angle rad mrad urad deg arcmin arcsec; length m mm cm km ft;
 // time s ms us ns min h hr; frequency Hz kHz; acceleration g mg ug (standard
 // gravity 9.80665 m/s^2; "g" is never gram here); ratios 1 % ppm ppb;
-// shorthands dph (deg/h), dps (deg/s).
+// shorthands dph (deg/h), dps (deg/s); UTF-8 aliases µg μg µrad µs and ° (deg).
 #include <stdexcept>
 #include <string>
 #include <string_view>

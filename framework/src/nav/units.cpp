@@ -78,6 +78,11 @@ constexpr std::array kSymbols{
     Symbol{"g", kStandardGravity, kAccel},
     Symbol{"mg", 1e-3 * kStandardGravity, kAccel},
     Symbol{"ug", 1e-6 * kStandardGravity, kAccel},
+    Symbol{"\u00b5g", 1e-6 * kStandardGravity, kAccel},  // micro sign
+    Symbol{"\u03bcg", 1e-6 * kStandardGravity, kAccel},  // Greek mu
+    Symbol{"\u00b5rad", 1e-6, kAngle},
+    Symbol{"\u00b5s", 1e-6, kTime},
+    Symbol{"\u00b0", kDeg, kAngle},  // degree sign
     Symbol{"1", 1.0, kNone},
     Symbol{"%", 1e-2, kNone},
     Symbol{"ppm", 1e-6, kNone},
@@ -171,7 +176,9 @@ class Parser {
       return q;
     }
     const std::size_t start = pos_;
-    while (pos_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '%')) ++pos_;
+    // Identifier: ASCII letters/digits, '%', and UTF-8 bytes (for the micro and degree signs).
+    auto ident = [](unsigned char c) { return std::isalnum(c) || c == '%' || c >= 0x80; };
+    while (pos_ < s_.size() && ident(static_cast<unsigned char>(s_[pos_]))) ++pos_;
     const std::string_view name = s_.substr(start, pos_ - start);
     if (name.empty()) fail("expected a unit symbol");
     if (name == "sqrt") {
