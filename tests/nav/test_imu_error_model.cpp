@@ -222,6 +222,27 @@ TEST_CASE("imu config: noise model file and its units", "[imu_config]") {
   CHECK(m.accel.random_walk == Approx(0.03 / 60 / 3600).epsilon(1e-12));
 }
 
+TEST_CASE("imu config: rotation from the reference IMU", "[imu_config]") {
+  // IMU 1 is mounted with its axes yawed 90 deg (clockwise, eq. 4) from the
+  // reference: its y axis points along the reference x axis.
+  const std::string path = writeTemp("rotation.yaml",
+                                     "reference_imu: 1\n"
+                                     "imus:\n"
+                                     "  - {accel: {}, gyro: {}}\n"
+                                     "  - accel: {}\n"
+                                     "    gyro: {}\n"
+                                     "    rotation_from_reference: {value: [90, 0, 0], unit: deg}\n");
+  const ImuArrayCalibration cal = loadImuArrayCalibration(path);
+  CHECK(cal.reference_imu == 1);
+  CHECK(cal.imus[0].rotation_from_reference == Matrix3d::Identity());
+  const Matrix3d& R = cal.imus[1].rotation_from_reference;
+  CHECK((R * Vector3d::UnitX() - Vector3d::UnitY()).norm() < 1e-15);
+  CHECK((R * Vector3d::UnitZ() - Vector3d::UnitZ()).norm() < 1e-15);
+  const ImuMeasurement raw = applyDeterministicErrors(sample(Vector3d(0.1, 0, 0), Vector3d(0, 0, 9.8)), cal.imus[1]);
+  CHECK(raw.gyro.y() == Approx(0.1));
+  CHECK(ImuCalibrator(cal.imus[1]).apply(raw).gyro.x() == Approx(0.1));
+}
+
 TEST_CASE("imu config: errors name file:line:column", "[imu_config]") {
   const std::string bad_unit = writeTemp("bad_unit.yaml",
                                          "gyro:\n"
