@@ -83,3 +83,16 @@ set_target_properties(imanav_conformance PROPERTIES EXPORT_NAME conformance)
 install(TARGETS imanav_conformance EXPORT imanavTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+
+# Off-line IMU-array calibration (docs/calibration.md): plain C++ on the navigation maths.
+imanav_sources(IMANAV_CALIBRATION_SOURCES calibration)
+add_library(imanav_calibration SHARED ${IMANAV_CALIBRATION_SOURCES})
+add_library(imanav::calibration ALIAS imanav_calibration)
+target_include_directories(imanav_calibration PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(imanav_calibration PUBLIC imanav_nav Eigen3::Eigen)
+set_target_properties(imanav_calibration PROPERTIES EXPORT_NAME calibration)
+install(TARGETS imanav_calibration EXPORT imanavTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

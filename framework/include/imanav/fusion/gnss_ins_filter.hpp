@@ -1,0 +1,70 @@
+#pragma once
+// Loosely coupled GNSS/INS error-state filter: 9 states (eq. 2, process
+// eq. 3) or 6 states without attitude (eqs. 24-25), GNSS velocity + position
+// measurement (eq. 26):
+//   Z = [V_nom - V_gps, (L_nom - L_gps)(R_M+h), (lambda_nom - lambda_gps)(R_N+h)cos L, h_nom - h_gps]
+//   H = [0 | diag(1,1,1,R_M+h,(R_N+h)cos L,1)]  (attitude columns only with 9 states)
+// with a chi-square innovation gate computed before the update. Used as the
+// joint filter of layer 3 and, with 9 states, as the GPS-aided single-IMU and
+// virtual-IMU baselines. Closed loop: clearError() after feeding the error back.
+#include <memory>
+
+#include "imanav/filters/filter.hpp"
+#include "imanav/filters/models.hpp"
+#include "imanav/fusion/decisions.hpp"
+#include "imanav/fusion/error_process_model.hpp"
+#include "imanav/fusion/nav_difference.hpp"
+#include "imanav/fusion/process_noise.hpp"
+
+namespace imanav::fusion {
+
+struct GnssInsConfig {
+  bool estimate_attitude = true;  // 9 states (eq. 2) | 6 states (eq. 24)
+  ProcessNoise noise;
+  // 6 states only: the unestimated attitude error drives the velocity error
+  // through -phi x f (eq. 3); it is folded into the velocity PSD as
+  // g^2 * gyro_psd * attitude_window.
+  double attitude_window = 100.0;  // s
+  Eigen::Vector3d initial_attitude_sigma{1.745e-3, 1.745e-3, 8.727e-3};  // rad (0.1, 0.1, 0.5 deg)
+  double initial_velocity_sigma = 0.1;                                    // m/s
+  Eigen::Vector3d initial_position_sigma{1.0, 1.0, 1.0};                  // m E N U
+  bool gate = true;
+  double gate_probability = 0.9999;
+  bool use_velocity = true;  // GNSS velocity rows (if the fix has them)
+};
+
+class GnssInsFilter {
+ public:
+  GnssInsFilter(const GnssInsConfig& config, std::unique_ptr<filters::Filter> filter);
+
+  const GnssInsConfig& config() const { return config_; }
+  int dim() const { return dim_; }
+
+  // X(0) = 0, P(0) from the config at llh (eq. 8).
+  filters::FilterStatus reset(const Eigen::Vector3d& llh);
+
+  filters::FilterStatus predict(const nav::ErrorModelContext& start, const nav::ErrorModelContext& end, double dt);
+
+  // eq. (26) update about `nominal` (the solution the error refers to).
+  GnssDecision update(const nav::NavState& nominal, const nav::GnssMeasurement& fix);
+
+  // Error estimate as 9 states (attitude zero with 6 states).
+  Vector9d error() const;
+  filters::StateMatrix covariance() const { return filter_->covariance(); }
+  // Covariance expanded to the 9-state layout (attitude rows zero with 6 states).
+  Matrix9d covariance9() const;
+  // Closed-loop reset X = 0 (covariance kept).
+  filters::FilterStatus clearError();
+  const filters::Filter& filter() const { return *filter_; }
+
+ private:
+  GnssInsConfig config_;
+  int dim_;
+  std::unique_ptr<filters::Filter> filter_;
+  ErrorProcessModel process_;
+  filters::LinearMeasurementModel measurement_;
+  filters::StateVector qc_;
+  double gate3_ = 0.0, gate6_ = 0.0;
+};
+
+}  // namespace imanav::fusion

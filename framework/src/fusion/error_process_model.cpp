@@ -1,0 +1,55 @@
+#include "imanav/fusion/error_process_model.hpp"
+
+#include <stdexcept>
+
+namespace imanav::fusion {
+
+ErrorProcessModel::ErrorProcessModel(int dim) : dim_(dim) {
+  if (dim != 9 && dim != 6) throw std::invalid_argument("ErrorProcessModel: dim must be 9 or 6");
+}
+
+void ErrorProcessModel::setContext(const nav::ErrorModelContext& start, const nav::ErrorModelContext& end) {
+  start_ = start;
+  end_ = end;
+}
+
+void ErrorProcessModel::propagate(const filters::StateVector& x, double dt, filters::StateVector& out) const {
+  out.resize(dim_);
+  if (dim_ == 9) {
+    out = nav::errorPropagateHeun(x.head<9>(), start_, end_, dt);  // eq. (6)
+  } else {
+    out = nav::errorPropagateHeun6(x.head<6>(), start_, end_, dt);  // eq. (25)
+  }
+}
+
+bool ErrorProcessModel::jacobian(const filters::StateVector& x, double dt, filters::StateMatrix& F) const {
+  F.resize(dim_, dim_);
+  if (dim_ == 9) {
+    F = nav::errorTransition(x.head<9>(), start_, end_, dt);
+  } else {
+    F = nav::errorTransition6(x.head<6>(), start_, end_, dt);
+  }
+  return true;
+}
+
+filters::StateMatrix ErrorProcessModel::continuousJacobian() const {
+  filters::StateMatrix F(dim_, dim_);
+  if (dim_ == 9) {
+    F = nav::errorJacobian(nav::Vector9d::Zero(), start_);
+  } else {
+    F = nav::errorJacobian6(nav::Vector6d::Zero(), start_);
+  }
+  return F;
+}
+
+nav::ErrorModelContext errorContext(const nav::NavState& nominal, const nav::ImuMeasurement& sample) {
+  nav::ErrorModelContext c;
+  c.llh = nominal.llh;
+  c.vel_enu = nominal.vel_enu;
+  c.c_bn = nominal.q_nb.toRotationMatrix();
+  c.f_b = sample.accel;
+  c.w_ib_b = sample.gyro;
+  return c;
+}
+
+}  // namespace imanav::fusion

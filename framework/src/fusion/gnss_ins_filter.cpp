@@ -1,0 +1,142 @@
+#include "imanav/fusion/gnss_ins_filter.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "imanav/filters/chi_square.hpp"
+#include "imanav/nav/earth.hpp"
+
+namespace imanav::fusion {
+namespace {
+
+constexpr double kGravity = 9.80665;
+
+GnssDecision decision(const nav::GnssMeasurement& fix, GnssVerdict v, const char* fmt, const char* arg = "") {
+  GnssDecision d;
+  d.t = fix.t;
+  d.verdict = v;
+  std::snprintf(d.reason.data(), d.reason.size(), fmt, arg);
+  return d;
+}
+
+}  // namespace
+
+GnssInsFilter::GnssInsFilter(const GnssInsConfig& config, std::unique_ptr<filters::Filter> filter)
+    : config_(config),
+      dim_(config.estimate_attitude ? 9 : 6),
+      filter_(std::move(filter)),
+      process_(dim_),
+      measurement_(filters::MeasJacobian::Zero(6, dim_)),
+      qc_(dim_) {
+  if (!filter_) throw std::invalid_argument("GnssInsFilter: null filter");
+  if (!(config.gate_probability > 0.0 && config.gate_probability < 1.0))
+    throw std::invalid_argument("GnssInsConfig: gate_probability must be in (0, 1)");
+  const double g = config.noise.gyro_psd, f = config.noise.accel_psd;
+  if (dim_ == 9) {
+    qc_ << g, g, g, f, f, f, 0.0, 0.0, 0.0;
+  } else {
+    const double fv = f + kGravity * kGravity * g * config.attitude_window;
+    qc_ << fv, fv, fv, 0.0, 0.0, 0.0;
+  }
+  gate3_ = filters::chiSquareQuantile(config.gate_probability, 3.0);
+  gate6_ = filters::chiSquareQuantile(config.gate_probability, 6.0);
+}
+
+filters::FilterStatus GnssInsFilter::reset(const Eigen::Vector3d& llh) {
+  const double rm = nav::meridianRadius(llh.x()) + llh.z();
+  const double rn = (nav::normalRadius(llh.x()) + llh.z()) * std::cos(llh.x());
+  const Eigen::Vector3d& a = config_.initial_attitude_sigma;
+  const Eigen::Vector3d& p = config_.initial_position_sigma;  // E N U
+  const double v = config_.initial_velocity_sigma;
+  filters::StateVector d(dim_);
+  const int o = dim_ == 9 ? 3 : 0;
+  if (dim_ == 9) d.head<3>() = a.cwiseProduct(a);
+  d.segment<3>(o).setConstant(v * v);
+  d(o + 3) = p.y() * p.y() / (rm * rm);
+  d(o + 4) = p.x() * p.x() / (rn * rn);
+  d(o + 5) = p.z() * p.z();
+  return filter_->reset(filters::StateVector::Zero(dim_), d.asDiagonal());  // eq. (8)
+}
+
+filters::FilterStatus GnssInsFilter::predict(const nav::ErrorModelContext& start, const nav::ErrorModelContext& end,
+                                             double dt) {
+  process_.setContext(start, end);
+  const filters::StateMatrix Q = discreteProcessNoise(process_.continuousJacobian(), qc_, dt);
+  return filter_->predict(process_, Q, dt);
+}
+
+GnssDecision GnssInsFilter::update(const nav::NavState& nominal, const nav::GnssMeasurement& fix) {
+  if (!fix.valid || !fix.llh.allFinite() || !fix.pos_std_enu.allFinite() || (fix.pos_std_enu.array() <= 0.0).any())
+    return decision(fix, GnssVerdict::kInvalid, "fix invalid, non-finite or without a positive position sigma");
+  const bool vel = config_.use_velocity && fix.has_velocity && fix.vel_enu.allFinite() &&
+                   fix.vel_std_enu.allFinite() && (fix.vel_std_enu.array() > 0.0).all();
+  const int m = vel ? 6 : 3;
+  const int o = dim_ == 9 ? 3 : 0;
+  // eq. (26): Z' rows [V_E V_N V_U] (optional), P_N, P_E, h; H' = diag(1,1,1,R_M+h,(R_N+h)cos L,1).
+  const Matrix6d h6 = nav::measurementMatrixGlobal(nominal.llh.x(), nominal.llh.z());
+  nav::NavState gps = nominal;
+  gps.llh = fix.llh;
+  gps.vel_enu = vel ? fix.vel_enu : nominal.vel_enu;
+  const Vector6d e = h6 * translational(navError(nominal, gps));
+  filters::MeasJacobian H = filters::MeasJacobian::Zero(m, dim_);
+  filters::MeasVector z(m);
+  filters::MeasVector r(m);
+  const int first = vel ? 0 : 3;
+  for (int k = 0; k < m; ++k) {
+    H(k, o + first + k) = h6(first + k, first + k);
+    z(k) = e(first + k);
+  }
+  const Eigen::Vector3d& ps = fix.pos_std_enu;
+  if (vel) r.head<3>() = fix.vel_std_enu.cwiseProduct(fix.vel_std_enu);
+  r.tail<3>() << ps.y() * ps.y(), ps.x() * ps.x(), ps.z() * ps.z();  // rows N, E, U
+  const filters::MeasMatrix R = r.asDiagonal();
+  measurement_.setH(H);
+
+  GnssDecision d;
+  d.t = fix.t;
+  d.dim = m;
+  d.threshold = m == 6 ? gate6_ : gate3_;
+  // Chi-square gate on the predicted innovation, before touching the filter.
+  const filters::StateMatrix P = filter_->covariance();
+  const filters::MeasVector nu = z - H * filter_->state();
+  const filters::MeasMatrix S = H * P * H.transpose() + R;
+  const Eigen::LLT<filters::MeasMatrix> llt(S);
+  d.nis = llt.info() == Eigen::Success ? nu.dot(llt.solve(nu)) : INFINITY;
+  if (config_.gate && !(d.nis <= d.threshold)) {
+    d.verdict = GnssVerdict::kGated;
+    std::snprintf(d.reason.data(), d.reason.size(), "NIS %.2f > chi2(%d, %.6g) gate %.2f", d.nis, m,
+                  config_.gate_probability, d.threshold);
+    return d;
+  }
+  const filters::FilterStatus st = filter_->update(measurement_, z, R);
+  if (!st.ok()) {
+    d.verdict = GnssVerdict::kFilterError;
+    std::snprintf(d.reason.data(), d.reason.size(), "%.24s: %.80s", filters::toString(st.code()), st.message());
+    return d;
+  }
+  d.verdict = GnssVerdict::kAccepted;
+  std::snprintf(d.reason.data(), d.reason.size(), "NIS %.2f <= gate %.2f", d.nis, d.threshold);
+  return d;
+}
+
+Vector9d GnssInsFilter::error() const {
+  const filters::StateVector& x = filter_->state();
+  Vector9d out = Vector9d::Zero();
+  if (x.size() == 9) out = x.head<9>();
+  if (x.size() == 6) out.tail<6>() = x.head<6>();
+  return out;
+}
+
+Matrix9d GnssInsFilter::covariance9() const {
+  const filters::StateMatrix P = filter_->covariance();
+  Matrix9d out = Matrix9d::Zero();
+  if (P.rows() == 9) out = P.topLeftCorner<9, 9>();
+  if (P.rows() == 6) out.bottomRightCorner<6, 6>() = P.topLeftCorner<6, 6>();
+  return out;
+}
+
+filters::FilterStatus GnssInsFilter::clearError() { return filter_->setState(filters::StateVector::Zero(dim_)); }
+
+}  // namespace imanav::fusion

@@ -1,0 +1,76 @@
+#include "imanav/fusion/single_imu_engine.hpp"
+
+#include <cstdio>
+#include <stdexcept>
+
+namespace imanav::fusion {
+namespace {
+
+SingleImuConfig prepared(SingleImuConfig c) {
+  if (!c.filter_factory) throw std::invalid_argument("SingleImuConfig: filter_factory must be set");
+  if (!(c.noise_scale > 0.0)) throw std::invalid_argument("SingleImuConfig: noise_scale must be > 0");
+  c.filter.noise = processNoiseFrom(c.imu_noise, c.bias_window, c.noise_scale);
+  return c;
+}
+
+}  // namespace
+
+SingleImuEngine::SingleImuEngine(SingleImuConfig config)
+    : config_(prepared(std::move(config))), filter_(config_.filter, config_.filter_factory()) {
+  if (config_.calibration) calibrator_.emplace(*config_.calibration);
+}
+
+void SingleImuEngine::initialize(const nav::NavState& initial) {
+  strapdown_.initialize(initial);
+  filter_.reset(initial.llh);
+  prev_ = initial;
+  last_gnss_ = GnssDecision{};
+  has_pending_ = false;
+  primed_ = false;
+}
+
+nav::StrapdownStatus SingleImuEngine::addImu(const nav::ImuMeasurement& raw) {
+  const nav::ImuMeasurement m = calibrator_ ? calibrator_->apply(raw) : raw;
+  prev_ = strapdown_.state();
+  const nav::StrapdownStatus st = strapdown_.update(m);
+  if (st == nav::StrapdownStatus::kPrimed) primed_ = true;
+  if (st != nav::StrapdownStatus::kUpdated) return st;
+  const double dt = toSeconds(strapdown_.state().t - prev_.t);
+  filter_.predict(errorContext(prev_, m), errorContext(strapdown_.state(), m), dt);  // eqs. (3), (6)
+  if (has_pending_ && pending_.t <= strapdown_.state().t) {
+    has_pending_ = false;
+    processGnss(pending_);
+  }
+  return st;
+}
+
+GnssDecision SingleImuEngine::addGnss(const nav::GnssMeasurement& fix) {
+  GnssDecision d;
+  d.t = fix.t;
+  if (!primed_) {
+    d.verdict = GnssVerdict::kNotReady;
+    std::snprintf(d.reason.data(), d.reason.size(), "mechanization not primed");
+    last_gnss_ = d;
+    return d;
+  }
+  if (fix.t > strapdown_.state().t) {
+    pending_ = fix;
+    has_pending_ = true;
+    d.verdict = GnssVerdict::kPending;
+    std::snprintf(d.reason.data(), d.reason.size(), "held until the IMU epoch of the fix");
+    return d;
+  }
+  processGnss(fix);
+  return last_gnss_;
+}
+
+void SingleImuEngine::processGnss(const nav::GnssMeasurement& fix) {
+  last_gnss_ = filter_.update(strapdown_.state(), fix);
+  if (last_gnss_.verdict != GnssVerdict::kAccepted) return;
+  // Closed loop: feed the error back and zero it.
+  const Vector9d x = filter_.error();
+  strapdown_.applyCorrection(x.head<3>(), x.segment<3>(3), x.tail<3>());
+  filter_.clearError();
+}
+
+}  // namespace imanav::fusion

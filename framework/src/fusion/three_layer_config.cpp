@@ -1,0 +1,44 @@
+#include "imanav/fusion/three_layer_config.hpp"
+
+namespace imanav::fusion {
+
+const char* toString(Interpretation i) {
+  return i == Interpretation::kFaithful ? "faithful" : "closed_loop";
+}
+
+const char* ThreeLayerConfig::validate() const {
+  if (imu_count < 2 || imu_count > kMaxImus) return "imu_count must be in [2, 64]";
+  if (reference_imu < 0 || reference_imu >= imu_count) return "reference_imu out of range";
+  if (!calibration.empty() && static_cast<int>(calibration.size()) != imu_count)
+    return "calibration must be empty or have one entry per IMU";
+  if (!local_filter || !joint_filter) return "filter factories must be set";
+  if (!(local_bias_window >= 0.0) || !(joint_bias_window >= 0.0)) return "bias windows must be >= 0";
+  if (!(recentre_period > 0.0)) return "recentre_period must be > 0";
+  return "";
+}
+
+ThreeLayerConfig faithfulConfig(const nav::ImuNoiseModel& noise, int imu_count) {
+  ThreeLayerConfig c;
+  c.interpretation = Interpretation::kFaithful;
+  c.imu_count = imu_count;
+  c.imu_noise = noise;
+  c.compensation = {Eq22Mode::kLiteral, OffsetMode::kHoldRaw};
+  c.joint.estimate_attitude = false;  // eq. (24)
+  // Literally Z' = Y*_IMA - Y_GPS = Y_IMA hat - mean_i Y_IMU_i: the GNSS
+  // cancels, so a GNSS innovation gate has nothing to test (it only rejects
+  // the growing reference-minus-mean term). Off in the faithful reading.
+  c.joint.gate = false;
+  return c;
+}
+
+ThreeLayerConfig closedLoopConfig(const nav::ImuNoiseModel& noise, int imu_count) {
+  ThreeLayerConfig c;
+  c.interpretation = Interpretation::kClosedLoop;
+  c.imu_count = imu_count;
+  c.imu_noise = noise;
+  c.compensation = {Eq22Mode::kCentroid, OffsetMode::kFeedback};
+  c.joint.estimate_attitude = true;
+  return c;
+}
+
+}  // namespace imanav::fusion
