@@ -32,3 +32,4 @@ if(TARGET test_runtime)
     IMANAV_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/plugins"
     IMANAV_BUILTIN_PLUGIN_DIR="${IMANAV_PLUGIN_OUTPUT_DIR}")
 endif()
+imanav_add_test_area(calibration LIBS imanav::calibration)

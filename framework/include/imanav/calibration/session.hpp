@@ -1,0 +1,54 @@
+#pragma once
+// A calibration session (format: docs/calibration.md): a folder with the
+// raw IMU files imu_0.csv ... imu_{N-1}.csv of the imanav dataset format and
+// session.yaml labelling the static positions and the rotations between them.
+#include <Eigen/Core>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "imanav/nav/types.hpp"
+
+namespace imanav::calibration {
+
+inline constexpr const char* kSessionFormatName = "imanav-calibration-session";
+inline constexpr int kSessionFormatVersion = 1;
+
+enum class SegmentKind { kStatic, kRotation };
+
+// A sample with time t (interval (t - dt, t]) belongs to the segment if start < t <= end.
+struct SessionSegment {
+  SegmentKind kind = SegmentKind::kStatic;
+  Timestamp start = 0;
+  Timestamp end = 0;
+  int face = -1;                                        // face index of the solid, -1 unknown
+  bool has_normal = false;                              // up direction known in the array frame
+  Eigen::Vector3d up_normal = Eigen::Vector3d::Zero();  // unit, array frame (top face normal)
+};
+
+struct CalibrationSession {
+  std::string solid;          // informational
+  double imu_rate_hz = 0.0;
+  double gravity = 0.0;       // local gravity magnitude [m/s^2]
+  bool has_latitude = false;  // enables the vertical earth-rate term
+  double latitude = 0.0;      // [rad]
+  double accel_range = 0.0;   // saturation [m/s^2]; 0 = unknown
+  double gyro_range = 0.0;    // saturation [rad/s]; 0 = unknown
+  double normal_std = 1e-3;   // accuracy of the face normals [rad]
+  int reference_imu = 0;
+  std::vector<std::string> imu_names;
+  std::vector<SessionSegment> segments;               // in time order
+  std::vector<std::vector<nav::ImuMeasurement>> imu;  // raw samples, imu[k] from imu_k.csv
+};
+
+std::filesystem::path sessionFile(const std::filesystem::path& folder);
+
+// Writes session.yaml and the IMU files (as an imanav dataset: meta.yaml,
+// imu_k.csv, empty gnss.csv and truth.csv). Throws io::DataError.
+void writeSession(const std::filesystem::path& folder, const CalibrationSession& session);
+
+// Reads session.yaml and imu_k.csv; throws nav::ConfigError (YAML, with
+// file:line:column) or io::DataError (CSV).
+CalibrationSession readSession(const std::filesystem::path& folder);
+
+}  // namespace imanav::calibration

@@ -1,0 +1,99 @@
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "detail.hpp"
+
+namespace imanav::calibration::detail {
+namespace {
+
+using Eigen::Vector3d;
+
+using Samples = std::vector<nav::ImuMeasurement>;
+
+std::pair<Samples::const_iterator, Samples::const_iterator> range(const Samples& s, Timestamp t0, Timestamp t1) {
+  const auto lo = std::upper_bound(s.begin(), s.end(), t0, [](Timestamp t, const nav::ImuMeasurement& m) { return t < m.t; });
+  const auto hi = std::upper_bound(lo, s.end(), t1, [](Timestamp t, const nav::ImuMeasurement& m) { return t < m.t; });
+  return {lo, hi};
+}
+
+struct Moments {
+  Vector3d mean = Vector3d::Zero(), first = Vector3d::Zero(), second = Vector3d::Zero();
+  double sigma = 0.0;  // per-sample white-noise sigma, mean over axes
+  double peak = 0.0;   // largest |component|
+};
+
+template <typename Get>
+Moments moments(Samples::const_iterator lo, Samples::const_iterator hi, Get get) {
+  Moments m;
+  const long n = hi - lo, h = n / 2;
+  double d2 = 0.0;
+  for (auto it = lo; it != hi; ++it) {
+    const Vector3d v = get(*it);
+    m.mean += v;
+    (it - lo < h ? m.first : m.second) += v;
+    m.peak = std::max(m.peak, v.cwiseAbs().maxCoeff());
+    if (it != lo) d2 += (v - get(*(it - 1))).squaredNorm();
+  }
+  m.mean /= static_cast<double>(n);
+  m.first /= static_cast<double>(h);
+  m.second /= static_cast<double>(n - h);
+  m.sigma = std::sqrt(d2 / (2.0 * 3.0 * static_cast<double>(n - 1)));
+  return m;
+}
+
+}  // namespace
+
+StaticStats staticStats(const CalibrationSession& s, int segment, const CalibrationOptions& o) {
+  const SessionSegment& g = s.segments[segment];
+  StaticStats st;
+  st.segment = segment;
+  st.has_normal = g.has_normal;
+  st.normal = g.up_normal;
+  std::ostringstream why;
+  for (std::size_t j = 0; j < s.imu.size(); ++j) {
+    const auto [lo, hi] = range(s.imu[j], g.start, g.end);
+    const long n = hi - lo;
+    st.samples.push_back(static_cast<int>(n));
+    if (n < 20) {
+      why << "IMU" << j << " has only " << n << " samples; ";
+      st.accel.emplace_back(Vector3d::Zero());
+      st.gyro.emplace_back(Vector3d::Zero());
+      st.accel_sigma.push_back(0.0);
+      st.gyro_sigma.push_back(0.0);
+      continue;
+    }
+    const Moments a = moments(lo, hi, [](const nav::ImuMeasurement& m) { return m.accel; });
+    const Moments w = moments(lo, hi, [](const nav::ImuMeasurement& m) { return m.gyro; });
+    st.accel.push_back(a.mean);
+    st.gyro.push_back(w.mean);
+    st.accel_sigma.push_back(a.sigma);
+    st.gyro_sigma.push_back(w.sigma);
+    if (s.accel_range > 0.0 && a.peak >= 0.999 * s.accel_range) why << "IMU" << j << " accelerometer saturated; ";
+    if (s.gyro_range > 0.0 && w.peak >= 0.999 * s.gyro_range) why << "IMU" << j << " gyroscope saturated; ";
+    // Moving during a "static" label: the two halves' means differ beyond noise.
+    const double half = 2.0 / std::sqrt(static_cast<double>(n));
+    const double da = (a.second - a.first).cwiseAbs().maxCoeff() / (a.sigma * half);
+    const double dw = (w.second - w.first).cwiseAbs().maxCoeff() / (w.sigma * half);
+    if (da > o.motion_sigmas || dw > o.motion_sigmas) {
+      why << "IMU" << j << " moved (half-segment means differ by " << std::max(da, dw) << " sigma); ";
+    }
+  }
+  st.flag = why.str();
+  if (!st.flag.empty()) st.flag.resize(st.flag.size() - 2);
+  return st;
+}
+
+GyroRun gyroRun(const Samples& samples, Timestamp t0, Timestamp t1, double nominal_dt) {
+  const auto [lo, hi] = range(samples, t0, t1);
+  GyroRun r;
+  Timestamp prev = t0;
+  for (auto it = lo; it != hi; ++it) {
+    r.w.push_back(it->gyro);
+    r.dt.push_back(std::min(toSeconds(it->t - prev), 2.0 * nominal_dt));
+    prev = it->t;
+  }
+  return r;
+}
+
+}  // namespace imanav::calibration::detail
