@@ -32,4 +32,5 @@ if(TARGET test_runtime)
     IMANAV_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/plugins"
     IMANAV_BUILTIN_PLUGIN_DIR="${IMANAV_PLUGIN_OUTPUT_DIR}")
 endif()
+imanav_add_test_area(fusion LIBS imanav::fusion)
 imanav_add_test_area(calibration LIBS imanav::calibration)

@@ -54,13 +54,9 @@ bool FaultDetector::exclude(int i, ExclusionReason reason, Timestamp t, const ch
   return true;
 }
 
-bool FaultDetector::checkLocal(int i, bool status_ok, double nis, Timestamp t, std::vector<ImuHealth>& health) {
+bool FaultDetector::nisWindowFailed(int i, double nis, std::vector<ImuHealth>& health, Reason& detail) {
   ImuHealth& h = health[static_cast<std::size_t>(i)];
-  if (!h.included) return false;
-  if (!status_ok || !std::isfinite(nis)) {
-    return exclude(i, ExclusionReason::kFilterFailure, t, "local filter update failed (NaN, non-PD or numerical)",
-                   health);
-  }
+  if (!h.included || !config_.enabled) return false;
   const std::size_t base = static_cast<std::size_t>(i * config_.nis_window);
   int& pos = ring_pos_[static_cast<std::size_t>(i)];
   int& fill = ring_fill_[static_cast<std::size_t>(i)];
@@ -73,10 +69,9 @@ bool FaultDetector::checkLocal(int i, bool status_ok, double nis, Timestamp t, s
   h.window_nis_sum = sum;
   h.window_threshold = window_threshold_;
   if (fill < config_.nis_window || sum <= window_threshold_) return false;
-  char detail[kReasonSize];
-  std::snprintf(detail, sizeof detail, "NIS sum %.1f over %d updates > chi2(%d) quantile %.1f", sum,
+  std::snprintf(detail.data(), detail.size(), "NIS sum %.1f over %d updates > chi2(%d) quantile %.1f", sum,
                 config_.nis_window, 9 * config_.nis_window, window_threshold_);
-  return exclude(i, ExclusionReason::kInnovationOutOfGate, t, detail, health);
+  return true;
 }
 
 int FaultDetector::checkArray(const Vector9d* metric, Timestamp t, std::vector<ImuHealth>& health) {

@@ -36,9 +36,9 @@ LocalFilter::LocalFilter(int imu_index, const LocalFilterConfig& config, std::un
   qc_ << g, g, g, f, f, f, 0.0, 0.0, 0.0;
 }
 
-filters::FilterStatus LocalFilter::reset(const Eigen::Vector3d& llh) {
+filters::FilterStatus LocalFilter::reset(const Eigen::Vector3d& llh, const Vector9d& x0) {
   z_.setZero();
-  return filter_->reset(filters::StateVector::Zero(9), initialCovariance(config_, llh));  // eq. (8)
+  return filter_->reset(filters::StateVector(x0), initialCovariance(config_, llh));  // eq. (8)
 }
 
 filters::FilterStatus LocalFilter::predict(const nav::ErrorModelContext& start, const nav::ErrorModelContext& end,

@@ -1,5 +1,6 @@
 #include "imanav/fusion/three_layer_engine.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -38,6 +39,8 @@ ThreeLayerEngine::ThreeLayerEngine(ThreeLayerConfig config)
       xhat_(static_cast<std::size_t>(n_), Vector9d::Zero()),
       metric_(static_cast<std::size_t>(n_), Vector9d::Zero()),
       included_(new bool[static_cast<std::size_t>(n_)]),
+      nis_failed_(new bool[static_cast<std::size_t>(n_)]),
+      reasons_(static_cast<std::size_t>(n_)),
       health_(static_cast<std::size_t>(n_)),
       faults_(n_, config_.fault),
       compensation_(n_, ref_, config_.compensation),
@@ -45,7 +48,10 @@ ThreeLayerEngine::ThreeLayerEngine(ThreeLayerConfig config)
   for (const nav::ImuDeterministicErrors& e : config_.calibration) calibrators_.emplace_back(e);
   for (int i = 0; i < n_; ++i) {
     included_[i] = true;
-    if (i != ref_) local_[static_cast<std::size_t>(i)] = std::make_unique<LocalFilter>(i, config_.local, config_.local_filter());
+    // Every IMU gets a local filter, so that the reference can be switched
+    // without allocating when it is isolated.
+    local_[static_cast<std::size_t>(i)] = std::make_unique<LocalFilter>(i, config_.local, config_.local_filter());
+    nis_failed_[i] = false;
   }
 }
 
@@ -58,8 +64,10 @@ void ThreeLayerEngine::initialize(const nav::NavState& initial) {
     metric_[k].setZero();
     health_[k] = ImuHealth{};
     included_[i] = true;
-    if (local_[k]) local_[k]->reset(initial.llh);
+    local_[k]->reset(initial.llh);
   }
+  ref_ = config_.reference_imu;
+  compensation_.setReference(ref_);
   faults_.clearWindows();
   joint_->reset(initial.llh);
   compensation_.clearOffset();
@@ -99,9 +107,11 @@ EngineStatus ThreeLayerEngine::addImu(std::span<const nav::ImuMeasurement> sampl
       nav_[k] = strapdown_[k].state();
       continue;
     }
-    if (i == ref_) return EngineStatus::kReferenceFailure;
-    faults_.exclude(i, ExclusionReason::kMechanizationFailure, t, "strapdown update failed (non-finite or bad time)",
-                    health_);
+    const bool was_ref = i == ref_;
+    if (!faults_.exclude(i, ExclusionReason::kMechanizationFailure, t,
+                         "strapdown update failed (non-finite or bad time)", health_) && was_ref)
+      return EngineStatus::kReferenceFailure;
+    if (was_ref) switchReference();
   }
   t_ = t;
   if (!primed_) {  // the first sample only primes the mechanizations
@@ -123,27 +133,80 @@ EngineStatus ThreeLayerEngine::addImu(std::span<const nav::ImuMeasurement> sampl
 
 void ThreeLayerEngine::runLocalLayer(double dt) {
   const nav::NavState& ref = nav_[static_cast<std::size_t>(ref_)];
+  int active = 0, failed = 0;
   for (int i = 0; i < n_; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
+    nis_failed_[i] = false;
     if (i == ref_ || !health_[k].included) continue;
+    ++active;
     LocalFilter& lf = *local_[k];
     const filters::FilterStatus ps =
         lf.predict(errorContext(prev_nav_[k], sample_[k]), errorContext(nav_[k], sample_[k]), dt);
     LocalUpdate u;
     if (ps.ok()) u = lf.update(nav_[k], ref);
-    const bool ok = ps.ok() && u.status.ok();
-    faults_.checkLocal(i, ok, ok ? u.nis : 0.0, t_, health_);
+    if (!ps.ok() || !u.status.ok() || !std::isfinite(u.nis)) {
+      faults_.exclude(i, ExclusionReason::kFilterFailure, t_, "local filter failed (NaN, non-PD or numerical)",
+                      health_);
+      continue;
+    }
+    nis_failed_[i] = faults_.nisWindowFailed(i, u.nis, health_, reasons_[k]);
+    failed += nis_failed_[i] ? 1 : 0;
     xhat_[k] = lf.estimate();
     metric_[k] = metricError(xhat_[k], ref.llh);
   }
+  // Elevated: the window sum is past half-way from its expectation to the
+  // threshold. If most local filters are elevated when one fails, their
+  // common element, the reference, is at fault.
+  int elevated = 0;
+  const double expected = 9.0 * config_.fault.nis_window;
+  for (int i = 0; i < n_ && failed > 0; ++i) {
+    const ImuHealth& h = health_[static_cast<std::size_t>(i)];
+    if (i != ref_ && h.included && h.window_nis_sum > 0.5 * (expected + h.window_threshold)) ++elevated;
+  }
+  if (failed > 0 && elevated >= 2 && 2 * elevated > active) {
+    char detail[kReasonSize];
+    std::snprintf(detail, sizeof detail, "NIS windows of %d of %d local filters elevated together: reference at fault",
+                  elevated, active);
+    if (faults_.exclude(ref_, ExclusionReason::kInnovationOutOfGate, t_, detail, health_)) switchReference();
+  } else if (failed > 0) {
+    for (int i = 0; i < n_; ++i)
+      if (nis_failed_[i])
+        faults_.exclude(i, ExclusionReason::kInnovationOutOfGate, t_, reasons_[static_cast<std::size_t>(i)].data(),
+                        health_);
+  }
   metric_[static_cast<std::size_t>(ref_)].setZero();
-  faults_.checkArray(metric_.data(), t_, health_);
+  if (faults_.checkArray(metric_.data(), t_, health_) == ref_) switchReference();
   int count = 0;
   for (int i = 0; i < n_; ++i) {
     included_[i] = health_[static_cast<std::size_t>(i)].included;
     count += included_[i] ? 1 : 0;
   }
   out_.included_imus = count;
+}
+
+void ThreeLayerEngine::switchReference() {
+  // The new reference: the included IMU with the most consistent innovations.
+  int best = -1;
+  for (int i = 0; i < n_; ++i) {
+    const ImuHealth& h = health_[static_cast<std::size_t>(i)];
+    if (i == ref_ || !h.included) continue;
+    if (best < 0 || h.window_nis_sum < health_[static_cast<std::size_t>(best)].window_nis_sum) best = i;
+  }
+  if (best < 0) return;
+  ref_ = best;
+  compensation_.setReference(ref_);
+  const nav::NavState& ref = nav_[static_cast<std::size_t>(ref_)];
+  for (int i = 0; i < n_; ++i) {
+    const std::size_t k = static_cast<std::size_t>(i);
+    xhat_[k].setZero();
+    if (i != ref_ && health_[k].included) {
+      // Restart layer 1 against the new reference from the measured difference.
+      xhat_[k] = navError(nav_[k], ref);
+      local_[k]->reset(ref.llh, xhat_[k]);
+    }
+    metric_[k] = metricError(xhat_[k], ref.llh);
+  }
+  faults_.clearWindows();
 }
 
 void ThreeLayerEngine::computeFusedSample() {
@@ -229,7 +292,7 @@ void ThreeLayerEngine::feedback() {
     nav_[k] = fused;
     xhat_[k].setZero();
     metric_[k].setZero();
-    if (local_[k] && health_[k].included) local_[k]->reset(fused.llh);
+    if (health_[k].included) local_[k]->reset(fused.llh);
   }
   joint_->clearError();
   compensation_.clearOffset();

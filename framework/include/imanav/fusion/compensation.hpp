@@ -42,6 +42,9 @@ class ImaCompensation {
   ImaCompensation(int imu_count, int reference, const CompensationConfig& config);
 
   const CompensationConfig& config() const { return config_; }
+  int reference() const { return ref_; }
+  // After the reference IMU was isolated (fault_detector.hpp).
+  void setReference(int reference) { ref_ = reference; }
 
   // eq. (22). nav[i] and xhat[i] for every IMU (xhat[reference] ignored,
   // taken as 0); included[i] selects the IMUs in the mean.

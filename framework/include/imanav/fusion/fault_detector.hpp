@@ -6,6 +6,8 @@
 //  2. innovation consistency: the sum of the local filter's NIS over the last
 //     `nis_window` updates above the chi-square quantile (gate_probability,
 //     9 * window degrees of freedom) -> "innovation consistently out of gate";
+//     if it fails for most local filters at once the common element, the
+//     reference IMU, is the faulty one (the engine then switches reference);
 //  3. relative error: the metric relative error estimate H X_s (reference:
 //     X = 0) deviates from the component-wise median over the included IMUs
 //     by more than max(absolute threshold, spread_factor * median deviation)
@@ -35,9 +37,11 @@ class FaultDetector {
 
   const FaultConfig& config() const { return config_; }
 
-  // Tests 1 and 2 for IMU i after its local update; returns true if it was
-  // excluded now.
-  bool checkLocal(int i, bool status_ok, double nis, Timestamp t, std::vector<ImuHealth>& health);
+  // Test 2 for IMU i after its local update: adds nis to its window and
+  // returns true if the window sum exceeds the threshold (no exclusion: the
+  // engine decides whether IMU i or the reference, common to every local
+  // filter, is at fault). Writes the reason into `detail`.
+  bool nisWindowFailed(int i, double nis, std::vector<ImuHealth>& health, Reason& detail);
   // Exclusion for a reason found elsewhere (e.g. mechanization failure).
   bool exclude(int i, ExclusionReason reason, Timestamp t, const char* detail, std::vector<ImuHealth>& health);
   // Test 3 over all included IMUs; metric[i] = H X_i (zero for the reference).

@@ -42,9 +42,10 @@ class LocalFilter {
 
   int imuIndex() const { return imu_; }
 
-  // X_s(0) = 0, P_s(0) from the config at llh (eq. 8). Also the closed-loop
-  // reset after the IMU solutions are re-centred.
-  filters::FilterStatus reset(const Eigen::Vector3d& llh);
+  // X_s(0) = x0 (default 0), P_s(0) from the config at llh (eq. 8). Also the
+  // closed-loop reset after the IMU solutions are re-centred, and the restart
+  // against a new reference (x0 = the measured relative error).
+  filters::FilterStatus reset(const Eigen::Vector3d& llh, const Vector9d& x0 = Vector9d::Zero());
 
   // Eqs. (9)-(12) (or the injected filter's equivalent) over dt.
   filters::FilterStatus predict(const nav::ErrorModelContext& start, const nav::ErrorModelContext& end, double dt);

@@ -62,7 +62,9 @@ class ThreeLayerEngine {
   int imuCount() const { return n_; }
   const ImuHealth& health(int i) const { return health_[static_cast<std::size_t>(i)]; }
   const nav::NavState& imuSolution(int i) const { return strapdown_[static_cast<std::size_t>(i)].state(); }
-  // Layer-1 filter of IMU i (nullptr for the reference).
+  // The current reference IMU (switched if the configured one is isolated).
+  int referenceImu() const { return ref_; }
+  // Layer-1 filter of IMU i (unused while i is the reference).
   const LocalFilter* localFilter(int i) const { return local_[static_cast<std::size_t>(i)].get(); }
   Vector9d localEstimate(int i) const { return xhat_[static_cast<std::size_t>(i)]; }
   const ImaCompensation& compensation() const { return compensation_; }
@@ -73,6 +75,7 @@ class ThreeLayerEngine {
   void fuseAndPredict(double dt);
   void processGnss(const nav::GnssMeasurement& fix);
   void feedback();
+  void switchReference();
   void computeFusedSample();
 
   ThreeLayerConfig config_;
@@ -87,6 +90,8 @@ class ThreeLayerEngine {
   std::vector<Vector9d> xhat_;                   // layer-1 estimates (0 for the reference)
   std::vector<Vector9d> metric_;                 // H X hat for the fault test
   std::unique_ptr<bool[]> included_;
+  std::unique_ptr<bool[]> nis_failed_;
+  std::vector<Reason> reasons_;
   std::vector<ImuHealth> health_;
   FaultDetector faults_;
   ImaCompensation compensation_;

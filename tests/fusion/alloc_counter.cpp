@@ -1,0 +1,3 @@
+// The estimator tests' allocation counter (global operator new and malloc
+// interposition), compiled into test_fusion as well.
+#include "../filters/alloc_counter.cpp"
