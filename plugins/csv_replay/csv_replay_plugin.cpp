@@ -1,0 +1,133 @@
+// Source plugin `csv_replay`: replays recorded data (an imanav dataset, a
+// user IMU CSV, KF-GINS or RTKLIB files) on the same ports as sim_ima.
+// Per epoch: every IMU sample of that time in IMU order, then truth, then
+// GNSS, exactly as sim_ima emits them, so a saved simulation replays into
+// bit-identical downstream results.
+#include <optional>
+
+#include "imanav/runtime/plugin.hpp"
+#include "replay_streams.hpp"
+
+namespace {
+
+using imanav::Timestamp;
+namespace nav = imanav::nav;
+
+class CsvReplay final : public imanav::SourceNode {
+ public:
+  void configure(imanav::NodeContext& ctx) override {
+    log_ = ctx.log;
+    imu_port_ = ctx.outputPort("imu");
+    gnss_port_ = ctx.outputPort("gnss");
+    truth_port_ = ctx.outputPort("truth");
+    truth_imu_port_ = ctx.outputPort("truth_imu");
+    streams_ = imanav::sources::openReplayStreams(ctx);
+  }
+
+  int outputChannels(int port) const override { return port == imu_port_ ? streams_.imu_count : -1; }
+
+  void start() override {
+    if (streams_.imu) imu_ = streams_.imu->next();
+    if (streams_.truth) truth_ = streams_.truth();
+    if (streams_.gnss) gnss_ = streams_.gnss();
+    imu_seq_ = truth_seq_ = gnss_seq_ = 0;
+  }
+
+  std::optional<Timestamp> nextTime() override {
+    std::optional<Timestamp> t;
+    auto earliest = [&t](Timestamp v) { if (!t || v < *t) t = v; };
+    if (imu_) earliest(imu_->t);
+    if (truth_) earliest(truth_->nav.t);
+    if (gnss_) earliest(gnss_->t);
+    return t;
+  }
+
+  void emitNext(imanav::Output& out) override {
+    const Timestamp t = *nextTime();
+    if (imu_ && imu_->t == t) ++imu_epochs_;
+    while (imu_ && imu_->t == t) {
+      imanav::ImuSample s;
+      s.header = {t, imu_seq_};
+      s.imu_index = static_cast<std::uint32_t>(imu_->imu_index);
+      s.specific_force = imu_->accel;
+      s.angular_rate = imu_->gyro;
+      out.emit(imu_port_, imanav::Message(s), imu_->imu_index);
+      imu_ = streams_.imu->next();
+      if (!imu_ || imu_->t != t) ++imu_seq_;
+    }
+    if (truth_ && truth_->nav.t == t) {
+      imanav::NavSolution n;
+      n.header = {t, truth_seq_};
+      n.producer = "truth";
+      n.q_nb = truth_->nav.q_nb;
+      n.vel_enu = truth_->nav.vel_enu;
+      n.llh = truth_->nav.llh;
+      n.flags = imanav::kNavTruth | imanav::kNavHasAttitude;
+      out.emit(truth_port_, imanav::Message(n));
+      imanav::ImuSample ideal;
+      ideal.header = {t, truth_seq_};
+      ideal.specific_force = truth_->f_b;
+      ideal.angular_rate = truth_->w_ib_b;
+      out.emit(truth_imu_port_, imanav::Message(ideal));
+      ++truth_seq_;
+      truth_ = streams_.truth();
+    }
+    if (gnss_ && gnss_->t == t) {
+      imanav::GnssFix g;
+      g.header = {t, gnss_seq_++};
+      g.llh = gnss_->llh;
+      g.vel_enu = gnss_->vel_enu;
+      g.pos_std_enu = gnss_->pos_std_enu;
+      g.vel_std_enu = gnss_->vel_std_enu;
+      g.valid = gnss_->valid;
+      g.has_velocity = gnss_->has_velocity;
+      out.emit(gnss_port_, imanav::Message(g));
+      gnss_ = streams_.gnss();
+    }
+  }
+
+  void finish() override {
+    log_->info("replayed {} IMU epochs ({} IMUs), {} truth records, {} GNSS fixes", imu_epochs_, streams_.imu_count,
+               truth_seq_, gnss_seq_);
+  }
+
+ private:
+  std::shared_ptr<spdlog::logger> log_;
+  imanav::sources::ReplayStreams streams_;
+  std::optional<nav::ImuMeasurement> imu_;
+  std::optional<nav::TruthSample> truth_;
+  std::optional<nav::GnssMeasurement> gnss_;
+  std::uint64_t imu_seq_ = 0, truth_seq_ = 0, gnss_seq_ = 0, imu_epochs_ = 0;
+  int imu_port_ = 0, gnss_port_ = 1, truth_port_ = 2, truth_imu_port_ = 3;
+};
+
+imanav::PluginDescriptor describe() {
+  imanav::PluginDescriptor d;
+  d.name = "csv_replay";
+  d.kind = imanav::PluginKind::Source;
+  d.version = "1.0.0";
+  d.summary = "Replays recorded IMU/GNSS/truth files (imanav dataset, IMU CSV, KF-GINS, RTKLIB) with streaming readers";
+  auto& s = d.params;
+  s.text("format").def(std::string("dataset")).oneOf({"dataset", "imu_csv", "kfgins", "rtklib"})
+      .help("dataset: imanav folder; imu_csv: CSV + options YAML; kfgins: KF-GINS IMU file; rtklib: .pos GNSS only");
+  s.text("path").def(std::string()).help("dataset folder, KF-GINS IMU file or .pos file; imu_csv: overrides the options' data file");
+  s.text("gnss_path").def(std::string()).help("GNSS file to replay alongside the IMU data (format: gnss_format)");
+  s.text("gnss_format").def(std::string("auto")).oneOf({"auto", "dataset", "kfgins", "rtklib"})
+      .help("format of gnss_path; auto: kfgins for format kfgins, dataset for dataset, else rtklib");
+  s.text("options").def(std::string()).help("ImuCsvOptions YAML (format imu_csv), see docs/data-formats.md");
+  s.integer("imu_count").def(std::int64_t{0}).in(0, 4096).help("dataset: replay the first N IMUs; 0 = meta.yaml's imu_count");
+  s.real("kfgins_imu_rate_hz").si("Hz").def(200.0).in(1, 10000).help("KF-GINS nominal IMU rate (imudatarate)");
+  s.real("epoch_s").si("s").def(0.0).help("KF-GINS: GPS seconds of week that become t = 0");
+  d.ports = {
+      imanav::PortSpec::outputs("imu", imanav::MessageType::Imu, "recorded samples, channel k = IMU k"),
+      imanav::PortSpec::output("gnss", imanav::MessageType::Gnss, "recorded GNSS fixes"),
+      imanav::PortSpec::output("truth", imanav::MessageType::Nav, "dataset truth.csv states (producer truth), if any"),
+      imanav::PortSpec::output("truth_imu", imanav::MessageType::Imu, "dataset truth.csv f_b and w_ib_b, if any"),
+  };
+  d.create_node = [] { return std::make_unique<CsvReplay>(); };
+  return d;
+}
+
+}  // namespace
+
+IMANAV_PLUGIN(describe)
