@@ -1,0 +1,80 @@
+// sim_ima and strapdown allocate nothing per epoch in steady state: global
+// operator new is replaced here (the plugins resolve to it too) and counted.
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "imanav/runtime/logging.hpp"
+#include "imanav/runtime/plugin.hpp"
+#include "sources_fixtures.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace imanav;
+using namespace imanav::test;
+
+namespace {
+
+// A node of a built-in plugin configured by hand; emissions are counted and
+// the last one kept.
+struct Driven : Output {
+  Driven(const std::string& plugin, const std::string& params) {
+    const PluginDescriptor* d = builtinPlugins().find(plugin);
+    REQUIRE(d);
+    node = d->create_node();
+    IssueList issues;
+    ctx.id = plugin;
+    ctx.params = validateParams(d->params, ConfigNode::loadString(params, "test"), {}, plugin, issues);
+    REQUIRE(issues.empty());
+    ctx.log = logging::get(plugin + "-alloc", "off");
+    ctx.ports = &d->ports;
+    node->configure(ctx);
+    node->start();
+  }
+  void emit(int, const Message& m, int) override {
+    ++emitted;
+    last = m;
+    if (messageType(m) == MessageType::Imu) last_imu = m;
+  }
+  Timestamp now() const override { return 0; }
+
+  std::unique_ptr<Node> node;
+  NodeContext ctx;
+  long emitted = 0;
+  Message last;
+  Message last_imu;
+};
+
+}  // namespace
+
+TEST_CASE("allocations: sim_ima emits epochs and strapdown navigates without allocating", "[allocations]") {
+  Driven sim("sim_ima", "{imu_count: 8, duration: 20, gnss_rate_hz: 10}");
+  Driven sd("strapdown", "{calibration: \"builtin:calibration/paper-table1.yaml\", initial_llh_deg: [31.29, 121.5, 500]}");
+  auto* source = sim.node->asSource();
+  const int imu = sd.ctx.inputPort("imu");
+  auto step = [&] {
+    source->emitNext(sim);
+    sd.node->process(Input{imu, 0, sim.last_imu}, sd);  // the epoch's truth_imu sample
+  };
+  for (int k = 0; k < 10; ++k) step();
+  const long before = g_allocations.load();
+  for (int k = 0; k < 1000; ++k) step();
+  const long allocations = g_allocations.load() - before;
+  CHECK(before > 1000);  // the counter works: configuring and starting allocated
+  CHECK(allocations == 0);
+  CHECK(sim.emitted == 1010 * (8 + 2) + 101);  // 8 IMUs + truth + truth_imu per epoch, GNSS at 10 Hz
+  CHECK(sd.emitted == 1010);
+  CHECK(std::get<NavSolution>(sd.last).llh.allFinite());
+}
