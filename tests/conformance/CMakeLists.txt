@@ -15,13 +15,15 @@ catch_discover_tests(test_conformance
   WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
   PROPERTIES TIMEOUT 120)
 
-# Every folder of plugins/ is a built-in plugin of the same name.
+# Every folder of plugins/ is a built-in plugin of the same name; those that
+# cannot run on their defaults get parameters from builtin-params.yaml.
 file(GLOB builtin_plugin_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/plugins/*)
 list(SORT builtin_plugin_dirs)
 foreach(dir ${builtin_plugin_dirs})
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
     get_filename_component(plugin ${dir} NAME)
-    add_test(NAME conformance.${plugin} COMMAND imanav conformance ${plugin})
+    add_test(NAME conformance.${plugin}
+      COMMAND imanav conformance ${plugin} --params ${CMAKE_CURRENT_SOURCE_DIR}/builtin-params.yaml)
     set_tests_properties(conformance.${plugin} PROPERTIES TIMEOUT 120)
   endif()
 endforeach()

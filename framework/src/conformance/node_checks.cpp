@@ -79,7 +79,8 @@ CheckLine portsMatch(const PluginDescriptor& d, const RunRecord& r, bool is_sour
     note(problems, "the source emitted nothing");
   }
   return make(d, "ports_match_emissions", bad, "bad_emissions",
-              problems.empty() ? std::to_string(r.emissions.size()) + " emissions (" + counts + ")" : problems);
+              problems.empty() ? std::to_string(r.emissions.size()) + " emissions (" + (outs.empty() ? "no output ports" : counts) + ")"
+                               : problems);
 }
 
 CheckLine timestamps(const PluginDescriptor& d, const RunRecord& r, bool is_source) {
@@ -157,7 +158,8 @@ std::vector<CheckLine> runChecks(const PluginDescriptor& d, const RunRecord& a, 
   CheckLine runs = make(d, "configures_and_runs", 0, "", "");
   const bool early_failure = !a.failure.empty() && !lateStage(a.failure);
   runs.pass = !early_failure;
-  runs.detail = early_failure ? a.failure
+  const bool configure_failed = a.failure.rfind("configure:", 0) == 0;
+  runs.detail = early_failure ? a.failure + (configure_failed ? " (if it needs parameters, give them with --params FILE)" : "")
                               : std::to_string(a.epochs) + (is_source ? " epochs, " : " inputs, ") +
                                     std::to_string(a.emissions.size()) + " emissions";
   const bool never_ran = early_failure && a.failure.rfind("run:", 0) != 0 && a.failure.rfind("process:", 0) != 0;
