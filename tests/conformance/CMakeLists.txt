@@ -9,7 +9,7 @@ target_link_libraries(test_conformance PRIVATE Catch2::Catch2 imanav::conformanc
 target_compile_definitions(test_conformance PRIVATE
   IMANAV_TEST_PLUGIN_DIR="${TEST_PLUGIN_DIR}"
   IMANAV_BUILTIN_PLUGIN_DIR="${IMANAV_PLUGIN_OUTPUT_DIR}")
-add_dependencies(test_conformance ${IMANAV_TEST_PLUGINS} ${IMANAV_BAD_TEST_PLUGINS})
+add_dependencies(test_conformance ${IMANAV_TEST_PLUGINS} ${IMANAV_BAD_TEST_PLUGINS} imanav imanav_builtin_plugins)
 catch_discover_tests(test_conformance
   TEST_PREFIX "conformance: "
   WORKING_DIRECTORY ${PROJECT_BINARY_DIR}

@@ -60,13 +60,14 @@ ConformanceOptions withParams(const std::string& yaml) {
   return o;
 }
 
-// A sink that writes what it got plus a per-process counter into a file.
+// A sink that writes its own output path and what it got, plus optionally a
+// per-process counter, into a file.
 std::atomic<int> g_runs{0};
 class Writer final : public Node {
  public:
   void configure(NodeContext& ctx) override { path_ = ctx.output_dir + "/out.txt"; }
   void process(const Input& in, Output&) override { ++n_; }
-  void finish() override { std::ofstream(path_) << n_ << " " << (stamp_ ? g_runs++ : 0) << "\n"; }
+  void finish() override { std::ofstream(path_) << path_ << " " << n_ << " " << (stamp_ ? g_runs++ : 0) << "\n"; }
   bool stamp_ = false;
 
  private:
@@ -147,7 +148,7 @@ TEST_CASE("a node that throws in configure fails configures_and_runs only") {
   CHECK_THAT(findLine(lines, "configures_and_runs")->detail, Catch::Contains("configure: no device"));
 }
 
-TEST_CASE("a sink's files are compared between the two runs") {
+TEST_CASE("a sink's files are compared between the two runs, written to the same path") {
   auto lines = checkPlugin(writerSink(false), nullptr, quick());
   INFO(report(lines));
   CHECK(failed(lines).empty());

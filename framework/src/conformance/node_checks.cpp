@@ -172,8 +172,9 @@ std::vector<CheckLine> sourceChecks(const RunSetup& s, const ConformanceOptions&
   SourceLimits limits;
   limits.max_epochs = o.quick ? std::min(o.max_epochs, 500) : o.max_epochs;
   limits.max_span = fromSeconds(o.quick ? std::min(o.max_seconds, 5.0) : o.max_seconds);
-  const RunRecord a = runSource(s, limits);
-  const RunRecord b = runSource(s, limits);
+  ScratchDir dir;
+  const RunRecord a = runSource(s, limits, dir);
+  const RunRecord b = runSource(s, limits, dir);
   return runChecks(*s.plugin, a, b, true);
 }
 
@@ -182,8 +183,9 @@ std::vector<CheckLine> nodeChecks(const RunSetup& s, const ConformanceOptions& o
   so.seconds = std::min(o.max_seconds, o.max_epochs / so.fast_rate_hz);
   if (o.quick) so.seconds = std::min(so.seconds, 5.0);
   const auto inputs = syntheticInputs(s.plugin->ports, so);
-  const RunRecord a = runNode(s, inputs);
-  const RunRecord b = runNode(s, inputs);
+  ScratchDir dir;
+  const RunRecord a = runNode(s, inputs, dir);
+  const RunRecord b = runNode(s, inputs, dir);
   return runChecks(*s.plugin, a, b, false);
 }
 

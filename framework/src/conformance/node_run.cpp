@@ -1,19 +1,11 @@
 #include "node_run.hpp"
 
-#include <unistd.h>
-
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <limits>
-#include <sstream>
 
 #include "imanav/runtime/config_error.hpp"
 #include "imanav/runtime/logging.hpp"
 
 namespace imanav::conformance::detail {
-
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -31,40 +23,6 @@ class RecordingOutput final : public Output {
   RunRecord& record_;
   Timestamp now_ = 0;
   bool finished_ = false;
-};
-
-// A fresh directory for the node's files, removed (after reading them back)
-// when the run ends.
-class ScratchDir {
- public:
-  ScratchDir() {
-    std::string pattern = (fs::temp_directory_path() / "imanav-conformance-XXXXXX").string();
-    if (::mkdtemp(pattern.data())) path_ = pattern;
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    if (!path_.empty()) fs::remove_all(path_, ec);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-  const std::string& path() const { return path_; }
-
-  std::map<std::string, std::string> files() const {
-    std::map<std::string, std::string> out;
-    std::error_code ec;
-    if (path_.empty()) return out;
-    for (const auto& e : fs::recursive_directory_iterator(path_, ec)) {
-      if (!e.is_regular_file()) continue;
-      std::ifstream in(e.path(), std::ios::binary);
-      std::ostringstream bytes;
-      bytes << in.rdbuf();
-      out[fs::relative(e.path(), path_).string()] = bytes.str();
-    }
-    return out;
-  }
-
- private:
-  std::string path_;
 };
 
 std::string seconds(Timestamp t) {
@@ -137,16 +95,19 @@ void finishAndStop(Instance& inst, RecordingOutput& out, RunRecord& r, bool ran)
 
 }  // namespace
 
-RunRecord runSource(const RunSetup& s, const SourceLimits& limits) {
+RunRecord runSource(const RunSetup& s, const SourceLimits& limits, ScratchDir& dir) {
   RunRecord r;
-  ScratchDir dir;
   Instance inst;
-  if (!configure(s, dir.path(), inst, r)) return r;
+  if (!configure(s, dir.path(), inst, r)) {
+    dir.takeFiles();
+    return r;
+  }
   SourceNode* src = inst.node->asSource();
   RecordingOutput out(r);
   if (!src) {
     r.failure = "configure: a source plugin's node is not a SourceNode";
     finishAndStop(inst, out, r, false);
+    r.files = dir.takeFiles();
     return r;
   }
   const bool ran = stage(r, "run", [&] {
@@ -175,15 +136,17 @@ RunRecord runSource(const RunSetup& s, const SourceLimits& limits) {
     }
   });
   finishAndStop(inst, out, r, ran);
-  r.files = dir.files();
+  r.files = dir.takeFiles();
   return r;
 }
 
-RunRecord runNode(const RunSetup& s, const std::vector<SyntheticInput>& inputs) {
+RunRecord runNode(const RunSetup& s, const std::vector<SyntheticInput>& inputs, ScratchDir& dir) {
   RunRecord r;
-  ScratchDir dir;
   Instance inst;
-  if (!configure(s, dir.path(), inst, r)) return r;
+  if (!configure(s, dir.path(), inst, r)) {
+    dir.takeFiles();
+    return r;
+  }
   RecordingOutput out(r);
   const bool ran = stage(r, "process", [&] {
     for (const auto& in : inputs) {
@@ -194,7 +157,7 @@ RunRecord runNode(const RunSetup& s, const std::vector<SyntheticInput>& inputs) 
   });
   if (!ran) r.failure += " (input #" + std::to_string(r.epochs) + ")";
   finishAndStop(inst, out, r, ran);
-  r.files = dir.files();
+  r.files = dir.takeFiles();
   return r;
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "imanav/runtime/plugin_registry.hpp"
+#include "scratch_dir.hpp"
 #include "synthetic_inputs.hpp"
 
 namespace imanav::conformance::detail {
@@ -42,7 +43,8 @@ struct SourceLimits {
   Timestamp max_span = 30 * kNanosPerSecond;
 };
 
-RunRecord runSource(const RunSetup& setup, const SourceLimits& limits);
-RunRecord runNode(const RunSetup& setup, const std::vector<SyntheticInput>& inputs);
+// `dir` is the node's output_dir; its files end up in RunRecord::files.
+RunRecord runSource(const RunSetup& setup, const SourceLimits& limits, ScratchDir& dir);
+RunRecord runNode(const RunSetup& setup, const std::vector<SyntheticInput>& inputs, ScratchDir& dir);
 
 }  // namespace imanav::conformance::detail
