@@ -1,0 +1,245 @@
+// Fusion plugin `three_layer`: the IMA-GPS three-layer engine of Wang et
+// al. 2020 (fusion::ThreeLayerEngine, layers 1-3, eqs. 2-28) as a node. It
+// collects one epoch of all IMU channels, feeds it to the engine and emits
+// the final solution Y* (eqs. 27-28), the layer-2 output Y_IMA hat (eq. 22)
+// and a health message for every IMU exclusion and gated fix.
+#include <array>
+#include <bitset>
+#include <span>
+
+#include "fusion_node_common.hpp"
+#include "imanav/fusion/three_layer_engine.hpp"
+
+namespace {
+
+namespace nav = imanav::nav;
+namespace fusion = imanav::fusion;
+namespace fn = imanav::fusion_nodes;
+using imanav::ConfigError;
+
+class ThreeLayerNode final : public imanav::Node {
+ public:
+  void configure(imanav::NodeContext& ctx) override {
+    const auto& p = ctx.params;
+    id_ = ctx.id;
+    producer_ = ctx.id;
+    ima_producer_ = ctx.id + ".ima";
+    log_ = ctx.log;
+    init_port_ = ctx.inputPort("init");
+    gnss_port_ = ctx.inputPort("gnss");
+    nav_port_ = ctx.outputPort("nav");
+    ima_port_ = ctx.outputPort("ima");
+    health_port_ = ctx.outputPort("health");
+    n_ = static_cast<int>(p.integer("imu_count"));
+
+    const nav::ImuNoiseModel noise = fn::loadNoise(ctx);
+    fusion::ThreeLayerConfig c = p.text("mode") == "faithful" ? fusion::faithfulConfig(noise, n_)
+                                                             : fusion::closedLoopConfig(noise, n_);
+    c.reference_imu = static_cast<int>(p.integer("reference_imu"));
+    if (c.reference_imu >= n_) {
+      throw ConfigError(p.where("reference_imu"), "node '" + id_ + "': reference_imu beyond imu_count",
+                        "reference_imu is an IMU index 0..imu_count-1");
+    }
+    if (p.has("recentre_period")) c.recentre_period = p.real("recentre_period");
+    if (p.has("local_bias_window")) c.local_bias_window = p.real("local_bias_window");
+    if (p.has("joint_bias_window")) c.joint_bias_window = p.real("joint_bias_window");
+    fn::applyGnssParams(p, c.joint);
+    c.fault.enabled = p.flag("fault_detection");
+    c.fault.nis_window = static_cast<int>(p.integer("fault_nis_window"));
+    c.fault.gate_probability = p.real("fault_gate_probability");
+    c.fault.attitude_threshold = p.real("fault_attitude_threshold");
+    c.fault.velocity_threshold = p.real("fault_velocity_threshold");
+    c.fault.position_threshold = p.real("fault_position_threshold");
+    c.fault.spread_factor = p.real("fault_spread_factor");
+    c.fault.min_included = static_cast<int>(p.integer("fault_min_included"));
+    c.local_filter = fn::filterFactory(ctx);
+    c.joint_filter = fn::filterFactory(ctx);
+    c.calibration = fn::loadCalibration(ctx, n_);
+    if (const char* why = c.validate(); why[0] != '\0') {
+      throw ConfigError(ctx.location, "node '" + id_ + "': engine configuration rejected: " + why,
+                        "check imu_count, reference_imu and the fault parameters");
+    }
+    engine_ = std::make_unique<fusion::ThreeLayerEngine>(std::move(c));
+    log_->info("{} IMUs, {} interpretation, filter {}", n_, p.text("mode"), p.text("filter"));
+  }
+
+  void start() override {
+    initialized_ = false;
+    seen_.reset();
+    count_ = 0;
+    seq_ = health_seq_ = incomplete_ = before_init_ = bad_ = 0;
+    last_decision_t_ = -1;
+    warned_index_ = false;
+    excluded_.reset();
+  }
+
+  void process(const imanav::Input& in, imanav::Output& out) override {
+    if (in.port == init_port_) {
+      if (!initialized_) {
+        engine_->initialize(fn::toState(in.as<imanav::NavSolution>()));
+        initialized_ = true;
+        log_->info("initialised from '{}' at {:.3f} s", in.as<imanav::NavSolution>().producer.view(), in.time() * 1e-9);
+      }
+      return;
+    }
+    if (!initialized_) {
+      if (before_init_++ == 0) log_->info("inputs before the initial state are skipped (first at {:.3f} s)", in.time() * 1e-9);
+      return;
+    }
+    if (in.port == gnss_port_) {
+      // Declared before `imu`: a fix stamped t arrives before the IMU epoch
+      // t and is held by the engine (kPending) until that epoch is added.
+      const fusion::GnssDecision d = engine_->addGnss(fn::toMeasurement(in.as<imanav::GnssFix>()));
+      if (d.verdict != fusion::GnssVerdict::kPending) reportGnss(d, out);
+      return;
+    }
+    collect(in.as<imanav::ImuSample>(), out);
+  }
+
+  void finish() override {
+    if (!initialized_) {
+      throw std::runtime_error("three_layer '" + id_ + "' was never initialised: connect its `init` input (e.g. sim.truth -> " +
+                               id_ + ".init)");
+    }
+    if (incomplete_ > 0) log_->warn("{} incomplete IMU epochs dropped", incomplete_);
+    if (bad_ > 0) log_->warn("{} epochs rejected by the engine", bad_);
+    log_->info("{} solutions, GNSS accepted {} rejected {}, reference IMU {}", seq_, engine_->gnssAccepted(),
+               engine_->gnssRejected(), engine_->referenceImu());
+  }
+
+ private:
+  void collect(const imanav::ImuSample& s, imanav::Output& out) {
+    const int i = static_cast<int>(s.imu_index);
+    if (i >= n_) {
+      if (!warned_index_) log_->warn("samples of IMU {} ignored (imu_count {})", i, n_);
+      warned_index_ = true;
+      return;
+    }
+    if (count_ > 0 && s.header.t != epoch_t_) {
+      ++incomplete_;
+      seen_.reset();
+      count_ = 0;
+    }
+    epoch_t_ = s.header.t;
+    if (!seen_.test(static_cast<std::size_t>(i))) ++count_;
+    seen_.set(static_cast<std::size_t>(i));
+    epoch_[static_cast<std::size_t>(i)] = fn::toMeasurement(s);
+    if (count_ < n_) return;
+    seen_.reset();
+    count_ = 0;
+    runEpoch(out);
+  }
+
+  void runEpoch(imanav::Output& out) {
+    const fusion::EngineStatus st =
+        engine_->addImu(std::span<const nav::ImuMeasurement>(epoch_.data(), static_cast<std::size_t>(n_)));
+    if (st == fusion::EngineStatus::kPrimed) return;
+    if (st != fusion::EngineStatus::kOk) {
+      if (bad_++ < 10) log_->warn("epoch {:.3f} s: engine status {}", epoch_t_ * 1e-9, fusion::toString(st));
+      return;
+    }
+    reportExclusions(out);
+    const fusion::GnssDecision& d = engine_->lastGnssDecision();
+    if (d.t == epoch_t_ && d.t != last_decision_t_) reportGnss(d, out);
+
+    const fusion::LayerOutputs& l = engine_->layers();
+    const auto used = static_cast<std::uint32_t>(l.included_imus);
+    imanav::NavSolution sol;
+    fn::fillSolution(sol, engine_->solution());
+    sol.header.seq = seq_;
+    sol.producer = producer_;
+    sol.covariance = engine_->jointFilter().core().covariance9();
+    sol.flags = imanav::kNavHasAttitude | imanav::kNavHasCovariance | fn::gnssFlags(d, epoch_t_);
+    if (used < static_cast<std::uint32_t>(n_)) sol.flags |= imanav::kNavDegraded;
+    sol.imus_used = used;
+    out.emit(nav_port_, imanav::Message(sol));
+
+    imanav::NavSolution ima;
+    fn::fillSolution(ima, l.ima_fused);
+    ima.header.seq = seq_++;
+    ima.producer = ima_producer_;
+    ima.flags = imanav::kNavHasAttitude | (used < static_cast<std::uint32_t>(n_) ? imanav::kNavDegraded : 0u);
+    ima.imus_used = used;
+    out.emit(ima_port_, imanav::Message(ima));
+  }
+
+  void reportExclusions(imanav::Output& out) {
+    for (int i = 0; i < n_; ++i) {
+      const fusion::ImuHealth& h = engine_->health(i);
+      if (h.included || excluded_.test(static_cast<std::size_t>(i))) continue;
+      excluded_.set(static_cast<std::size_t>(i));
+      std::array<char, 160> text{};
+      std::snprintf(text.data(), text.size(), "IMU %d excluded (%s): %s", i, fusion::toString(h.reason), h.detail.data());
+      log_->warn("{:.3f} s: {}", epoch_t_ * 1e-9, text.data());
+      out.emit(health_port_, imanav::Message(fn::healthMessage(producer_, epoch_t_, health_seq_++,
+                                                               imanav::HealthLevel::Degraded,
+                                                               engine_->layers().included_imus, n_, text.data())));
+    }
+  }
+
+  void reportGnss(const fusion::GnssDecision& d, imanav::Output& out) {
+    last_decision_t_ = d.t;
+    if (d.verdict != fusion::GnssVerdict::kGated && d.verdict != fusion::GnssVerdict::kInvalid &&
+        d.verdict != fusion::GnssVerdict::kFilterError)
+      return;
+    std::array<char, 160> text{};
+    std::snprintf(text.data(), text.size(), "GNSS fix %s: NIS %.1f > %.1f (%d dof) %s", fusion::toString(d.verdict),
+                  d.nis, d.threshold, d.dim, d.reason.data());
+    log_->warn("{:.3f} s: {}", d.t * 1e-9, text.data());
+    out.emit(health_port_, imanav::Message(fn::healthMessage(producer_, d.t, health_seq_++, imanav::HealthLevel::Degraded,
+                                                             engine_->layers().included_imus, n_, text.data())));
+  }
+
+  std::string id_;
+  imanav::ProducerName producer_, ima_producer_;
+  std::shared_ptr<spdlog::logger> log_;
+  int init_port_ = 0, gnss_port_ = 1, nav_port_ = 0, ima_port_ = 1, health_port_ = 2;
+  int n_ = 5;
+  std::unique_ptr<fusion::ThreeLayerEngine> engine_;
+  std::array<nav::ImuMeasurement, fusion::kMaxImus> epoch_{};
+  std::bitset<fusion::kMaxImus> seen_, excluded_;
+  int count_ = 0;
+  imanav::Timestamp epoch_t_ = 0, last_decision_t_ = -1;
+  bool initialized_ = false, warned_index_ = false;
+  std::uint64_t seq_ = 0, health_seq_ = 0, incomplete_ = 0, before_init_ = 0, bad_ = 0;
+};
+
+imanav::PluginDescriptor describe() {
+  imanav::PluginDescriptor d;
+  d.name = "three_layer";
+  d.kind = imanav::PluginKind::Fusion;
+  d.version = "1.0.0";
+  d.summary = "IMA-GPS three-layer fusion (local filters, IMA compensation, joint filter; eqs. 2-28)";
+  auto& s = d.params;
+  const fusion::FaultConfig f;
+  s.integer("imu_count").def(std::int64_t{5}).in(2, fusion::kMaxImus).help("IMUs in the array (S + 1); each epoch waits for all");
+  s.text("mode").def(std::string("closed_loop")).oneOf({"closed_loop", "faithful"})
+      .help("closed_loop: working interpretation with feedback; faithful: literal open-loop reading (docs/paper-mapping.md)");
+  s.integer("reference_imu").def(std::int64_t{0}).in(0, fusion::kMaxImus - 1).help("reference IMU of layer 1 (sec. II.B)");
+  fn::declareCommonParams(s);
+  s.real("recentre_period").si("s").atLeast(0.01).help("closed loop: re-centre the IMUs at least this often; unset: preset (1 s)");
+  s.real("local_bias_window").si("s").atLeast(0).help("bias window of the layer-1 Q (docs/fusion.md); unset: preset (1 s)");
+  s.real("joint_bias_window").si("s").atLeast(0).help("bias window of the layer-3 Q; unset: preset (10 s)");
+  s.flag("fault_detection").def(f.enabled).help("exclude faulty IMUs from eq. (22) (fault_detector.hpp)");
+  s.integer("fault_nis_window").def(std::int64_t{f.nis_window}).in(1, 256).help("local-filter updates in the NIS window");
+  s.real("fault_gate_probability").def(f.gate_probability).in(0.5, 1.0 - 1e-12).help("chi-square probability of the windowed NIS test");
+  s.real("fault_attitude_threshold").si("rad").def(f.attitude_threshold).atLeast(0).help("relative attitude error threshold vs the array median");
+  s.real("fault_velocity_threshold").si("m/s").def(f.velocity_threshold).atLeast(0).help("relative velocity error threshold");
+  s.real("fault_position_threshold").si("m").def(f.position_threshold).atLeast(0).help("relative position error threshold");
+  s.real("fault_spread_factor").def(f.spread_factor).atLeast(0).help("threshold = max(absolute, factor x median deviation)");
+  s.integer("fault_min_included").def(std::int64_t{f.min_included}).in(1, fusion::kMaxImus).help("IMUs always kept in the fusion");
+  d.ports = {
+      imanav::PortSpec::input("init", imanav::MessageType::Nav, "first message sets the initial state of every IMU (e.g. truth)", false),
+      imanav::PortSpec::input("gnss", imanav::MessageType::Gnss, "GNSS fixes (eqs. 21, 26)"),
+      imanav::PortSpec::inputs("imu", imanav::MessageType::Imu, "raw samples of every IMU (fan-in; imu_index selects the IMU)"),
+      imanav::PortSpec::output("nav", imanav::MessageType::Nav, "final solution Y* (eqs. 27-28) at every IMU epoch"),
+      imanav::PortSpec::output("ima", imanav::MessageType::Nav, "layer-2 IMA output Y_IMA hat (eq. 22), producer <id>.ima"),
+      imanav::PortSpec::output("health", imanav::MessageType::Health, "one message per IMU exclusion or rejected GNSS fix"),
+  };
+  d.create_node = [] { return std::make_unique<ThreeLayerNode>(); };
+  return d;
+}
+
+}  // namespace
+
+IMANAV_PLUGIN(describe)
