@@ -25,14 +25,23 @@ endfunction()
 
 imanav_add_test_area(nav LIBS imanav::nav)
 imanav_add_test_area(filters LIBS imanav::filters)
-imanav_add_test_area(runtime LIBS imanav::core yaml-cpp)
+imanav_add_test_area(runtime LIBS imanav::core imanav::nav yaml-cpp)
+add_test(NAME plugins_doc_current
+  COMMAND ${CMAKE_COMMAND} -DIMANAV=$<TARGET_FILE:imanav> -DDOC=${PROJECT_SOURCE_DIR}/docs/plugins.md
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_plugins_doc.cmake)
+
+add_test(NAME out_of_tree_plugin
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree/check.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/out-of-tree)
+set_tests_properties(out_of_tree_plugin PROPERTIES TIMEOUT 600)
+
 if(TARGET test_runtime)
-  add_dependencies(test_runtime ${IMANAV_TEST_PLUGINS} ukf ekf ckf srukf)
+  add_dependencies(test_runtime ${IMANAV_TEST_PLUGINS} imanav imanav_builtin_plugins)
   target_compile_definitions(test_runtime PRIVATE
     IMANAV_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/plugins"
     IMANAV_BUILTIN_PLUGIN_DIR="${IMANAV_PLUGIN_OUTPUT_DIR}")
 endif()
 imanav_add_test_area(fusion LIBS imanav::fusion)
+add_subdirectory(conformance)
 imanav_add_test_area(calibration LIBS imanav::calibration)
 
 imanav_add_test_area(sources LIBS imanav::core imanav::nav)
@@ -40,4 +49,3 @@ if(TARGET test_sources)
   add_dependencies(test_sources imanav sim_ima csv_replay dataset_writer strapdown nav_writer)
   target_compile_definitions(test_sources PRIVATE IMANAV_BUILTIN_PLUGIN_DIR="${IMANAV_PLUGIN_OUTPUT_DIR}")
 endif()
-add_subdirectory(conformance)

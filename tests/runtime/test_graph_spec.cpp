@@ -130,6 +130,14 @@ TEST_CASE("parameters accept units and are converted to SI once", "[graph][param
   CHECK_THAT(problems.issues()[3].format(), Catch::Contains("list of numbers"));
   CHECK_THAT(problems.issues()[4].format(), Catch::Contains("no choice 'c'"));
   CHECK_THAT(problems.issues()[5].format(), Catch::Contains("bad.yaml:6:1") && Catch::Contains("unknown parameter 'extra'"));
+  ParamSchema needs;
+  needs.text("path").req().help("where the data is");
+  IssueList missing;
+  validateParams(needs, ConfigNode::loadString("{}", "m.yaml"), SourceLocation{std::make_shared<const std::string>("g.yaml"), 4, 3},
+                 "node 'replay'", missing);
+  REQUIRE(missing.issues().size() == 1);
+  CHECK_THAT(missing.issues()[0].format(), Catch::Contains("missing required parameter 'path'") && Catch::Contains("hint: add `path: <string>`"));
+
   auto wrong_unit = ConfigNode::loadString("rate: 3 m/s\n", "u.yaml");
   IssueList unit_issues;
   validateParams(s, wrong_unit, {}, "node", unit_issues);

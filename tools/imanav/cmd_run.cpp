@@ -11,6 +11,7 @@
 #include "imanav/runtime/executor.hpp"
 #include "imanav/runtime/graph.hpp"
 #include "imanav/runtime/logging.hpp"
+#include "imanav/runtime/run_summary.hpp"
 
 namespace imanav::cli {
 
@@ -24,6 +25,8 @@ struct RunArgs {
   std::vector<std::string> sets;
   std::string log_level;
   std::string executor;
+  int runs = 1;
+  bool print_table = true;
 };
 
 int runGraph(const RunArgs& a) {
@@ -68,7 +71,39 @@ int runGraph(const RunArgs& a) {
             stats.delivered, sim, stats.wall_seconds, stats.wall_seconds > 0 ? sim / stats.wall_seconds : 0.0,
             stats.dropped ? ", " + std::to_string(stats.dropped) + " dropped (real-time overflow)" : std::string(),
             stats.interrupted ? ", interrupted" : "");
+  if (!out_dir.empty() && a.print_table) {
+    const auto summary = std::filesystem::path(out_dir) / "summary.json";
+    if (std::filesystem::exists(summary)) std::cout << formatTable2(readRunSummary(summary.string()));
+  }
   return stats.interrupted ? 130 : kExitOk;
+}
+
+// --runs N: the graph N times with vars.seed = 1..N, each into DIR/run_K,
+// then DIR/summary.json holds the mean of every value and a `_std` twin.
+int runSeeds(const RunArgs& a) {
+  if (a.out.empty()) throw std::invalid_argument("--runs needs --out DIR");
+  const GraphSpec probe = loadGraphSpec(a.file, a.sets);
+  if (!probe.vars.count("seed")) {
+    throw ConfigError(probe.root->location(), "--runs " + std::to_string(a.runs) + " needs a `seed` variable in the graph",
+                      "declare `vars: {seed: 1}` and use ${seed} for every random seed");
+  }
+  std::vector<RunSummary> summaries;
+  for (int k = 1; k <= a.runs; ++k) {
+    RunArgs one = a;
+    one.runs = 1;
+    one.print_table = false;
+    one.out = (std::filesystem::path(a.out) / ("run_" + std::to_string(k))).string();
+    one.sets.push_back("vars.seed=" + std::to_string(k));
+    const int rc = runGraph(one);
+    if (rc != kExitOk) return rc;
+    const auto path = std::filesystem::path(one.out) / "summary.json";
+    if (!std::filesystem::exists(path)) throw std::runtime_error(path.string() + " was not written: --runs needs a metrics node");
+    summaries.push_back(readRunSummary(path.string()));
+  }
+  const RunSummary mean = aggregateRuns(summaries);
+  std::ofstream(std::filesystem::path(a.out) / "summary.json") << runSummaryJson(mean);
+  std::cout << "mean over " << a.runs << " seeds:\n" << formatTable2(mean);
+  return kExitOk;
 }
 
 }  // namespace
@@ -82,7 +117,8 @@ void addRunCommand(CLI::App& app, Action& action) {
   cmd->add_option("--set", a->sets, "Override a value: dotted.path=value (repeatable)");
   cmd->add_option("--log-level", a->log_level, "trace, debug, info, warn, error, critical or off");
   cmd->add_option("--executor", a->executor, "deterministic (default) or threaded");
-  cmd->callback([&action, a] { action = [a] { return runGraph(*a); }; });
+  cmd->add_option("--runs", a->runs, "Run N times with vars.seed = 1..N and average summary.json")->check(CLI::Range(1, 1000));
+  cmd->callback([&action, a] { action = [a] { return a->runs > 1 ? runSeeds(*a) : runGraph(*a); }; });
 }
 
 }  // namespace

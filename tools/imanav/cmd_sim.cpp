@@ -9,6 +9,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "calibration_session.hpp"
 #include "commands.hpp"
 #include "imanav/runtime/data_files.hpp"
 #include "imanav/runtime/executor.hpp"
@@ -143,7 +144,22 @@ void addSimCommand(CLI::App& app, Action& action) {
   cmd->add_option("--duration", a->duration, "Stop after this many seconds")->check(CLI::NonNegativeNumber);
   cmd->add_option("--gnss-rate", a->gnss_rate, "GNSS fix rate in Hz (default 1, 0 = none)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--log-level", a->log_level, "trace, debug, info, warn (default), error, critical or off");
-  cmd->callback([&action, a] { action = [a] { return runSim(*a); }; });
+  auto cal = std::make_shared<CalibrationSessionArgs>();
+  addCalibrationSessionOptions(cmd, *cal);
+  cmd->callback([&action, a, cal] {
+    if (cal->enabled) {
+      cal->out = a->out;
+      cal->calibration = a->calibration;
+      cal->noise = a->noise;
+      cal->seed = a->seed;
+      cal->imus = a->imus;
+      cal->no_errors = a->no_errors;
+      cal->no_noise = a->no_noise;
+      action = [cal] { return runCalibrationSession(*cal); };
+      return;
+    }
+    action = [a] { return runSim(*a); };
+  });
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-# expect: 15:5 the graph has a cycle
+# expect: 14:5 the graph has a cycle
 graph: cycle
 nodes:
   sim:

@@ -1,4 +1,4 @@
-# expect: 7:11 YAML syntax error
+# expect: 8:12 YAML syntax error
 graph: yaml_syntax
 nodes:
   sim:

@@ -13,6 +13,9 @@ class FixedString {
  public:
   FixedString() = default;
   FixedString(std::string_view s) { assign(s); }  // NOLINT: implicit by design
+  FixedString(const char* s) { assign(s); }       // NOLINT: implicit by design
+  FixedString& operator=(std::string_view s) { assign(s); return *this; }
+  FixedString& operator=(const char* s) { assign(s); return *this; }
 
   void assign(std::string_view s) {
     const std::size_t n = std::min(s.size(), N - 1);

@@ -1,0 +1,112 @@
+// Sink plugin `metrics`: compares every navigation solution with the truth
+// and writes the error magnitudes of the paper's eq. (29): RMSE, maximum and
+// final value per pipeline into summary.json, and error time series.
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+
+#include "imanav/runtime/plugin.hpp"
+#include "pipeline_metrics.hpp"
+#include "truth_buffer.hpp"
+
+namespace imanav::metrics {
+
+namespace {
+
+nav::NavState toState(const NavSolution& n) {
+  nav::NavState s;
+  s.t = n.header.t;
+  s.q_nb = n.q_nb;
+  s.vel_enu = n.vel_enu;
+  s.llh = n.llh;
+  return s;
+}
+
+class Metrics final : public Node {
+ public:
+  void configure(NodeContext& ctx) override {
+    log_ = ctx.log;
+    skip_until_ = fromSeconds(ctx.params.real("skip_initial"));
+    if (!ctx.output_dir.empty()) {
+      summary_path_ = (std::filesystem::path(ctx.output_dir) / ctx.params.text("summary")).string();
+      if (ctx.params.flag("series")) {
+        series_dir_ = (std::filesystem::path(ctx.output_dir) / "errors").string();
+        std::filesystem::create_directories(series_dir_);
+      }
+    }
+    truth_port_ = ctx.inputPort("truth");
+  }
+
+  void process(const Input& in, Output&) override {
+    const auto& n = in.as<NavSolution>();
+    if (in.port == truth_port_) {
+      truth_.push(toState(n));
+      return;
+    }
+    PipelineMetrics& p = pipeline(std::string(n.producer.view()));
+    if (n.flags & kNavDegraded) p.countDegraded();
+    if (n.header.t < skip_until_) return;
+    const auto truth = truth_.at(n.header.t);
+    if (!truth) {
+      p.countUnmatched();
+      return;
+    }
+    p.add(n.header.t, nav::navError(toState(n), *truth), (n.flags & kNavHasAttitude) != 0);
+  }
+
+  void finish() override {
+    std::string json = "{\"pipelines\": {";
+    bool first = true;
+    for (const auto& [name, p] : pipelines_) {
+      json += std::string(first ? "" : ", ") + "\"" + name + "\": " + p->json();
+      first = false;
+      const auto& s = p->stats();
+      log_->info("{}: velocity RMSE {:.4f} m/s, position RMSE {:.4f} m (horizontal {:.4f} m) over {} samples", name,
+                 s.velocity.rmse().value_or(0), s.position.rmse().value_or(0), s.horizontal.rmse().value_or(0),
+                 s.velocity.count);
+      p->close();
+    }
+    json += "}}\n";
+    if (!summary_path_.empty()) std::ofstream(summary_path_) << json;
+  }
+
+ private:
+  PipelineMetrics& pipeline(const std::string& name) {
+    auto it = pipelines_.find(name);
+    if (it == pipelines_.end()) {
+      const std::string series = series_dir_.empty() ? std::string() : series_dir_ + "/" + name + ".csv";
+      it = pipelines_.emplace(name, std::make_unique<PipelineMetrics>(name, series)).first;
+    }
+    return *it->second;
+  }
+
+  std::shared_ptr<spdlog::logger> log_;
+  TruthBuffer truth_;
+  std::map<std::string, std::unique_ptr<PipelineMetrics>> pipelines_;
+  std::string summary_path_;
+  std::string series_dir_;
+  Timestamp skip_until_ = 0;
+  int truth_port_ = 0;
+};
+
+PluginDescriptor describe() {
+  PluginDescriptor d;
+  d.name = "metrics";
+  d.kind = PluginKind::Sink;
+  d.version = "1.0.0";
+  d.summary = "Errors against truth per pipeline (eq. 29): RMSE, max, final; writes summary.json and error series";
+  d.params.real("skip_initial").si("s").def(0.0).in(0, 1e6).help("errors before this time are left out of the statistics");
+  d.params.flag("series").def(true).help("write errors/<pipeline>.csv with the error over time");
+  d.params.text("summary").def("summary.json").help("file name of the summary in the output folder");
+  d.ports = {PortSpec::input("truth", MessageType::Nav, "ground truth at the IMU rate"),
+             PortSpec::inputs("nav", MessageType::Nav, "solutions to score; the producer names the pipeline")};
+  d.create_node = [] { return std::make_unique<Metrics>(); };
+  return d;
+}
+
+}  // namespace
+
+}  // namespace imanav::metrics
+
+IMANAV_PLUGIN(imanav::metrics::describe)

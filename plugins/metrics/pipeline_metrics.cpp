@@ -1,0 +1,56 @@
+#include "pipeline_metrics.hpp"
+
+#include <charconv>
+#include <stdexcept>
+
+namespace imanav::metrics {
+
+namespace {
+std::string number(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+std::string optional(const std::optional<double>& v) { return v ? number(*v) : "null"; }
+
+std::string channel(const char* name, const nav::ErrorChannelStats& s) {
+  return std::string("\"") + name + "_rmse\": " + optional(s.rmse()) + ", \"" + name +
+         "_max\": " + (s.count ? number(s.max) : "null") + ", \"" + name +
+         "_final\": " + (s.count ? number(s.last) : "null");
+}
+}  // namespace
+
+PipelineMetrics::PipelineMetrics(std::string name, const std::string& series_path) : name_(std::move(name)) {
+  if (series_path.empty()) return;
+  series_ = std::fopen(series_path.c_str(), "w");
+  if (!series_) throw std::runtime_error("cannot write " + series_path);
+  std::fputs("t_s,att_e_rad,att_n_rad,att_u_rad,vel_e_mps,vel_n_mps,vel_u_mps,pos_e_m,pos_n_m,pos_u_m,"
+             "attitude_rad,velocity_mps,position_m,horizontal_m\n",
+             series_);
+}
+
+PipelineMetrics::~PipelineMetrics() { close(); }
+
+void PipelineMetrics::close() {
+  if (series_) std::fclose(series_);
+  series_ = nullptr;
+}
+
+void PipelineMetrics::add(Timestamp t, const nav::NavError& e, bool has_attitude) {
+  stats_.add(e, has_attitude);
+  if (!series_) return;
+  const double att = has_attitude ? e.attitude.norm() : 0.0;
+  std::fprintf(series_, "%.9f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", toSeconds(t),
+               e.attitude.x(), e.attitude.y(), e.attitude.z(), e.velocity.x(), e.velocity.y(), e.velocity.z(),
+               e.position.x(), e.position.y(), e.position.z(), att, e.velocity.norm(), e.position.norm(),
+               e.position.head<2>().norm());
+}
+
+std::string PipelineMetrics::json() const {
+  return "{" + channel("attitude", stats_.attitude) + ", " + channel("velocity", stats_.velocity) + ", " +
+         channel("position", stats_.position) + ", " + channel("horizontal", stats_.horizontal) +
+         ", \"samples\": " + std::to_string(stats_.velocity.count) + ", \"unmatched\": " + std::to_string(unmatched_) +
+         ", \"degraded\": " + std::to_string(degraded_) + "}";
+}
+
+}  // namespace imanav::metrics

@@ -1,0 +1,33 @@
+#pragma once
+// Error statistics and the optional error time series of one pipeline.
+#include <cstdio>
+#include <string>
+
+#include "imanav/nav/nav_error.hpp"
+
+namespace imanav::metrics {
+
+class PipelineMetrics {
+ public:
+  PipelineMetrics(std::string name, const std::string& series_path);
+  ~PipelineMetrics();
+  PipelineMetrics(const PipelineMetrics&) = delete;
+  PipelineMetrics& operator=(const PipelineMetrics&) = delete;
+
+  void add(Timestamp t, const nav::NavError& e, bool has_attitude);
+  void countUnmatched() { ++unmatched_; }
+  void countDegraded() { ++degraded_; }
+  // The pipeline's entry of summary.json (a JSON object).
+  std::string json() const;
+  const nav::NavErrorStats& stats() const { return stats_; }
+  void close();
+
+ private:
+  std::string name_;
+  std::FILE* series_ = nullptr;
+  nav::NavErrorStats stats_;
+  std::uint64_t unmatched_ = 0;
+  std::uint64_t degraded_ = 0;
+};
+
+}  // namespace imanav::metrics
