@@ -109,12 +109,11 @@ imanav::PluginDescriptor describe() {
   d.summary = "Replays recorded IMU/GNSS/truth files (imanav dataset, IMU CSV, KF-GINS, RTKLIB) with streaming readers";
   auto& s = d.params;
   s.text("format").def(std::string("dataset")).oneOf({"dataset", "imu_csv", "kfgins", "rtklib"})
-      .help("dataset: imanav folder; imu_csv: CSV + options YAML; kfgins: KF-GINS IMU file; rtklib: .pos GNSS only");
-  s.text("path").def(std::string()).help("dataset folder, KF-GINS IMU file or .pos file; imu_csv: overrides the options' data file");
+      .help("dataset: imanav folder; imu_csv: user CSV described by an options YAML; kfgins: KF-GINS IMU file; rtklib: .pos GNSS only");
+  s.text("path").req().help("dataset folder, KF-GINS IMU file, .pos file, or (imu_csv) the ImuCsvOptions YAML naming the data files");
   s.text("gnss_path").def(std::string()).help("GNSS file to replay alongside the IMU data (format: gnss_format)");
   s.text("gnss_format").def(std::string("auto")).oneOf({"auto", "dataset", "kfgins", "rtklib"})
       .help("format of gnss_path; auto: kfgins for format kfgins, dataset for dataset, else rtklib");
-  s.text("options").def(std::string()).help("ImuCsvOptions YAML (format imu_csv), see docs/data-formats.md");
   s.integer("imu_count").def(std::int64_t{0}).in(0, 4096).help("dataset: replay the first N IMUs; 0 = meta.yaml's imu_count");
   s.real("kfgins_imu_rate_hz").si("Hz").def(200.0).in(1, 10000).help("KF-GINS nominal IMU rate (imudatarate)");
   s.real("epoch_s").si("s").def(0.0).help("KF-GINS: GPS seconds of week that become t = 0");

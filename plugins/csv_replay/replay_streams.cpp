@@ -85,21 +85,14 @@ void openDataset(const NodeContext& ctx, ReplayStreams& s) {
 }
 
 void openImuCsv(const NodeContext& ctx, ReplayStreams& s) {
-  const std::string yaml = requiredPath(ctx, "options", "for format imu_csv (the ImuCsvOptions YAML)");
+  const std::string yaml = requiredPath(ctx, "path", "for format imu_csv (the ImuCsvOptions YAML naming the data files)");
   std::vector<io::ImuCsvOptions> all = io::loadImuCsvOptions(yaml);
-  if (!ctx.params.text("path").empty()) {
-    if (all.size() != 1) {
-      throw ConfigError(ctx.params.where("path"), "node '" + ctx.id + "': path overrides the data file of a single-file options YAML, but " + yaml + " describes " + std::to_string(all.size()) + " files",
-                        "remove path and give each file in the options YAML");
-    }
-    all.front().file = ctx.resolvePath("path");
-  }
   std::set<int> indices;
   std::vector<std::unique_ptr<io::ImuSource>> sources;
   for (auto& o : all) {
     for (const auto& imu : o.imus) {
       if (!indices.insert(imu.imu_index).second) {
-        throw ConfigError(ctx.params.where("options"), "node '" + ctx.id + "': IMU index " + std::to_string(imu.imu_index) + " appears twice in " + yaml,
+        throw ConfigError(ctx.params.where("path"), "node '" + ctx.id + "': IMU index " + std::to_string(imu.imu_index) + " appears twice in " + yaml,
                           "give every IMU its own index 0..N-1");
       }
     }
@@ -107,7 +100,7 @@ void openImuCsv(const NodeContext& ctx, ReplayStreams& s) {
   }
   s.imu_count = indices.empty() ? 0 : *indices.rbegin() + 1;
   if (indices.size() != static_cast<std::size_t>(s.imu_count) || *indices.begin() != 0) {
-    throw ConfigError(ctx.params.where("options"), "node '" + ctx.id + "': the IMU indices of " + yaml + " are not 0..N-1",
+    throw ConfigError(ctx.params.where("path"), "node '" + ctx.id + "': the IMU indices of " + yaml + " are not 0..N-1",
                       "number the IMUs 0, 1, ... without gaps (they become channels imu[k])");
   }
   s.imu = std::make_unique<io::ImuStreamMerger>(std::move(sources));

@@ -96,7 +96,7 @@ TEST_CASE("replay: IMU CSV with options, KF-GINS and RTKLIB sample files", "[rep
     return out / "saved";
   };
   const std::string r = kReplay.string() + "/";
-  const auto wide = replay("wide", "format: imu_csv, options: \"" + r + "imu_wide.yaml\", gnss_path: \"" + r + "rtklib_llh_week.pos\"");
+  const auto wide = replay("wide", "format: imu_csv, path: \"" + r + "imu_wide.yaml\", gnss_path: \"" + r + "rtklib_llh_week.pos\"");
   CHECK(lineCount(wide / "imu_0.csv") == 1 + 30);
   CHECK(lineCount(wide / "imu_1.csv") == 1 + 30);
   const auto imu = readCsv(wide / "imu_0.csv");
