@@ -1,0 +1,155 @@
+// Fusion plugin `virtual_imu_gps`: the sensor-level array baseline
+// (fusion::VirtualImuEngine: calibrated samples of all IMUs fused into one
+// virtual IMU by weighted least squares, then the single GNSS/INS filter with
+// the noise variance of a mean of N IMUs) as a node.
+#include <array>
+#include <bitset>
+#include <optional>
+#include <span>
+
+#include "fusion_node_common.hpp"
+#include "imanav/fusion/three_layer_config.hpp"
+#include "imanav/fusion/virtual_imu_engine.hpp"
+#include "imanav/nav/imu_error_model.hpp"
+
+namespace {
+
+namespace nav = imanav::nav;
+namespace fusion = imanav::fusion;
+namespace fn = imanav::fusion_nodes;
+
+class VirtualImuGpsNode final : public imanav::Node {
+ public:
+  void configure(imanav::NodeContext& ctx) override {
+    const auto& p = ctx.params;
+    id_ = ctx.id;
+    producer_ = ctx.id;
+    log_ = ctx.log;
+    init_port_ = ctx.inputPort("init");
+    gnss_port_ = ctx.inputPort("gnss");
+    nav_port_ = ctx.outputPort("nav");
+    n_ = static_cast<int>(p.integer("imu_count"));
+    // The array is calibrated here, per IMU, before the sensor-level fusion
+    // (the single engine below then gets calibrated data).
+    calibrators_.clear();
+    for (const auto& e : fn::loadCalibration(ctx, n_)) calibrators_.emplace_back(e);
+    fusion::VirtualImuConfig array;
+    array.imu_count = n_;
+    fusion::SingleImuConfig single;
+    single.imu_noise = fn::loadNoise(ctx);
+    if (p.has("bias_window")) single.bias_window = p.real("bias_window");
+    fn::applyGnssParams(p, single.filter);
+    single.filter_factory = fn::filterFactory(ctx);
+    engine_.emplace(std::move(array), std::move(single));
+    log_->info("{} IMUs, filter {}", n_, p.text("filter"));
+  }
+
+  void start() override {
+    initialized_ = false;
+    seen_.reset();
+    count_ = 0;
+    seq_ = before_init_ = bad_ = incomplete_ = 0;
+  }
+
+  void process(const imanav::Input& in, imanav::Output& out) override {
+    if (in.port == init_port_) {
+      if (!initialized_) {
+        engine_->initialize(fn::toState(in.as<imanav::NavSolution>()));
+        initialized_ = true;
+      }
+      return;
+    }
+    if (!initialized_) {
+      if (before_init_++ == 0) log_->info("inputs before the initial state are skipped (first at {:.3f} s)", in.time() * 1e-9);
+      return;
+    }
+    if (in.port == gnss_port_) {
+      // Declared before `imu`: held by the engine until the IMU epoch of the fix.
+      engine_->addGnss(fn::toMeasurement(in.as<imanav::GnssFix>()));
+      return;
+    }
+    const auto& s = in.as<imanav::ImuSample>();
+    const int i = static_cast<int>(s.imu_index);
+    if (i >= n_) return;
+    if (count_ > 0 && s.header.t != epoch_t_) {
+      ++incomplete_;
+      seen_.reset();
+      count_ = 0;
+    }
+    epoch_t_ = s.header.t;
+    if (!seen_.test(static_cast<std::size_t>(i))) ++count_;
+    seen_.set(static_cast<std::size_t>(i));
+    nav::ImuMeasurement m = fn::toMeasurement(s);
+    if (!calibrators_.empty()) m = calibrators_[static_cast<std::size_t>(i)].apply(m);
+    epoch_[static_cast<std::size_t>(i)] = m;
+    if (count_ < n_) return;
+    seen_.reset();
+    count_ = 0;
+    const nav::StrapdownStatus st =
+        engine_->addImu(std::span<const nav::ImuMeasurement>(epoch_.data(), static_cast<std::size_t>(n_)));
+    if (st == nav::StrapdownStatus::kPrimed) return;
+    if (st != nav::StrapdownStatus::kUpdated) {
+      if (bad_++ < 10) log_->warn("epoch {:.3f} s rejected by the mechanization", epoch_t_ * 1e-9);
+      return;
+    }
+    const fusion::GnssDecision& d = engine_->engine().lastGnssDecision();
+    if (d.t == epoch_t_ && d.verdict == fusion::GnssVerdict::kGated)
+      log_->warn("{:.3f} s: GNSS fix gated, NIS {:.1f} > {:.1f}", d.t * 1e-9, d.nis, d.threshold);
+    imanav::NavSolution sol;
+    fn::fillSolution(sol, engine_->solution());
+    sol.header.seq = seq_++;
+    sol.producer = producer_;
+    sol.covariance = engine_->engine().filter().covariance9();
+    sol.flags = imanav::kNavHasAttitude | imanav::kNavHasCovariance | fn::gnssFlags(d, epoch_t_);
+    sol.imus_used = static_cast<std::uint32_t>(n_);
+    out.emit(nav_port_, imanav::Message(sol));
+  }
+
+  void finish() override {
+    if (!initialized_) {
+      throw std::runtime_error("virtual_imu_gps '" + id_ + "' was never initialised: connect its `init` input (e.g. sim.truth -> " +
+                               id_ + ".init)");
+    }
+    if (incomplete_ > 0) log_->warn("{} incomplete IMU epochs dropped", incomplete_);
+    log_->info("{} solutions", seq_);
+  }
+
+ private:
+  std::string id_;
+  imanav::ProducerName producer_;
+  std::shared_ptr<spdlog::logger> log_;
+  int init_port_ = 0, gnss_port_ = 1, nav_port_ = 0;
+  int n_ = 5;
+  std::vector<nav::ImuCalibrator> calibrators_;
+  std::optional<fusion::VirtualImuEngine> engine_;
+  std::array<nav::ImuMeasurement, fusion::kMaxImus> epoch_{};
+  std::bitset<fusion::kMaxImus> seen_;
+  int count_ = 0;
+  imanav::Timestamp epoch_t_ = 0;
+  bool initialized_ = false;
+  std::uint64_t seq_ = 0, before_init_ = 0, bad_ = 0, incomplete_ = 0;
+};
+
+imanav::PluginDescriptor describe() {
+  imanav::PluginDescriptor d;
+  d.name = "virtual_imu_gps";
+  d.kind = imanav::PluginKind::Fusion;
+  d.version = "1.0.0";
+  d.summary = "Array baseline: sensor-level virtual IMU (weighted least squares) + 9-state GNSS/INS";
+  auto& s = d.params;
+  s.integer("imu_count").def(std::int64_t{5}).in(1, fusion::kMaxImus).help("IMUs in the array; each epoch waits for all");
+  fn::declareCommonParams(s);
+  s.real("bias_window").si("s").atLeast(0).help("bias window of Q (docs/fusion.md); unset: 10 s");
+  d.ports = {
+      imanav::PortSpec::input("init", imanav::MessageType::Nav, "first message sets the initial state (e.g. truth)", false),
+      imanav::PortSpec::input("gnss", imanav::MessageType::Gnss, "GNSS fixes"),
+      imanav::PortSpec::inputs("imu", imanav::MessageType::Imu, "raw samples of every IMU (fan-in; imu_index selects the IMU)"),
+      imanav::PortSpec::output("nav", imanav::MessageType::Nav, "solution at every IMU epoch"),
+  };
+  d.create_node = [] { return std::make_unique<VirtualImuGpsNode>(); };
+  return d;
+}
+
+}  // namespace
+
+IMANAV_PLUGIN(describe)
