@@ -1,0 +1,16 @@
+# GPS + single IMU (Table 2, "GPS/IMU"): the 1/5-variance IMU of single_sim.yaml,
+# Table 1 errors of IMU 0 calibrated out, 9-state closed-loop GNSS/INS.
+include: [base.yaml, single_sim.yaml]
+graph: paper-single-imu-gps
+nodes:
+  single_imu_gps:
+    plugin: single_imu_gps
+    # Q from the data's own noise model (white noise already 1/5).
+    params: {imu_index: 0, noise: "builtin:calibration/mems-noise-fifth.yaml", noise_scale: 1.0}
+connections:
+  - sim.truth -> single_imu_gps.init
+  - sim.gnss -> single_imu_gps.gnss
+  - sim_single.imu[0] -> single_imu_gps.imu
+  - sim.truth -> metrics.truth
+  - single_imu_gps.nav -> metrics.nav
+  - single_imu_gps.nav -> writer.nav

@@ -1,0 +1,14 @@
+# The three-layer fusion read literally (open loop, docs/paper-mapping.md).
+include: base.yaml
+graph: paper-three-layer-faithful
+nodes:
+  three_layer_faithful:
+    plugin: three_layer
+    params: {imu_count: "${imus}", mode: faithful}
+connections:
+  - sim.truth -> three_layer_faithful.init
+  - sim.gnss -> three_layer_faithful.gnss
+  - sim.imu -> three_layer_faithful.imu
+  - sim.truth -> metrics.truth
+  - three_layer_faithful.nav -> metrics.nav
+  - three_layer_faithful.nav -> writer.nav
