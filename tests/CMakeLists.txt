@@ -43,9 +43,17 @@ endif()
 imanav_add_test_area(fusion LIBS imanav::fusion)
 add_subdirectory(conformance)
 imanav_add_test_area(calibration LIBS imanav::calibration)
+add_test(NAME calibration_cli
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calibration/cli_check.sh $<TARGET_FILE:imanav> ${CMAKE_BINARY_DIR}/calibration-cli)
 
 imanav_add_test_area(sources LIBS imanav::core imanav::nav)
 if(TARGET test_sources)
   add_dependencies(test_sources imanav sim_ima csv_replay dataset_writer strapdown nav_writer)
   target_compile_definitions(test_sources PRIVATE IMANAV_BUILTIN_PLUGIN_DIR="${IMANAV_PLUGIN_OUTPUT_DIR}")
+endif()
+
+imanav_add_test_area(layers LIBS imanav::core imanav::nav)
+if(TARGET test_layers)
+  add_dependencies(test_layers imanav imanav_builtin_plugins)
+  target_compile_definitions(test_layers PRIVATE IMANAV_BUILTIN_PLUGIN_DIR="${IMANAV_PLUGIN_OUTPUT_DIR}")
 endif()

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# End to end: simulate a calibration session, calibrate it, check the JSON
+# error report against the documented tolerances, and run a pipeline with
+# the estimated calibration file.
+set -euo pipefail
+imanav=$1
+work=$2
+root=$(cd "$(dirname "$0")/../.." && pwd)
+rm -rf "$work"
+mkdir -p "$work"
+"$imanav" sim --calibration-session --seed 3 --out "$work/session" >/dev/null
+"$imanav" calibrate "$work/session" --out "$work/calib.yaml" --truth "$work/session/truth-effective.yaml" > "$work/errors.json"
+grep -q "accel_rms" "$work/calib.yaml"
+python3 - "$work/errors.json" <<'PY'
+import json, sys
+e = json.load(open(sys.argv[1]))
+limits = {"accel_scale": 2e-4, "accel_nonorth": 1e-4, "accel_bias": 1e-3, "gyro_scale": 2e-4,
+          "gyro_nonorth": 2e-4, "gyro_bias": 1e-4, "misalignment": 2e-4}
+bad = {k: (e[k], v) for k, v in limits.items() if not e[k] <= v}
+print(e)
+sys.exit(1 if bad else 0)
+PY
+"$imanav" run "$root/configs/demo/free-inertial.yaml" --out "$work/run" --log-level warn \
+  --set nodes.sim.params.duration=10 --set "nodes.calibrated_0.params.calibration=$work/calib.yaml" >/dev/null
+test -s "$work/run/calibrated_0.csv"
+echo "calibration CLI: session -> calibrate -> pipeline ok"
