@@ -1,0 +1,111 @@
+// The fusion node plugins in the paper comparison graphs (configs/paper/),
+// run through the imanav binary on a short stretch of the paper flight.
+#include <sys/wait.h>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <regex>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* const kPipelines[] = {"gps_only", "single_imu_gps", "three_layer", "three_layer_faithful", "virtual_imu"};
+
+fs::path freshDir(const std::string& name) {
+  static std::mt19937_64 rng(std::random_device{}());
+  auto dir = fs::temp_directory_path() / ("imanav-layers-" + name + "-" + std::to_string(rng()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string config(const std::string& name) { return std::string(IMANAV_SOURCE_DIR) + "/configs/paper/" + name; }
+
+// Runs `imanav run CONFIG --out OUT ARGS` over `seconds` of flight; returns summary.json.
+std::string run(const std::string& cfg, const fs::path& out, const std::string& args, double seconds = 60.0) {
+  const fs::path log = out.string() + ".log";
+  const std::string cmd = std::string(IMANAV_BINARY_DIR) + "/bin/imanav run " + config(cfg) + " --out " + out.string() +
+                          " --set vars.duration=" + std::to_string(seconds) +
+                          " --set nodes.metrics.params.series=false " + args + " > " + log.string() + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  INFO(readFile(log));
+  REQUIRE(WIFEXITED(status));
+  REQUIRE(WEXITSTATUS(status) == 0);
+  REQUIRE(fs::exists(out / "summary.json"));
+  return readFile(out / "summary.json");
+}
+
+// `field` of pipeline `name` in summary.json; NaN when absent or null.
+double value(const std::string& json, const std::string& name, const std::string& field) {
+  const std::regex block("\"" + name + "\": \\{([^}]*)\\}");
+  std::smatch m;
+  if (!std::regex_search(json, m, block)) return std::nan("");
+  const std::string body = m[1];
+  const std::regex number("\"" + field + "\": ([-+0-9.eE]+)");
+  std::smatch n;
+  if (!std::regex_search(body, n, number)) return std::nan("");
+  return std::stod(n[1]);
+}
+
+}  // namespace
+
+TEST_CASE("compare.yaml runs every pipeline with finite errors", "[layers]") {
+  const fs::path out = freshDir("compare");
+  const std::string json = run("compare.yaml", out / "run", "");
+  for (const char* p : kPipelines) {
+    INFO(p << "\n" << json);
+    CHECK(std::isfinite(value(json, p, "velocity_rmse")));
+    CHECK(std::isfinite(value(json, p, "horizontal_rmse")));
+    CHECK(value(json, p, "samples") > 0);
+  }
+  // The GPS-aided IMA beats GPS alone (docs/fusion.md: ~4x in velocity).
+  INFO(json);
+  CHECK(value(json, "three_layer", "velocity_rmse") < 0.5 * value(json, "gps_only", "velocity_rmse"));
+  CHECK(value(json, "three_layer", "horizontal_rmse") < value(json, "gps_only", "horizontal_rmse"));
+}
+
+TEST_CASE("each single-pipeline file runs alone", "[layers]") {
+  const fs::path out = freshDir("single");
+  for (const char* p : kPipelines) {
+    INFO(p);
+    const std::string json = run(std::string(p) + ".yaml", out / p, "", 20.0);
+    CHECK(std::isfinite(value(json, p, "velocity_rmse")));
+  }
+}
+
+TEST_CASE("three_layer with ukf, ekf, ckf, srukf gives the same accuracy", "[layers]") {
+  // Stated tolerance: 2 % relative (the engine's test_filter_kinds finds the
+  // estimators equivalent on this linear-measurement problem).
+  constexpr double kTolerance = 0.02;
+  const fs::path out = freshDir("swap");
+  const std::string ref = run("three_layer.yaml", out / "ukf", "--set nodes.three_layer.params.filter=ukf");
+  const double v0 = value(ref, "three_layer", "velocity_rmse"), h0 = value(ref, "three_layer", "horizontal_rmse");
+  REQUIRE(std::isfinite(v0));
+  for (const char* f : {"ekf", "ckf", "srukf"}) {
+    const std::string json = run("three_layer.yaml", out / f, std::string("--set nodes.three_layer.params.filter=") + f);
+    INFO(f << ": " << json << "\nukf: " << ref);
+    CHECK(value(json, "three_layer", "velocity_rmse") == Approx(v0).epsilon(kTolerance));
+    CHECK(value(json, "three_layer", "horizontal_rmse") == Approx(h0).epsilon(kTolerance));
+  }
+}
+
+TEST_CASE("deterministic and threaded executors give identical summaries", "[layers]") {
+  const fs::path out = freshDir("exec");
+  const std::string det = run("compare.yaml", out / "det", "--set executor.type=deterministic", 20.0);
+  const std::string thr = run("compare.yaml", out / "thr", "--set executor.type=threaded", 20.0);
+  CHECK(det == thr);
+}
