@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages imanav needs (only those missing), then
-# configures and builds. Used by run-demo.sh and run-tests.sh.
+# configures and builds. Used by run-main.sh and run-tests.sh.
 #   BUILD_DIR  build folder (default: build)     BUILD_TYPE  (default: Release)
 #   JOBS       parallel build jobs (default: number of cores)
 set -euo pipefail
