@@ -109,3 +109,21 @@ TEST_CASE("deterministic and threaded executors give identical summaries", "[lay
   const std::string thr = run("compare.yaml", out / "thr", "--set executor.type=threaded", 20.0);
   CHECK(det == thr);
 }
+
+TEST_CASE("three_layer reports IMU exclusions and flags degraded solutions", "[layers]") {
+  const fs::path out = freshDir("fault");
+  const std::string p = " --set nodes.three_layer.params.";
+  // Zero relative-error thresholds: the median test excludes IMUs one by one
+  // down to fault_min_included (2).
+  const std::string json = run("three_layer.yaml", out / "run",
+                               p + "fault_attitude_threshold=0" + p + "fault_velocity_threshold=0" + p +
+                                   "fault_position_threshold=0" + p + "fault_spread_factor=0",
+                               10.0);
+  const std::string log = readFile(out.string() + "/run.log");
+  INFO(log);
+  CHECK(log.find("IMU 0 excluded (relative_error_threshold)") != std::string::npos);
+  CHECK(log.find("IMU 3 excluded") == std::string::npos);
+  CHECK(value(json, "three_layer", "degraded") > 0);
+  const std::string clean = run("three_layer.yaml", out / "clean", "", 10.0);
+  CHECK(value(clean, "three_layer", "degraded") == 0);
+}
