@@ -5,6 +5,8 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include "imanav/runtime/plugin.hpp"
 #include "pipeline_metrics.hpp"
@@ -28,6 +30,19 @@ class Metrics final : public Node {
   void configure(NodeContext& ctx) override {
     log_ = ctx.log;
     skip_until_ = fromSeconds(ctx.params.real("skip_initial"));
+    const auto& w = ctx.params.reals("windows");
+    if (w.size() % 2 != 0) {
+      throw ConfigError(ctx.params.where("windows"), "node '" + ctx.id + "': windows needs start, end pairs, got " +
+                                                          std::to_string(w.size()) + " numbers",
+                        "write e.g. windows: [100, 130, 250, 280]");
+    }
+    for (std::size_t k = 0; k < w.size(); k += 2) {
+      if (!(w[k] < w[k + 1])) {
+        throw ConfigError(ctx.params.where("windows"), "node '" + ctx.id + "': window " + std::to_string(k / 2) +
+                                                            " does not end after it starts", "each pair is start < end");
+      }
+      windows_.emplace_back(fromSeconds(w[k]), fromSeconds(w[k + 1]));
+    }
     if (!ctx.output_dir.empty()) {
       summary_path_ = (std::filesystem::path(ctx.output_dir) / ctx.params.text("summary")).string();
       if (ctx.params.flag("series")) {
@@ -46,7 +61,7 @@ class Metrics final : public Node {
     }
     PipelineMetrics& p = pipeline(std::string(n.producer.view()));
     if (n.flags & kNavDegraded) p.countDegraded();
-    if (n.header.t < skip_until_) return;
+    if (n.header.t < skip_until_ || !inWindows(n.header.t)) return;
     const auto truth = truth_.at(n.header.t);
     if (!truth) {
       p.countUnmatched();
@@ -72,6 +87,14 @@ class Metrics final : public Node {
   }
 
  private:
+  bool inWindows(Timestamp t) const {
+    if (windows_.empty()) return true;
+    for (const auto& [a, b] : windows_) {
+      if (t >= a && t <= b) return true;
+    }
+    return false;
+  }
+
   PipelineMetrics& pipeline(const std::string& name) {
     auto it = pipelines_.find(name);
     if (it == pipelines_.end()) {
@@ -87,6 +110,7 @@ class Metrics final : public Node {
   std::string summary_path_;
   std::string series_dir_;
   Timestamp skip_until_ = 0;
+  std::vector<std::pair<Timestamp, Timestamp>> windows_;
   int truth_port_ = 0;
 };
 
@@ -97,6 +121,8 @@ PluginDescriptor describe() {
   d.version = "1.0.0";
   d.summary = "Errors against truth per pipeline (eq. 29): RMSE, max, final; writes summary.json and error series";
   d.params.real("skip_initial").si("s").def(0.0).in(0, 1e6).help("errors before this time are left out of the statistics");
+  d.params.reals("windows").si("s").def(std::vector<double>{}).atLeast(0)
+      .help("only score solutions inside these [start, end] pairs (e.g. GNSS outages); empty = all");
   d.params.flag("series").def(true).help("write errors/<pipeline>.csv with the error over time");
   d.params.text("summary").def("summary.json").help("file name of the summary in the output folder");
   d.ports = {PortSpec::input("truth", MessageType::Nav, "ground truth at the IMU rate"),
