@@ -14,7 +14,10 @@ nodes:
     params: {imu_count: "${imus}", mode: closed_loop}
   three_layer_faithful:
     plugin: three_layer
-    params: {imu_count: "${imus}", mode: faithful}
+    # The paper has no fault detection (sec. IV, future work); in open loop the
+    # relative errors grow until the NIS test excludes healthy IMUs
+    # (docs/layers.md), so it is off for the literal reading.
+    params: {imu_count: "${imus}", mode: faithful, fault_detection: false}
   virtual_imu:
     plugin: virtual_imu_gps
     params: {imu_count: "${imus}"}
