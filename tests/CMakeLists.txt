@@ -30,6 +30,9 @@ add_test(NAME plugins_doc_current
   COMMAND ${CMAKE_COMMAND} -DIMANAV=$<TARGET_FILE:imanav> -DDOC=${PROJECT_SOURCE_DIR}/docs/plugins.md
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_plugins_doc.cmake)
 
+add_test(NAME plots_from_run
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plots_check.sh $<TARGET_FILE:imanav> ${CMAKE_BINARY_DIR}/plots-check)
+
 add_test(NAME out_of_tree_plugin
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree/check.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/out-of-tree)
 set_tests_properties(out_of_tree_plugin PROPERTIES TIMEOUT 600)

@@ -10,4 +10,5 @@ export BUILD_DIR=${BUILD_DIR:-$root/build}
 "$root/tools/setup.sh"
 out=${OUT_DIR:-$root/out/paper}
 "$BUILD_DIR/bin/imanav" run "$root/configs/paper/compare.yaml" --out "$out" --log-level warn "$@"
-echo "imanav: Table 2 above; summary.json, per-pipeline CSVs and error series in $out"
+/usr/bin/python3 "$root/tools/plot_run.py" "$out"
+echo "imanav: Table 2 above; summary.json, per-pipeline CSVs, error series and plots/ in $out"

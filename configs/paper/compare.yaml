@@ -41,6 +41,7 @@ connections:
   - three_layer.nav -> metrics.nav
   - three_layer_faithful.nav -> metrics.nav
   - virtual_imu.nav -> metrics.nav
+  - sim.truth -> writer.nav
   - gps_only.nav -> writer.nav
   - single_imu_gps.nav -> writer.nav
   - three_layer.nav -> writer.nav

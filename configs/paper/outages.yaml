@@ -40,6 +40,7 @@ connections:
   - three_layer.nav -> metrics_outages.nav
   - three_layer_faithful.nav -> metrics_outages.nav
   - virtual_imu.nav -> metrics_outages.nav
+  - sim.truth -> writer.nav
   - gps_only.nav -> writer.nav
   - single_imu_gps.nav -> writer.nav
   - three_layer.nav -> writer.nav
