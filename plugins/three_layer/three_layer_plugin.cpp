@@ -183,8 +183,7 @@ class ThreeLayerNode final : public imanav::Node {
         d.verdict != fusion::GnssVerdict::kFilterError)
       return;
     std::array<char, 160> text{};
-    std::snprintf(text.data(), text.size(), "GNSS fix %s: NIS %.1f > %.1f (%d dof) %s", fusion::toString(d.verdict),
-                  d.nis, d.threshold, d.dim, d.reason.data());
+    std::snprintf(text.data(), text.size(), "GNSS fix %s: %s", fusion::toString(d.verdict), d.reason.data());
     log_->warn("{:.3f} s: {}", d.t * 1e-9, text.data());
     out.emit(health_port_, imanav::Message(fn::healthMessage(producer_, d.t, health_seq_++, imanav::HealthLevel::Degraded,
                                                              engine_->layers().included_imus, n_, text.data())));

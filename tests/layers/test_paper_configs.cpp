@@ -127,3 +127,13 @@ TEST_CASE("three_layer reports IMU exclusions and flags degraded solutions", "[l
   const std::string clean = run("three_layer.yaml", out / "clean", "", 10.0);
   CHECK(value(clean, "three_layer", "degraded") == 0);
 }
+
+TEST_CASE("three_layer reports gated GNSS fixes", "[layers]") {
+  const fs::path out = freshDir("gate");
+  // A 50 % gate rejects about half of the consistent fixes.
+  run("three_layer.yaml", out / "run", "--set nodes.three_layer.params.gnss_gate_probability=0.5", 10.0);
+  const std::string log = readFile(out.string() + "/run.log");
+  INFO(log);
+  CHECK(log.find("GNSS fix gated: NIS") != std::string::npos);
+  CHECK(log.find("GNSS accepted 0") == std::string::npos);
+}
