@@ -33,6 +33,10 @@ add_test(NAME plugins_doc_current
 add_test(NAME plots_from_run
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plots_check.sh $<TARGET_FILE:imanav> ${CMAKE_BINARY_DIR}/plots-check)
 
+add_test(NAME bench_json COMMAND imanav bench --imus 3 --duration 5 --json)
+set_tests_properties(bench_json PROPERTIES
+  PASS_REGULAR_EXPRESSION "^\\{\"imus\": 3, \"wall_s\": [0-9.]+, \"real_time_factor\": [0-9.]+")
+
 add_test(NAME out_of_tree_plugin
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree/check.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/out-of-tree)
 set_tests_properties(out_of_tree_plugin PROPERTIES TIMEOUT 600)

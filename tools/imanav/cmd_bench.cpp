@@ -1,0 +1,94 @@
+// `imanav bench`: wall time and real-time factor of the paper pipeline
+// (configs/paper/three_layer.yaml: simulator -> three-layer fusion, every
+// layer a UKF -> metrics) for several array sizes, and the fusion cost per
+// IMU epoch with the simulator's own cost subtracted.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "commands.hpp"
+#include "imanav/runtime/data_files.hpp"
+#include "imanav/runtime/executor.hpp"
+#include "imanav/runtime/graph.hpp"
+#include "imanav/runtime/logging.hpp"
+
+namespace imanav::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BenchArgs {
+  std::vector<int> imus;
+  double duration = 600;
+  std::string filter = "ukf";
+  bool json = false;
+};
+
+struct Timing {
+  double wall_s = 0;
+  double data_s = 0;
+  std::uint64_t delivered = 0;
+};
+
+Timing timeGraph(const std::string& file, const std::vector<std::string>& sets, PluginRegistry& registry) {
+  const GraphSpec spec = loadGraphSpec(file, sets);
+  auto graph = Graph::build(spec, registry, BuildOptions{{}, "error"});
+  const RunStats s = makeExecutor(spec.executor)->run(*graph);
+  return {s.wall_seconds, toSeconds(s.last_time - s.first_time), s.delivered};
+}
+
+int runBench(const BenchArgs& a) {
+  const std::string pipeline = findConfigFile("paper/three_layer.yaml");
+  if (pipeline.empty()) throw std::runtime_error("configs/paper/three_layer.yaml not found (" + configSearchPathText() + ")");
+  const fs::path scratch = fs::temp_directory_path() / ("imanav-bench-" + std::to_string(::getpid()));
+  fs::create_directories(scratch);
+  const std::string sim_only = (scratch / "sim-only.yaml").string();
+  std::ofstream(sim_only) << "include: " << (fs::path(pipeline).parent_path() / "base.yaml").string() << "\n"
+                          << "graph: bench-simulator\nconnections:\n  - sim.truth -> metrics.truth\n  - sim.truth -> metrics.nav\n  - sim.truth -> writer.nav\n";
+  logging::configure("error");
+  PluginRegistry registry;
+  loadDefaultPlugins(registry, true);
+  const std::vector<int> sizes = a.imus.empty() ? std::vector<int>{5, 16, 32} : a.imus;
+  if (!a.json) {
+    std::printf("paper pipeline (%s in every layer), %.0f s of data at 100 Hz, one thread\n", a.filter.c_str(), a.duration);
+    std::printf("%6s %10s %12s %14s %18s\n", "imus", "wall [s]", "real time x", "simulator [s]", "fusion [us/epoch]");
+  }
+  for (int n : sizes) {
+    const std::vector<std::string> common = {"vars.imus=" + std::to_string(n), "vars.duration=" + std::to_string(a.duration)};
+    std::vector<std::string> full = common;
+    full.push_back("nodes.three_layer.params.filter=" + a.filter);
+    const Timing whole = timeGraph(pipeline, full, registry);
+    const Timing sim = timeGraph(sim_only, common, registry);
+    const double epochs = whole.data_s * 100.0;
+    const double fusion_us = epochs > 0 ? (whole.wall_s - sim.wall_s) / epochs * 1e6 : 0.0;
+    const double rtf = whole.wall_s > 0 ? whole.data_s / whole.wall_s : 0.0;
+    if (a.json) {
+      std::printf("{\"imus\": %d, \"wall_s\": %.6f, \"real_time_factor\": %.3f, \"simulator_s\": %.6f, \"fusion_us_per_epoch\": %.3f}\n",
+                  n, whole.wall_s, rtf, sim.wall_s, fusion_us);
+    } else {
+      std::printf("%6d %10.3f %12.1f %14.3f %18.1f\n", n, whole.wall_s, rtf, sim.wall_s, fusion_us);
+    }
+  }
+  std::error_code ec;
+  fs::remove_all(scratch, ec);
+  return kExitOk;
+}
+
+void addBenchCommand(CLI::App& app, Action& action) {
+  auto* cmd = app.add_subcommand("bench", "Time the paper pipeline for several IMU counts");
+  auto a = std::make_shared<BenchArgs>();
+  cmd->add_option("--imus", a->imus, "IMU counts to time (default: 5 16 32)")->check(CLI::Range(2, 64));
+  cmd->add_option("--duration", a->duration, "Seconds of the paper flight (default 600)")->check(CLI::Range(1.0, 600.0));
+  cmd->add_option("--filter", a->filter, "Filter plugin of every layer (default ukf)");
+  cmd->add_flag("--json", a->json, "One JSON object per IMU count");
+  cmd->callback([&action, a] { action = [a] { return runBench(*a); }; });
+}
+
+const CommandRegistration kRegistration{"bench", addBenchCommand};
+
+}  // namespace
+
+}  // namespace imanav::cli
