@@ -78,10 +78,7 @@ class SingleImuGpsNode final : public imanav::Node {
   }
 
   void finish() override {
-    if (!initialized_) {
-      throw std::runtime_error("single_imu_gps '" + id_ + "' was never initialised: connect its `init` input (e.g. sim.truth -> " +
-                               id_ + ".init)");
-    }
+    fn::requireInitialized(initialized_, "single_imu_gps", id_);
     if (bad_ > 0) log_->warn("{} IMU samples rejected", bad_);
     log_->info("{} solutions", seq_);
   }

@@ -5,6 +5,7 @@
 // GNSS filter parameters. Adapters only; the maths is in imanav::fusion.
 #include <cstdio>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,15 @@ inline void fillSolution(NavSolution& out, const nav::NavState& x) {
   out.q_nb = x.q_nb;
   out.vel_enu = x.vel_enu;
   out.llh = x.llh;
+}
+
+// End-of-run check of every fusion node: without an `init` message the node
+// never produced anything, which is a wiring mistake, not an empty result.
+inline void requireInitialized(bool initialized, const char* plugin, const std::string& id) {
+  if (!initialized) {
+    throw std::runtime_error(std::string(plugin) + " '" + id + "' was never initialised: connect its `init` input (e.g. sim.truth -> " +
+                             id + ".init)");
+  }
 }
 
 // NavSolution flags for the GNSS decision of this epoch.

@@ -97,10 +97,7 @@ class ThreeLayerNode final : public imanav::Node {
   }
 
   void finish() override {
-    if (!initialized_) {
-      throw std::runtime_error("three_layer '" + id_ + "' was never initialised: connect its `init` input (e.g. sim.truth -> " +
-                               id_ + ".init)");
-    }
+    fn::requireInitialized(initialized_, "three_layer", id_);
     if (incomplete_ > 0) log_->warn("{} incomplete IMU epochs dropped", incomplete_);
     if (bad_ > 0) log_->warn("{} epochs rejected by the engine", bad_);
     log_->info("{} solutions, GNSS accepted {} rejected {}, reference IMU {}", seq_, engine_->gnssAccepted(),

@@ -106,10 +106,7 @@ class VirtualImuGpsNode final : public imanav::Node {
   }
 
   void finish() override {
-    if (!initialized_) {
-      throw std::runtime_error("virtual_imu_gps '" + id_ + "' was never initialised: connect its `init` input (e.g. sim.truth -> " +
-                               id_ + ".init)");
-    }
+    fn::requireInitialized(initialized_, "virtual_imu_gps", id_);
     if (incomplete_ > 0) log_->warn("{} incomplete IMU epochs dropped", incomplete_);
     log_->info("{} solutions", seq_);
   }
