@@ -27,12 +27,13 @@ bool same(const GnssFix& a, const GnssFix& b) {
 bool same(const NavSolution& a, const NavSolution& b) {
   return same(a.header, b.header) && a.producer == b.producer && sameBits(a.q_nb.coeffs(), b.q_nb.coeffs()) &&
          sameBits(a.vel_enu, b.vel_enu) && sameBits(a.llh, b.llh) && sameBits(a.covariance, b.covariance) &&
-         a.flags == b.flags && a.imus_used == b.imus_used;
+         a.flags == b.flags && a.imus_used == b.imus_used && a.imus_mask == b.imus_mask;
 }
 
 bool same(const ErrorStateEstimate& a, const ErrorStateEstimate& b) {
   return same(a.header, b.header) && a.producer == b.producer && a.imu_index == b.imu_index && a.dim == b.dim &&
-         sameBits(a.x, b.x) && sameBits(a.covariance, b.covariance) && a.valid == b.valid;
+         sameBits(a.x, b.x) && sameBits(a.covariance, b.covariance) &&
+         std::memcmp(&a.nis, &b.nis, sizeof a.nis) == 0 && a.valid == b.valid;
 }
 
 bool same(const HealthStatus& a, const HealthStatus& b) {

@@ -51,6 +51,7 @@ enum NavFlags : std::uint32_t {
   kNavGnssAided = 1u << 3,     // a GNSS fix entered this solution
   kNavGnssRejected = 1u << 4,  // a GNSS fix was gated out at this epoch
   kNavTruth = 1u << 5,         // ground truth, not an estimate
+  kNavOffsetUpdated = 1u << 6, // layer 2: second output of an epoch, after eq. (21) took a fix
 };
 
 // A navigation solution: attitude C_b^n, ENU velocity, geodetic position.
@@ -64,6 +65,7 @@ struct NavSolution {
   Eigen::Matrix<double, 9, 9> covariance = Eigen::Matrix<double, 9, 9>::Zero();
   std::uint32_t flags = 0;
   std::uint32_t imus_used = 0;
+  std::uint64_t imus_mask = 0;  // bit i: IMU i entered this solution (0: not stated)
 };
 
 // An error-state estimate with its covariance, as layers 1 and 3 produce.
@@ -76,6 +78,7 @@ struct ErrorStateEstimate {
   Eigen::Matrix<double, kMaxErrorStates, 1> x = Eigen::Matrix<double, kMaxErrorStates, 1>::Zero();
   Eigen::Matrix<double, kMaxErrorStates, kMaxErrorStates> covariance =
       Eigen::Matrix<double, kMaxErrorStates, kMaxErrorStates>::Zero();
+  double nis = 0.0;  // normalised innovation squared of the update behind x (0: none)
   bool valid = true;
 };
 

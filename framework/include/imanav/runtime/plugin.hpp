@@ -15,7 +15,7 @@
 #include "imanav/runtime/ports.hpp"
 
 #ifndef IMANAV_ABI_VERSION
-#define IMANAV_ABI_VERSION 1
+#define IMANAV_ABI_VERSION 2
 #endif
 
 namespace imanav {
