@@ -39,6 +39,32 @@ imanav_library(conformance conformance PUBLIC imanav_core imanav_filters)
 # Off-line IMU-array calibration (docs/calibration.md): plain C++ on the navigation maths.
 imanav_library(calibration calibration PUBLIC imanav_nav Eigen3::Eigen)
 
+# DDS transport (docs/distributed.md): imanav messages over Cyclone DDS topics,
+# middleware only. One IDL per message type in idl/, compiled by idlc at build
+# time into C sources in the build tree; Cyclone DDS stays a private dependency.
+find_package(CycloneDDS 0.10 REQUIRED)
+find_program(IMANAV_IDLC idlc REQUIRED)
+enable_language(C)
+set(imanav_idl_dir ${CMAKE_CURRENT_SOURCE_DIR}/idl)
+set(imanav_idl_out ${CMAKE_CURRENT_BINARY_DIR}/idl)
+file(MAKE_DIRECTORY ${imanav_idl_out})
+file(GLOB imanav_idl_files CONFIGURE_DEPENDS ${imanav_idl_dir}/*.idl)
+set(imanav_idl_sources)
+foreach(idl ${imanav_idl_files})
+  get_filename_component(stem ${idl} NAME_WE)
+  add_custom_command(
+    OUTPUT ${imanav_idl_out}/${stem}.c ${imanav_idl_out}/${stem}.h
+    COMMAND ${IMANAV_IDLC} -I ${imanav_idl_dir} -o ${imanav_idl_out} ${idl}
+    DEPENDS ${imanav_idl_files}
+    COMMENT "idlc ${stem}.idl"
+    VERBATIM)
+  list(APPEND imanav_idl_sources ${imanav_idl_out}/${stem}.c)
+endforeach()
+imanav_library(dds dds PUBLIC imanav_core PRIVATE CycloneDDS::ddsc)
+target_sources(imanav_dds PRIVATE ${imanav_idl_sources})
+target_include_directories(imanav_dds PRIVATE ${imanav_idl_out})
+set_source_files_properties(${imanav_idl_sources} PROPERTIES COMPILE_OPTIONS -w)
+
 install(DIRECTORY include/imanav DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/imanav/configs)
 install(FILES cmake/ImanavPlugin.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/imanav)

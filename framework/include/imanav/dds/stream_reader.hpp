@@ -1,0 +1,62 @@
+#pragma once
+// The reading end of one imanav stream: every writer's samples on one DDS
+// topic, handed out as StreamEvents in order (per writer: data, watermarks
+// and END as written), with gap, loss, QoS and deadline detection.
+//
+// Gaps: the first sample seen from a writer sets its baseline (a reader that
+// joins late does not count what was written before it); afterwards a jump in
+// the writer's sequence numbers yields one Gap event with the missing count,
+// before the sample that follows the gap. A writer that comes back with the
+// same name (a restarted process) is a new incarnation and starts a new
+// baseline.
+//
+// Lost publishers: a writer whose instance loses all writers (process killed,
+// liveliness lease expired, deleted without END) or that is no longer
+// matched yields one PublisherLost event, after all its data already
+// received. A writer that sent END is not lost when it goes away.
+//
+// Samples are taken in batches into buffers allocated once; in the steady
+// state next() does not allocate.
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "imanav/dds/domain.hpp"
+#include "imanav/dds/qos.hpp"
+#include "imanav/dds/stream_event.hpp"
+#include "imanav/runtime/messages.hpp"
+
+namespace imanav::dds {
+
+class StreamReader {
+ public:
+  // Throws std::invalid_argument for an invalid topic name, DdsError when
+  // Cyclone refuses the topic or the reader.
+  StreamReader(Domain& domain, std::string_view topic, MessageType type, const QosSpec& qos);
+  ~StreamReader();
+  StreamReader(const StreamReader&) = delete;
+  StreamReader& operator=(const StreamReader&) = delete;
+
+  // The next event, waiting at most `timeout`. False on timeout or after
+  // interrupt(); `event` is then unchanged.
+  bool next(StreamEvent& event, std::chrono::nanoseconds timeout);
+
+  // Wakes a next() blocked in another thread (it returns false). Thread-safe.
+  void interrupt();
+
+  int matchedWriters() const;
+  // Polls until at least `count` writers matched; false on timeout.
+  bool waitForWriters(int count, std::chrono::milliseconds timeout) const;
+
+  const ReaderStats& stats() const;
+  const std::string& topic() const;
+  MessageType type() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace imanav::dds
