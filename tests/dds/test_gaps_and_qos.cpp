@@ -121,6 +121,23 @@ TEST_CASE("a writer deleted without END is reported lost after its data", "[dds]
   CHECK_FALSE(test::nextEvent(reader, 300ms));
 }
 
+TEST_CASE("a writer that goes away before sending anything is reported lost", "[dds][gaps]") {
+  Domain domain(test::testDomainId(), test::kLoopbackConfig);
+  const std::string topic = test::testTopic("silent");
+  StreamReader reader(domain, topic, MessageType::Imu, QosSpec::replay());
+  {
+    StreamWriter writer(domain, topic, MessageType::Imu, QosSpec::replay(), "silent_writer");
+    REQUIRE(writer.waitForReaders(1, 5s));
+    CHECK_FALSE(test::nextEvent(reader, 200ms));  // the reader notices the match
+  }
+  const auto lost = test::nextEvent(reader, 5s);
+  REQUIRE(lost);
+  CHECK(lost->kind == Kind::PublisherLost);
+  CHECK(lost->writer == 0);
+  CHECK_THAT(std::string(lost->text.view()), Catch::Contains("gone before it sent anything"));
+  CHECK_FALSE(test::nextEvent(reader, 300ms));
+}
+
 TEST_CASE("interrupt wakes a waiting reader", "[dds][round_trip]") {
   Domain domain(test::testDomainId(), test::kLoopbackConfig);
   StreamReader reader(domain, test::testTopic("interrupt"), MessageType::Imu, QosSpec::replay());
@@ -133,4 +150,27 @@ TEST_CASE("interrupt wakes a waiting reader", "[dds][round_trip]") {
   CHECK_FALSE(reader.next(e, 10s));
   waker.join();
   CHECK(std::chrono::steady_clock::now() - start < 5s);
+}
+
+TEST_CASE("a transient_local reader that joins late gets the writer's history", "[dds][qos_mismatch]") {
+  Domain domain(test::testDomainId(), test::kLoopbackConfig);
+  const std::string topic = test::testTopic("late_joiner");
+  QosSpec qos = QosSpec::replay();
+  qos.durability = Durability::TransientLocal;
+  SECTION("keep_all") {}
+  SECTION("keep_last 10") {
+    qos.history = History::KeepLast;
+    qos.depth = 10;
+  }
+  StreamWriter writer(domain, topic, MessageType::Gnss, qos, "early_gnss");
+  for (int i = 0; i < 5; ++i) writer.write(test::sampleMessage(MessageType::Gnss, i));
+  StreamReader reader(domain, topic, MessageType::Gnss, qos);
+  for (int i = 0; i < 5; ++i) {
+    const auto e = test::nextEvent(reader, 5s);
+    REQUIRE(e);
+    REQUIRE(e->kind == Kind::Data);
+    CHECK(e->seq == static_cast<std::uint64_t>(i));
+    CHECK(test::bitDifference(test::sampleMessage(MessageType::Gnss, i), e->message) == "");
+  }
+  CHECK(reader.stats().gaps == 0);
 }

@@ -92,7 +92,8 @@ TEST_CASE("a publisher process that is killed is reported lost", "[dds][multi_pr
   qos.liveliness_lease_s = 1.0;  // the child offers 0.5 s
   StreamReader reader(domain, topic, MessageType::Nav, qos);
   constexpr int kCount = 20;
-  test::ChildProcess child(echoCommand(topic, "nav", kCount, {"--lease", "0.5", "--hold", "30", "--writer", "child/nav"}));
+  test::ChildProcess child(
+      echoCommand(topic, "nav", kCount, {"--lease", "0.5", "--hold", "30", "--writer", "child/nav"}));
   REQUIRE(child.started());
   for (int i = 0; i < kCount; ++i) {
     const auto data = test::nextEvent(reader, 10s, {Kind::Watermark});

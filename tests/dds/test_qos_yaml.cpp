@@ -78,7 +78,8 @@ TEST_CASE("qos YAML errors carry file:line:column and a hint", "[dds][qos]") {
   CHECK_THAT(depth_keep_all, Catch::Contains("hint: depth only applies to history: keep_last"));
 
   const std::string bad_unit = errorOf("qos: {deadline: \"20 m\"}");
-  CHECK_THAT(bad_unit, Catch::Contains("graph.yaml:1:17: error: qos of sim.imu -> ins.imu: deadline: cannot read '20 m'"));
+  CHECK_THAT(bad_unit,
+             Catch::Contains("graph.yaml:1:17: error: qos of sim.imu -> ins.imu: deadline: cannot read '20 m'"));
   CHECK_THAT(errorOf("qos: {liveliness_lease: -1}"), Catch::Contains("liveliness_lease is out of range"));
   CHECK_THAT(errorOf("qos: [reliable]"), Catch::Contains("must be a preset name or a map, got a list"));
 

@@ -21,6 +21,13 @@ NativeQos::NativeQos(const QosSpec& spec) : qos_(dds_create_qos()) {
   }
   dds_qset_durability(qos_, spec.durability == Durability::Volatile ? DDS_DURABILITY_VOLATILE
                                                                     : DDS_DURABILITY_TRANSIENT_LOCAL);
+  if (spec.durability == Durability::TransientLocal) {
+    // What a writer keeps for late joiners follows the durability service
+    // history (Cyclone's default keeps 1 sample): make it the stream's history.
+    dds_qset_durability_service(qos_, 0, spec.history == History::KeepAll ? DDS_HISTORY_KEEP_ALL : DDS_HISTORY_KEEP_LAST,
+                                spec.history == History::KeepAll ? 0 : spec.depth, DDS_LENGTH_UNLIMITED,
+                                DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
+  }
   if (spec.deadline_s > 0) dds_qset_deadline(qos_, duration(spec.deadline_s));
   if (spec.liveliness_lease_s > 0) {
     dds_qset_liveliness(qos_, DDS_LIVELINESS_AUTOMATIC, duration(spec.liveliness_lease_s));

@@ -1,10 +1,12 @@
 #include "imanav/dds/stream_reader.hpp"
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cinttypes>
 #include <cstdio>
 #include <thread>
+#include <vector>
 
 #include <dds/dds.h>
 
@@ -46,7 +48,7 @@ class Entity {
 
 struct StreamReader::State {
   State(Domain& domain, std::string_view topic_name, MessageType message_type, const QosSpec& qos_spec)
-      : topic(topic_name), type(message_type), qos(qos_spec), samples(message_type, kBatch), events(4 * kBatch) {
+      : topic(topic_name), type(message_type), qos(qos_spec), samples(message_type, kBatch), events(2 * kBatch + 8) {
     for (std::size_t i = 0; i < kBatch; ++i) buffers[i] = samples.at(i);
     topic_entity.reset(createTopic(domain, topic, type));
     const NativeQos native(qos);
@@ -54,7 +56,8 @@ struct StreamReader::State {
     reader.reset(checkDds(dds_create_reader(domain.participant(), topic_entity.get(), native.get(), nullptr),
                           "cannot create a " + where + " with qos " + qos.describe()));
     checkDds(dds_set_status_mask(reader.get(), kStatusMask), "status mask of the " + where);
-    read_condition.reset(checkDds(dds_create_readcondition(reader.get(), DDS_ANY_STATE), "read condition of the " + where));
+    read_condition.reset(
+        checkDds(dds_create_readcondition(reader.get(), DDS_ANY_STATE), "read condition of the " + where));
     guard.reset(checkDds(dds_create_guardcondition(domain.participant()), "guard condition of the " + where));
     waitset.reset(checkDds(dds_create_waitset(domain.participant()), "waitset of the " + where));
     checkDds(dds_waitset_attach(waitset.get(), read_condition.get(), 0), "waitset of the " + where);
@@ -79,6 +82,7 @@ struct StreamReader::State {
   ReaderStats stats;
   std::atomic<bool> interrupted{false};
   bool any_maybe_gone = false;
+  std::vector<dds_instance_handle_t> matched;  // publications matched when last looked
 
   StreamEvent& push(StreamEvent::Kind kind, std::uint64_t writer, std::uint64_t seq) {
     StreamEvent& e = events.push();
@@ -165,7 +169,8 @@ struct StreamReader::State {
     }
   }
 
-  void take() {
+  // Takes one batch; returns how many samples it took.
+  std::size_t take() {
     const dds_return_t n = dds_take(reader.get(), buffers.data(), infos.data(), kBatch, kBatch);
     if (n < 0) throw DdsError("DDS take on topic '" + topic + "': " + dds_strretcode(n));
     for (dds_return_t i = 0; i < n; ++i) {
@@ -177,6 +182,7 @@ struct StreamReader::State {
       }
     }
     if (static_cast<std::size_t>(n) < kBatch) settleMaybeGone();
+    return static_cast<std::size_t>(n);
   }
 
   void pollStatuses() {
@@ -217,8 +223,43 @@ struct StreamReader::State {
     if (changes & DDS_SUBSCRIPTION_MATCHED_STATUS) {
       dds_subscription_matched_status_t st{};
       dds_get_subscription_matched_status(reader.get(), &st);
-      if (st.current_count_change < 0) markMaybeGone(writers.byPublication(st.last_publication_handle));
+      onMatchedChanged();
     }
+  }
+
+  // Writers no longer matched are gone; one that never sent anything is
+  // reported at once (writer 0), the others once their data is handed out.
+  void onMatchedChanged() {
+    std::vector<dds_instance_handle_t> now(matched.size() + 8);
+    dds_return_t n = dds_get_matched_publications(reader.get(), now.data(), now.size());
+    if (n > static_cast<dds_return_t>(now.size())) {
+      now.resize(static_cast<std::size_t>(n));
+      n = dds_get_matched_publications(reader.get(), now.data(), now.size());
+    }
+    if (n < 0) return;
+    now.resize(std::min(now.size(), static_cast<std::size_t>(n)));
+    bool unknown_gone = false;
+    for (const dds_instance_handle_t h : matched) {
+      if (std::find(now.begin(), now.end(), h) == now.end() && !writers.byPublication(h)) unknown_gone = true;
+    }
+    // Its samples may still wait in the reader: take them first, so that they
+    // make it known.
+    if (unknown_gone) {
+      while (take() == kBatch) {
+      }
+    }
+    for (const dds_instance_handle_t h : matched) {
+      if (std::find(now.begin(), now.end(), h) != now.end()) continue;
+      if (WriterRecord* r = writers.byPublication(h)) {
+        markMaybeGone(r);
+      } else {
+        char text[256];
+        std::snprintf(text, sizeof text, "a writer on topic '%s' is gone before it sent anything", topic.c_str());
+        push(StreamEvent::Kind::PublisherLost, 0, 0).text = text;
+        ++stats.publishers_lost;
+      }
+    }
+    matched.swap(now);
   }
 
   bool next(StreamEvent& out, std::chrono::nanoseconds timeout) {

@@ -31,7 +31,8 @@ std::string topicName(std::string_view graph, std::string_view node, std::string
                      sanitizeTopicSegment(port);
   if (name.size() > kMaxTopicNameLength) {
     throw std::invalid_argument("DDS topic name '" + name + "' is longer than " +
-                                std::to_string(kMaxTopicNameLength) + " characters; shorten the graph, node or port name");
+                                std::to_string(kMaxTopicNameLength) +
+                                " characters; shorten the graph, node or port name");
   }
   return name;
 }
