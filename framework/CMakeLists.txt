@@ -65,6 +65,10 @@ target_sources(imanav_dds PRIVATE ${imanav_idl_sources})
 target_include_directories(imanav_dds PRIVATE ${imanav_idl_out})
 set_source_files_properties(${imanav_idl_sources} PROPERTIES COMPILE_OPTIONS -w)
 
+# Split graphs over Cyclone DDS (docs/distributed.md): the runtime's
+# Transport on imanav_dds streams.
+imanav_library(deploy deploy PUBLIC imanav_core imanav_dds)
+
 install(DIRECTORY include/imanav DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/imanav/configs)
 install(FILES cmake/ImanavPlugin.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/imanav)

@@ -76,3 +76,9 @@ if(TARGET test_dds)
   add_dependencies(test_dds dds_echo)
   target_compile_definitions(test_dds PRIVATE IMANAV_DDS_ECHO="$<TARGET_FILE:dds_echo>")
 endif()
+
+# Split graphs over DDS (docs/distributed.md): `imanav launch` end to end.
+imanav_add_test_area(deploy LIBS imanav::core)
+if(TARGET test_deploy)
+  add_dependencies(test_deploy imanav imanav_builtin_plugins test_ticker test_mixer test_recorder)
+endif()

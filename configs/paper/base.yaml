@@ -2,8 +2,7 @@
 # simulated dataset (the paper flight, 5-IMU array with Table 1 errors and
 # MEMS noise, 1 Hz GNSS), the metrics sink (eq. 29: 3-D velocity error,
 # horizontal position error) and a CSV writer. Not runnable alone: every
-# pipeline file includes it and lists all its connections (an included
-# `connections` list is replaced, not extended).
+# pipeline file includes it (connections of included files add up).
 graph: paper
 # duration: seconds of the 600 s paper flight (e.g. --set vars.duration=60).
 vars: {seed: 1, imus: 5, duration: 600}

@@ -1,14 +1,47 @@
-# GPS + IMA, three-layer fusion, closed-loop interpretation (Table 2, "IMA/GPS").
+# GPS + IMA (Table 2, "IMA/GPS"): the three layers of Fig. 2 as separate
+# nodes, closed-loop interpretation (docs/paper-mapping.md):
+#   ins_{i}      strapdown of IMU i (calibrated, eq. 1 inverted)
+#   local_{s}    layer 1, local filter of IMU s against the reference IMU 0
+#   ima          layer 2, eqs. (21)-(23)
+#   three_layer  layer 3, joint filter, eqs. (24)-(28); its `feedback`
+#                re-centres every mechanization and local filter.
+# The same numbers as the single-node engine (three_layer_engine.yaml).
+# Filters: --set "nodes.local_{i+1}.params.filter=ekf" --set nodes.three_layer.params.filter=ekf
 include: base.yaml
 graph: paper-three-layer
 nodes:
+  ins_{i}:
+    plugin: strapdown
+    count: "${imus}"
+    params: {imu_index: "{i}", calibration: "builtin:calibration/paper-table1.yaml"}
+  local_{i+1}:
+    plugin: local_filter
+    count: "${imus - 1}"
+    params: {imu_index: "{i+1}"}
+  ima:
+    plugin: ima_compensation
+    params: {imu_count: "${imus}"}
   three_layer:
-    plugin: three_layer
+    plugin: joint_filter
     params: {imu_count: "${imus}", mode: closed_loop}
 connections:
+  - sim.truth -> ins_{i}.init
+  - sim.imu[{i}] -> ins_{i}.imu
+  - three_layer.feedback -> ins_{i}.reset
+  - ins_{i}.nav -> ima.nav[{i}]
+  - sim.truth -> local_{i+1}.init
+  - sim.imu[{i+1}] -> local_{i+1}.imu
+  - ins_{i+1}.nav -> local_{i+1}.nav
+  - ins_0.nav -> local_{i+1}.reference
+  - three_layer.feedback -> local_{i+1}.reset
+  - local_{i+1}.local -> ima.local
+  - sim.gnss -> ima.gnss
+  - three_layer.feedback -> ima.reset
   - sim.truth -> three_layer.init
   - sim.gnss -> three_layer.gnss
   - sim.imu -> three_layer.imu
+  - ima.ima -> three_layer.ima
+  - ima.compensated -> three_layer.compensated
   - sim.truth -> metrics.truth
   - three_layer.nav -> metrics.nav
   - three_layer.nav -> writer.nav

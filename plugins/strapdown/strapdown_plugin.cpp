@@ -29,6 +29,7 @@ class StrapdownNode final : public imanav::Node {
     producer_ = ctx.id;
     log_ = ctx.log;
     init_port_ = ctx.inputPort("init");
+    reset_port_ = ctx.inputPort("reset");
     nav_port_ = ctx.outputPort("nav");
     imu_index_ = static_cast<std::uint32_t>(p.integer("imu_index"));
     if (!p.text("calibration").empty()) {
@@ -42,13 +43,17 @@ class StrapdownNode final : public imanav::Node {
   void start() override {
     sd_ = nav::Strapdown{};
     if (initial_) sd_.initialize(*initial_);
-    seq_ = bad_ = before_init_ = 0;
+    seq_ = bad_ = before_init_ = resets_ = 0;
     warned_index_ = false;
   }
 
   void process(const imanav::Input& in, imanav::Output& out) override {
     if (in.port == init_port_) {
       if (!sd_.initialized()) initialize(in.as<imanav::NavSolution>());
+      return;
+    }
+    if (in.port == reset_port_) {
+      reset(in.as<imanav::NavSolution>());
       return;
     }
     const auto& s = in.as<imanav::ImuSample>();
@@ -90,7 +95,7 @@ class StrapdownNode final : public imanav::Node {
                                ".init) or set initial_llh_deg");
     }
     if (bad_ > 0) log_->warn("{} bad IMU samples skipped", bad_);
-    log_->info("{} solutions", seq_);
+    log_->info("{} solutions, {} resets from `reset`", seq_, resets_);
   }
 
  private:
@@ -143,6 +148,18 @@ class StrapdownNode final : public imanav::Node {
     log_->info("initialised from '{}' at {:.3f} s", n.producer.view(), n.header.t * 1e-9);
   }
 
+  // Closed loop: the mechanization restarts from the fused solution (the
+  // three-layer feedback, docs/paper-mapping.md); it keeps its own time.
+  void reset(const imanav::NavSolution& n) {
+    if (!sd_.initialized()) return;
+    nav::NavState s = sd_.state();
+    s.q_nb = n.q_nb;
+    s.vel_enu = n.vel_enu;
+    s.llh = n.llh;
+    sd_.resetState(s);
+    ++resets_;
+  }
+
   void badSample(imanav::Timestamp t, nav::StrapdownStatus st) {
     ++bad_;
     if (bad_ <= kMaxLoggedBadSamples) {
@@ -155,12 +172,12 @@ class StrapdownNode final : public imanav::Node {
   std::string id_;
   imanav::ProducerName producer_;
   std::shared_ptr<spdlog::logger> log_;
-  int init_port_ = 0, nav_port_ = 0;
+  int init_port_ = 0, reset_port_ = 2, nav_port_ = 0;
   std::uint32_t imu_index_ = 0;
   std::optional<nav::ImuCalibrator> calibrator_;
   std::optional<nav::NavState> initial_;
   nav::Strapdown sd_;
-  std::uint64_t seq_ = 0, bad_ = 0, before_init_ = 0;
+  std::uint64_t seq_ = 0, bad_ = 0, before_init_ = 0, resets_ = 0;
   bool warned_index_ = false;
 };
 
@@ -181,6 +198,8 @@ imanav::PluginDescriptor describe() {
   d.ports = {
       imanav::PortSpec::input("init", imanav::MessageType::Nav, "first message sets the initial state (e.g. truth)", false),
       imanav::PortSpec::input("imu", imanav::MessageType::Imu, "raw samples of one IMU"),
+      imanav::PortSpec::feedbackInput("reset", imanav::MessageType::Nav,
+                                      "feedback: restart the mechanization from this solution (closed loop)"),
       imanav::PortSpec::output("nav", imanav::MessageType::Nav, "solution at every IMU epoch after initialisation"),
   };
   d.create_node = [] { return std::make_unique<StrapdownNode>(); };

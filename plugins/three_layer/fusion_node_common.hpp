@@ -10,7 +10,9 @@
 #include <vector>
 
 #include "array_calibration.hpp"
+#include "imanav/fusion/fault_detector.hpp"
 #include "imanav/fusion/filter_factory.hpp"
+#include "imanav/fusion/three_layer_config.hpp"
 #include "imanav/fusion/gnss_ins_filter.hpp"
 #include "imanav/nav/imu_config.hpp"
 #include "imanav/runtime/plugin.hpp"
@@ -96,17 +98,61 @@ inline nav::ImuNoiseModel loadNoise(const NodeContext& ctx) {
   return sources::loadParamFile(ctx, "noise", "noise", [](const std::string& f) { return nav::loadImuNoiseModel(f); });
 }
 
-inline void declareCommonParams(ParamSchema& s) {
+// filter, filter_params, calibration, noise: every node that runs an estimator.
+inline void declareEstimatorParams(ParamSchema& s) {
   s.text("filter").def(std::string("ukf")).help("filter plugin of every estimator (ukf, ekf, ckf, srukf, ...)");
   s.map("filter_params").help("parameters of the filter plugin; unset: its defaults");
   s.text("calibration").def(std::string("builtin:calibration/paper-table1.yaml"))
       .help("calibration YAML removed from the raw samples (inverse of eq. 1) before the engine; \"\" = none");
   s.text("noise").def(std::string("builtin:calibration/mems-noise.yaml"))
       .help("stochastic model of one IMU; the filters' Q derive from it (docs/fusion.md)");
+}
+
+// The GNSS/INS filter's options (three_layer, joint_filter and the baselines).
+inline void declareGnssParams(ParamSchema& s) {
   s.flag("gnss_gate").help("chi-square gate on the eq. (26) innovation; unset: the engine preset's value");
   s.real("gnss_gate_probability").in(0.5, 1.0 - 1e-12).help("gate probability (chi-square quantile); unset: preset (0.9999)");
   s.flag("gnss_use_velocity").help("use the GNSS velocity rows of eq. (26); unset: preset (true)");
   s.real("initial_velocity_sigma").si("m/s").atLeast(0).help("P0 of the GNSS filter, velocity; unset: preset (0.1)");
+}
+
+inline void declareCommonParams(ParamSchema& s) {
+  declareEstimatorParams(s);
+  declareGnssParams(s);
+}
+
+// Faulty-IMU detection (fault_detector.hpp): three_layer and ima_compensation.
+inline void declareFaultParams(ParamSchema& s) {
+  const fusion::FaultConfig f;
+  s.flag("fault_detection").def(f.enabled).help("exclude faulty IMUs from eq. (22) (fault_detector.hpp)");
+  s.integer("fault_nis_window").def(std::int64_t{f.nis_window}).in(1, 256).help("local-filter updates in the NIS window");
+  s.real("fault_gate_probability").def(f.gate_probability).in(0.5, 1.0 - 1e-12).help("chi-square probability of the windowed NIS test");
+  s.real("fault_attitude_threshold").si("rad").def(f.attitude_threshold).atLeast(0).help("relative attitude error threshold vs the array median");
+  s.real("fault_velocity_threshold").si("m/s").def(f.velocity_threshold).atLeast(0).help("relative velocity error threshold");
+  s.real("fault_position_threshold").si("m").def(f.position_threshold).atLeast(0).help("relative position error threshold");
+  s.real("fault_spread_factor").def(f.spread_factor).atLeast(0).help("threshold = max(absolute, factor x median deviation)");
+  s.integer("fault_min_included").def(std::int64_t{f.min_included}).in(1, fusion::kMaxImus).help("IMUs always kept in the fusion");
+}
+
+inline fusion::FaultConfig faultConfig(const ParamSet& p) {
+  fusion::FaultConfig c;
+  c.enabled = p.flag("fault_detection");
+  c.nis_window = static_cast<int>(p.integer("fault_nis_window"));
+  c.gate_probability = p.real("fault_gate_probability");
+  c.attitude_threshold = p.real("fault_attitude_threshold");
+  c.velocity_threshold = p.real("fault_velocity_threshold");
+  c.position_threshold = p.real("fault_position_threshold");
+  c.spread_factor = p.real("fault_spread_factor");
+  c.min_included = static_cast<int>(p.integer("fault_min_included"));
+  return c;
+}
+
+// Bits 0..n-1 of `included`.
+inline std::uint64_t imuMask(const bool* included, int n) {
+  std::uint64_t m = 0;
+  for (int i = 0; i < n; ++i)
+    if (included[i]) m |= std::uint64_t{1} << i;
+  return m;
 }
 
 inline void applyGnssParams(const ParamSet& p, fusion::GnssInsConfig& g) {

@@ -44,14 +44,7 @@ class ThreeLayerNode final : public imanav::Node {
     if (p.has("local_bias_window")) c.local_bias_window = p.real("local_bias_window");
     if (p.has("joint_bias_window")) c.joint_bias_window = p.real("joint_bias_window");
     fn::applyGnssParams(p, c.joint);
-    c.fault.enabled = p.flag("fault_detection");
-    c.fault.nis_window = static_cast<int>(p.integer("fault_nis_window"));
-    c.fault.gate_probability = p.real("fault_gate_probability");
-    c.fault.attitude_threshold = p.real("fault_attitude_threshold");
-    c.fault.velocity_threshold = p.real("fault_velocity_threshold");
-    c.fault.position_threshold = p.real("fault_position_threshold");
-    c.fault.spread_factor = p.real("fault_spread_factor");
-    c.fault.min_included = static_cast<int>(p.integer("fault_min_included"));
+    c.fault = fn::faultConfig(p);
     c.local_filter = fn::filterFactory(ctx);
     c.joint_filter = fn::filterFactory(ctx);
     c.calibration = fn::loadCalibration(ctx, n_);
@@ -149,6 +142,7 @@ class ThreeLayerNode final : public imanav::Node {
     sol.flags = imanav::kNavHasAttitude | imanav::kNavHasCovariance | fn::gnssFlags(d, epoch_t_);
     if (used < static_cast<std::uint32_t>(n_)) sol.flags |= imanav::kNavDegraded;
     sol.imus_used = used;
+    sol.imus_mask = mask();
     out.emit(nav_port_, imanav::Message(sol));
 
     imanav::NavSolution ima;
@@ -157,7 +151,15 @@ class ThreeLayerNode final : public imanav::Node {
     ima.producer = ima_producer_;
     ima.flags = imanav::kNavHasAttitude | (used < static_cast<std::uint32_t>(n_) ? imanav::kNavDegraded : 0u);
     ima.imus_used = used;
+    ima.imus_mask = sol.imus_mask;
     out.emit(ima_port_, imanav::Message(ima));
+  }
+
+  std::uint64_t mask() const {
+    std::uint64_t m = 0;
+    for (int i = 0; i < n_; ++i)
+      if (engine_->health(i).included) m |= std::uint64_t{1} << i;
+    return m;
   }
 
   void reportExclusions(imanav::Output& out) {
@@ -207,7 +209,6 @@ imanav::PluginDescriptor describe() {
   d.version = "1.0.0";
   d.summary = "IMA-GPS three-layer fusion (local filters, IMA compensation, joint filter; eqs. 2-28)";
   auto& s = d.params;
-  const fusion::FaultConfig f;
   s.integer("imu_count").def(std::int64_t{5}).in(2, fusion::kMaxImus).help("IMUs in the array (S + 1); each epoch waits for all");
   s.text("mode").def(std::string("closed_loop")).oneOf({"closed_loop", "faithful"})
       .help("closed_loop: working interpretation with feedback; faithful: literal open-loop reading (docs/paper-mapping.md)");
@@ -216,14 +217,7 @@ imanav::PluginDescriptor describe() {
   s.real("recentre_period").si("s").atLeast(0.01).help("closed loop: re-centre the IMUs at least this often; unset: preset (1 s)");
   s.real("local_bias_window").si("s").atLeast(0).help("bias window of the layer-1 Q (docs/fusion.md); unset: preset (1 s)");
   s.real("joint_bias_window").si("s").atLeast(0).help("bias window of the layer-3 Q; unset: preset (10 s)");
-  s.flag("fault_detection").def(f.enabled).help("exclude faulty IMUs from eq. (22) (fault_detector.hpp)");
-  s.integer("fault_nis_window").def(std::int64_t{f.nis_window}).in(1, 256).help("local-filter updates in the NIS window");
-  s.real("fault_gate_probability").def(f.gate_probability).in(0.5, 1.0 - 1e-12).help("chi-square probability of the windowed NIS test");
-  s.real("fault_attitude_threshold").si("rad").def(f.attitude_threshold).atLeast(0).help("relative attitude error threshold vs the array median");
-  s.real("fault_velocity_threshold").si("m/s").def(f.velocity_threshold).atLeast(0).help("relative velocity error threshold");
-  s.real("fault_position_threshold").si("m").def(f.position_threshold).atLeast(0).help("relative position error threshold");
-  s.real("fault_spread_factor").def(f.spread_factor).atLeast(0).help("threshold = max(absolute, factor x median deviation)");
-  s.integer("fault_min_included").def(std::int64_t{f.min_included}).in(1, fusion::kMaxImus).help("IMUs always kept in the fusion");
+  fn::declareFaultParams(s);
   d.ports = {
       imanav::PortSpec::input("init", imanav::MessageType::Nav, "first message sets the initial state of every IMU (e.g. truth)", false),
       imanav::PortSpec::input("gnss", imanav::MessageType::Gnss, "GNSS fixes (eqs. 21, 26)"),

@@ -90,6 +90,13 @@ TEST_CASE("a node emitting before the input time fails the timestamp check") {
   CHECK(findLine(lines, "timestamps_non_decreasing")->measured == 500);
 }
 
+TEST_CASE("a node emitting while handling a feedback input fails the port check") {
+  const auto lines = checkPluginLibrary(bad("test_bad_feedback_node"), quick());
+  INFO(report(lines));
+  CHECK(failed(lines) == Strings{"ports_match_emissions"});
+  CHECK(findLine(lines, "ports_match_emissions")->detail.find("while handling a feedback input") != std::string::npos);
+}
+
 TEST_CASE("a node emitting from finish() fails the end-of-stream check") {
   const auto lines = checkPluginLibrary(bad("test_bad_finish_node"), quick());
   INFO(report(lines));

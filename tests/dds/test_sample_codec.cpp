@@ -68,8 +68,9 @@ TEST_CASE("malformed samples are described, not decoded", "[dds][codec]") {
   SECTION("a string without its NUL") {
     SampleBuffer buffer(MessageType::Nav);
     encodeMessage(NavSolution{}, buffer.at(0));
-    // The producer char array follows the envelope (32 bytes) and the header (16 bytes).
-    std::memset(static_cast<char*>(buffer.at(0)) + 48, 'a', 48);
+    // The producer char array follows the envelope (40 bytes: ids, kind,
+    // watermark, channel, padding) and the header (16 bytes).
+    std::memset(static_cast<char*>(buffer.at(0)) + 56, 'a', 48);
     Message out;
     const char* problem = decodeMessage(MessageType::Nav, buffer.at(0), out);
     REQUIRE(problem != nullptr);

@@ -17,7 +17,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* const kPipelines[] = {"gps_only", "single_imu_gps", "three_layer", "three_layer_faithful", "virtual_imu"};
+const char* const kPipelines[] = {"gps_only",   "single_imu_gps",       "single_imu_inertial", "ima_uncompensated",
+                                  "three_layer", "three_layer_faithful", "virtual_imu"};
+const char* const kFields[] = {"attitude_rmse", "velocity_rmse", "position_rmse", "horizontal_rmse",
+                               "velocity_max", "horizontal_max", "samples"};
 
 fs::path freshDir(const std::string& name) {
   static std::mt19937_64 rng(std::random_device{}());
@@ -92,11 +95,14 @@ TEST_CASE("three_layer with ukf, ekf, ckf, srukf gives the same accuracy", "[lay
   // estimators equivalent on this linear-measurement problem).
   constexpr double kTolerance = 0.02;
   const fs::path out = freshDir("swap");
-  const std::string ref = run("three_layer.yaml", out / "ukf", "--set nodes.three_layer.params.filter=ukf");
+  const auto every = [](const std::string& f) {
+    return "--set nodes.three_layer.params.filter=" + f + " --set 'nodes.local_{i+1}.params.filter=" + f + "'";
+  };
+  const std::string ref = run("three_layer.yaml", out / "ukf", every("ukf"));
   const double v0 = value(ref, "three_layer", "velocity_rmse"), h0 = value(ref, "three_layer", "horizontal_rmse");
   REQUIRE(std::isfinite(v0));
   for (const char* f : {"ekf", "ckf", "srukf"}) {
-    const std::string json = run("three_layer.yaml", out / f, std::string("--set nodes.three_layer.params.filter=") + f);
+    const std::string json = run("three_layer.yaml", out / f, every(f));
     INFO(f << ": " << json << "\nukf: " << ref);
     CHECK(value(json, "three_layer", "velocity_rmse") == Approx(v0).epsilon(kTolerance));
     CHECK(value(json, "three_layer", "horizontal_rmse") == Approx(h0).epsilon(kTolerance));
@@ -110,9 +116,42 @@ TEST_CASE("deterministic and threaded executors give identical summaries", "[lay
   CHECK(det == thr);
 }
 
+TEST_CASE("the layered graph gives the single-node engine's numbers", "[layers]") {
+  // Same operations in the same order: bit-identical, closed loop and faithful.
+  const fs::path out = freshDir("layered");
+  const std::string layered = run("three_layer.yaml", out / "layered", "");
+  const std::string engine = run("three_layer_engine.yaml", out / "engine", "");
+  const std::string faithful = run("three_layer_faithful.yaml", out / "faithful", "");
+  const std::string engine_faithful =
+      run("three_layer_engine.yaml", out / "engine_faithful",
+          "--set nodes.three_layer.params.mode=faithful --set nodes.three_layer.params.fault_detection=false");
+  for (const char* f : kFields) {
+    INFO(f << "\nlayered: " << layered << "\nengine: " << engine);
+    REQUIRE(std::isfinite(value(layered, "three_layer", f)));
+    CHECK(value(layered, "three_layer", f) == value(engine, "three_layer", f));
+    INFO("faithful: " << faithful << "\nengine: " << engine_faithful);
+    REQUIRE(std::isfinite(value(faithful, "three_layer_faithful", f)));
+    CHECK(value(faithful, "three_layer_faithful", f) == value(engine_faithful, "three_layer", f));
+  }
+}
+
+TEST_CASE("the single-node engine reports IMU exclusions and flags degraded solutions", "[layers]") {
+  const fs::path out = freshDir("engine-fault");
+  const std::string p = " --set nodes.three_layer.params.";
+  const std::string json = run("three_layer_engine.yaml", out / "run",
+                               p + "fault_attitude_threshold=0" + p + "fault_velocity_threshold=0" + p +
+                                   "fault_position_threshold=0" + p + "fault_spread_factor=0",
+                               10.0);
+  const std::string log = readFile(out.string() + "/run.log");
+  INFO(log);
+  CHECK(log.find("IMU 0 excluded (relative_error_threshold)") != std::string::npos);
+  CHECK(log.find("IMU 3 excluded") == std::string::npos);
+  CHECK(value(json, "three_layer", "degraded") > 0);
+}
+
 TEST_CASE("three_layer reports IMU exclusions and flags degraded solutions", "[layers]") {
   const fs::path out = freshDir("fault");
-  const std::string p = " --set nodes.three_layer.params.";
+  const std::string p = " --set nodes.ima.params.";
   // Zero relative-error thresholds: the median test excludes IMUs one by one
   // down to fault_min_included (2).
   const std::string json = run("three_layer.yaml", out / "run",

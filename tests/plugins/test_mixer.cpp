@@ -10,8 +10,15 @@ class Mixer final : public imanav::Node {
     gain_ = ctx.params.real("gain");
     name_ = ctx.id;
     nav_ = ctx.outputPort("nav");
+    feedback_ = ctx.inputPort("feedback");
+    emit_on_feedback_ = ctx.params.flag("emit_on_feedback");
   }
   void process(const imanav::Input& in, imanav::Output& out) override {
+    if (in.port == feedback_) {  // state only; emitting here is a fault
+      acc_ = 0.5 * acc_ + 0.25 * in.as<imanav::NavSolution>().vel_enu.x();
+      if (emit_on_feedback_) emitMix(in.time(), 0.0, in.channel, out);
+      return;
+    }
     double v = 0;
     if (const auto* s = std::get_if<imanav::ImuSample>(&in.message)) {
       v = s->specific_force.sum() + 0.5 * s->angular_rate.sum() + s->imu_index;
@@ -21,14 +28,20 @@ class Mixer final : public imanav::Node {
       v = n->vel_enu.sum();
     }
     acc_ = acc_ * gain_ + v + 0.001 * (in.port * 7 + in.channel);
-    imanav::NavSolution o;
-    o.header = {in.time(), seq_++};
-    o.producer.assign(name_);
-    o.vel_enu = {acc_, v, static_cast<double>(in.channel)};
-    out.emit(nav_, o);
+    emitMix(in.time(), v, in.channel, out);
   }
 
  private:
+  void emitMix(imanav::Timestamp t, double v, int channel, imanav::Output& out) {
+    imanav::NavSolution o;
+    o.header = {t, seq_++};
+    o.producer.assign(name_);
+    o.vel_enu = {acc_, v, static_cast<double>(channel)};
+    out.emit(nav_, o);
+  }
+
+  bool emit_on_feedback_ = false;
+  int feedback_ = 3;
   double gain_ = 0.9, acc_ = 0;
   std::uint64_t seq_ = 0;
   std::string name_;
@@ -42,9 +55,11 @@ imanav::PluginDescriptor describe() {
   d.version = "0.1";
   d.summary = "order-sensitive test node";
   d.params.real("gain").def(0.9).in(0, 1).help("memory of the running mix");
+  d.params.flag("emit_on_feedback").def(false).help("misbehave: emit while handling a feedback input");
   d.ports = {imanav::PortSpec::inputs("imu", imanav::MessageType::Imu, "IMU streams", false),
              imanav::PortSpec::input("gnss", imanav::MessageType::Gnss, "fixes", false),
              imanav::PortSpec::inputs("nav", imanav::MessageType::Nav, "solutions", false),
+             imanav::PortSpec::feedbackInput("feedback", imanav::MessageType::Nav, "mixed into the state, no output"),
              imanav::PortSpec::output("nav", imanav::MessageType::Nav, "the mix")};
   d.create_node = [] { return std::make_unique<Mixer>(); };
   return d;

@@ -33,6 +33,25 @@ connections:
   - a_{i}.nav -> rec.nav
 )";
 
+// The diamond with a loop closed through feedback inputs: join's mix flows
+// back into every a_i (and into join itself, from the recorder's side).
+const char* kLoop = R"(graph: loop
+vars: {imus: 3}
+executor: {type: deterministic, queue_capacity: 1024}
+nodes:
+  src: {plugin: test_ticker, params: {channels: "${imus}", count: 300, gnss_every: 5, seed: 4}}
+  a_{i}: {plugin: test_mixer, count: "${imus}", params: {gain: 0.7}}
+  join: {plugin: test_mixer, params: {gain: 0.95}}
+  rec: {plugin: test_recorder}
+connections:
+  - src.imu[{i}] -> a_{i}.imu
+  - a_{i}.nav -> join.nav
+  - src.gnss -> join.gnss
+  - join.nav -> a_{i}.feedback
+  - join.nav -> rec.nav
+  - a_{i}.nav -> rec.nav
+)";
+
 std::string runAndRead(const std::string& file, const std::vector<std::string>& sets, RunStats* stats = nullptr) {
   const auto out = freshDir("out");
   const RunStats s = runGraphFile(file, out.string(), sets);
@@ -141,5 +160,34 @@ connections:
     REQUIRE(!text.empty());
     CHECK(text.back() == '\n');
     CHECK(static_cast<std::uint64_t>(std::count(text.begin(), text.end(), '\n')) * 2 == stats.delivered);
+  }
+}
+
+TEST_CASE("a loop closed through feedback inputs runs, in the same order on both executors", "[executor][feedback]") {
+  const auto file = writeFile(freshDir("loop") / "g.yaml", kLoop);
+  const std::string reference = runAndRead(file, {});
+  REQUIRE(!reference.empty());
+  CHECK(runAndRead(file, {}) == reference);
+  // The feedback changes the a_i mixes: without the loop the output differs.
+  const auto open = writeFile(freshDir("open") / "g.yaml",
+                              std::string(kLoop).replace(std::string(kLoop).find("  - join.nav -> a_{i}.feedback\n"),
+                                                         std::string("  - join.nav -> a_{i}.feedback\n").size(), ""));
+  CHECK(runAndRead(open, {}) != reference);
+  for (const char* capacity : {"2", "5", "1024"}) {
+    INFO("queue capacity " << capacity);
+    CHECK(runAndRead(file, {"executor.type=threaded", std::string("executor.queue_capacity=") + capacity}) == reference);
+  }
+}
+
+TEST_CASE("emitting while handling a feedback input is a runtime fault", "[executor][feedback]") {
+  const auto file = writeFile(freshDir("fbemit") / "g.yaml", kLoop);
+  for (const char* type : {"deterministic", "threaded"}) {
+    INFO(type);
+    try {
+      runAndRead(file, {std::string("executor.type=") + type, "nodes.a_{i}.params.emit_on_feedback=true"});
+      FAIL("no fault raised");
+    } catch (const RuntimeFault& e) {
+      CHECK(std::string(e.what()).find("emitted while handling a feedback input") != std::string::npos);
+    }
   }
 }

@@ -1,7 +1,8 @@
 // `imanav bench`: wall time and real-time factor of the paper pipeline
-// (configs/paper/three_layer.yaml: simulator -> three-layer fusion, every
-// layer a UKF -> metrics) for several array sizes, and the fusion cost per
-// IMU epoch with the simulator's own cost subtracted.
+// (configs/paper/three_layer.yaml: simulator -> the layer nodes, every
+// filter a UKF -> metrics) for several array sizes, the fusion cost per IMU
+// epoch with the simulator's own cost subtracted, and the time per epoch of
+// each layer (mechanizations, layer 1, layer 2, layer 3) from a profiled run.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -27,17 +28,32 @@ struct BenchArgs {
   bool json = false;
 };
 
+// The layers of Fig. 2 by plugin, in the order they are reported.
+const char* const kLayers[][2] = {{"strapdown", "mechanization"},
+                                  {"local_filter", "layer1"},
+                                  {"ima_compensation", "layer2"},
+                                  {"joint_filter", "layer3"}};
+constexpr int kLayerCount = 4;
+
 struct Timing {
   double wall_s = 0;
   double data_s = 0;
   std::uint64_t delivered = 0;
+  double layer_s[kLayerCount] = {};  // profiled runs only
 };
 
-Timing timeGraph(const std::string& file, const std::vector<std::string>& sets, PluginRegistry& registry) {
+Timing timeGraph(const std::string& file, const std::vector<std::string>& sets, PluginRegistry& registry,
+                 bool profile = false) {
   const GraphSpec spec = loadGraphSpec(file, sets);
   auto graph = Graph::build(spec, registry, BuildOptions{{}, "error"});
-  const RunStats s = makeExecutor(spec.executor)->run(*graph);
-  return {s.wall_seconds, toSeconds(s.last_time - s.first_time), s.delivered};
+  RunOptions options;
+  options.profile = profile;
+  const RunStats s = makeExecutor(spec.executor)->run(*graph, options);
+  Timing t{s.wall_seconds, toSeconds(s.last_time - s.first_time), s.delivered, {}};
+  for (std::size_t i = 0; i < s.node_seconds.size(); ++i)
+    for (int l = 0; l < kLayerCount; ++l)
+      if (graph->nodes()[i].plugin->name == kLayers[l][0]) t.layer_s[l] += s.node_seconds[i];
+  return t;
 }
 
 int runBench(const BenchArgs& a) {
@@ -54,22 +70,31 @@ int runBench(const BenchArgs& a) {
   const std::vector<int> sizes = a.imus.empty() ? std::vector<int>{5, 16, 32} : a.imus;
   if (!a.json) {
     std::printf("paper pipeline (%s in every layer), %.0f s of data at 100 Hz, one thread\n", a.filter.c_str(), a.duration);
-    std::printf("%6s %10s %12s %14s %18s\n", "imus", "wall [s]", "real time x", "simulator [s]", "fusion [us/epoch]");
+    std::printf("%6s %10s %12s %14s %18s | %s\n", "imus", "wall [s]", "real time x", "simulator [s]", "fusion [us/epoch]",
+                "us/epoch (profiled run): mechanization, layer 1, layer 2, layer 3");
   }
   for (int n : sizes) {
     const std::vector<std::string> common = {"vars.imus=" + std::to_string(n), "vars.duration=" + std::to_string(a.duration)};
     std::vector<std::string> full = common;
     full.push_back("nodes.three_layer.params.filter=" + a.filter);
+    full.push_back("nodes.local_{i+1}.params.filter=" + a.filter);
     const Timing whole = timeGraph(pipeline, full, registry);
     const Timing sim = timeGraph(sim_only, common, registry);
+    const Timing layers = timeGraph(pipeline, full, registry, true);
     const double epochs = whole.data_s * 100.0;
     const double fusion_us = epochs > 0 ? (whole.wall_s - sim.wall_s) / epochs * 1e6 : 0.0;
     const double rtf = whole.wall_s > 0 ? whole.data_s / whole.wall_s : 0.0;
+    double layer_us[kLayerCount];
+    for (int l = 0; l < kLayerCount; ++l) layer_us[l] = epochs > 0 ? layers.layer_s[l] / epochs * 1e6 : 0.0;
     if (a.json) {
-      std::printf("{\"imus\": %d, \"wall_s\": %.6f, \"real_time_factor\": %.3f, \"simulator_s\": %.6f, \"fusion_us_per_epoch\": %.3f}\n",
+      std::printf("{\"imus\": %d, \"wall_s\": %.6f, \"real_time_factor\": %.3f, \"simulator_s\": %.6f, \"fusion_us_per_epoch\": %.3f, "
+                  "\"layer_us_per_epoch\": {",
                   n, whole.wall_s, rtf, sim.wall_s, fusion_us);
+      for (int l = 0; l < kLayerCount; ++l) std::printf("%s\"%s\": %.3f", l ? ", " : "", kLayers[l][1], layer_us[l]);
+      std::printf("}}\n");
     } else {
-      std::printf("%6d %10.3f %12.1f %14.3f %18.1f\n", n, whole.wall_s, rtf, sim.wall_s, fusion_us);
+      std::printf("%6d %10.3f %12.1f %14.3f %18.1f | %.1f, %.1f, %.1f, %.1f\n", n, whole.wall_s, rtf, sim.wall_s, fusion_us,
+                  layer_us[0], layer_us[1], layer_us[2], layer_us[3]);
     }
   }
   std::error_code ec;

@@ -6,8 +6,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <set>
 
 #include "commands.hpp"
+#include "imanav/deploy/dds_transport.hpp"
+#include "imanav/runtime/deployment.hpp"
 #include "imanav/runtime/executor.hpp"
 #include "imanav/runtime/graph.hpp"
 #include "imanav/runtime/logging.hpp"
@@ -25,21 +28,36 @@ struct RunArgs {
   std::vector<std::string> sets;
   std::string log_level;
   std::string executor;
+  std::string process;  // --process: run only this part of a split graph, over DDS
   int runs = 1;
   bool print_table = true;
 };
+
+// --process NAME must be one of the graph's processes (node `process:` keys, "main" by default).
+void checkProcess(const GraphSpec& spec, const std::string& name) {
+  std::set<std::string> names;
+  for (const auto& n : spec.nodes) names.insert(processOf(n));
+  if (names.count(name)) return;
+  std::string known;
+  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+  throw ConfigError(spec.root->location(), "graph '" + spec.name + "' has no process '" + name + "'",
+                    "its processes: " + known + " (set with `process:` on nodes)");
+}
 
 int runGraph(const RunArgs& a) {
   std::vector<std::string> sets = a.sets;
   if (!a.executor.empty()) sets.push_back("executor.type=" + a.executor);
   const GraphSpec spec = loadGraphSpec(a.file, sets);
   if (!a.log_level.empty()) logging::parseLevel(a.log_level);
+  const bool split = !a.process.empty();
+  if (split) checkProcess(spec, a.process);
   std::string out_dir;
   if (!a.out.empty()) {
     std::filesystem::create_directories(a.out);
     out_dir = std::filesystem::absolute(a.out).string();
-    logging::configure(a.log_level.empty() ? spec.logging.level : a.log_level, out_dir + "/log.txt");
-    std::ofstream(out_dir + "/graph.resolved.yaml") << spec.root->toYaml();
+    const std::string suffix = split && a.process != "main" ? "-" + a.process : "";
+    logging::configure(a.log_level.empty() ? spec.logging.level : a.log_level, out_dir + "/log" + suffix + ".txt");
+    std::ofstream(out_dir + "/graph.resolved" + suffix + ".yaml") << spec.root->toYaml();
   } else {
     logging::configure(a.log_level.empty() ? spec.logging.level : a.log_level);
   }
@@ -63,7 +81,19 @@ int runGraph(const RunArgs& a) {
       std::fflush(stderr);
     };
   }
-  auto executor = makeExecutor(spec.executor);
+  std::unique_ptr<deploy::DdsTransport> transport;
+  std::unique_ptr<Executor> executor;
+  if (split) {
+    // Only this process's nodes, on the threaded executor (watermarks keep
+    // the lockstep across processes); links to the others over DDS.
+    transport = std::make_unique<deploy::DdsTransport>(deploy::DdsTransportOptions{a.process, "", 30.0});
+    Deployment deployment{a.process, transport.get()};
+    executor = makeExecutor(spec.executor, deployment);
+    log->info("process '{}' of graph '{}' over DDS (domain config {})", a.process, spec.name,
+              std::getenv("IMANAV_DDS_CONFIG") ? std::getenv("IMANAV_DDS_CONFIG") : "configs/dds/loopback.xml");
+  } else {
+    executor = makeExecutor(spec.executor);
+  }
   const RunStats stats = executor->run(*graph, options);
   if (tty) std::fprintf(stderr, "\n");
   const double sim = toSeconds(stats.last_time - stats.first_time);
@@ -71,6 +101,9 @@ int runGraph(const RunArgs& a) {
             stats.delivered, sim, stats.wall_seconds, stats.wall_seconds > 0 ? sim / stats.wall_seconds : 0.0,
             stats.dropped ? ", " + std::to_string(stats.dropped) + " dropped (real-time overflow)" : std::string(),
             stats.interrupted ? ", interrupted" : "");
+  if (stats.remote_gaps || stats.remote_lost) {
+    log->warn("links to other processes: {} samples missing, {} producers lost", stats.remote_gaps, stats.remote_lost);
+  }
   if (!out_dir.empty() && a.print_table) {
     const auto summary = std::filesystem::path(out_dir) / "summary.json";
     if (std::filesystem::exists(summary)) std::cout << formatTable2(readRunSummary(summary.string()));
@@ -117,6 +150,8 @@ void addRunCommand(CLI::App& app, Action& action) {
   cmd->add_option("--set", a->sets, "Override a value: dotted.path=value (repeatable)");
   cmd->add_option("--log-level", a->log_level, "trace, debug, info, warn, error, critical or off");
   cmd->add_option("--executor", a->executor, "deterministic (default) or threaded");
+  cmd->add_option("--process", a->process,
+                  "Run only the nodes of this process of a split graph; links to the others over DDS (imanav launch)");
   cmd->add_option("--runs", a->runs, "Run N times with vars.seed = 1..N and average summary.json")->check(CLI::Range(1, 1000));
   cmd->callback([&action, a] { action = [a] { return a->runs > 1 ? runSeeds(*a) : runGraph(*a); }; });
 }

@@ -56,6 +56,11 @@ CheckLine portsMatch(const PluginDescriptor& d, const RunRecord& r, bool is_sour
     }
     const PortSpec& p = *outs[e.port];
     ++per_port[e.port];
+    if (e.in_feedback) {
+      ++bad;
+      note(problems, "emitted on '" + p.name + "' while handling a feedback input (executors refuse this)");
+      continue;
+    }
     if (messageType(e.message) != p.type) {
       ++bad;
       note(problems, "a " + std::string(messageTypeName(messageType(e.message))) + " on port '" + p.name +

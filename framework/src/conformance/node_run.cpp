@@ -13,17 +13,31 @@ class RecordingOutput final : public Output {
  public:
   explicit RecordingOutput(RunRecord& r) : record_(r) {}
   void emit(int port, const Message& m, int channel) override {
-    record_.emissions.push_back({port, channel, m, now_, finished_});
+    record_.emissions.push_back({port, channel, m, now_, finished_, in_feedback_});
   }
   Timestamp now() const override { return now_; }
-  void at(Timestamp t) { now_ = t; }
+  void at(Timestamp t, bool feedback = false) {
+    now_ = t;
+    in_feedback_ = feedback;
+  }
   void finished() { finished_ = true; }
 
  private:
   RunRecord& record_;
   Timestamp now_ = 0;
   bool finished_ = false;
+  bool in_feedback_ = false;
 };
+
+// Whether input port `port` (index among the inputs) is a feedback input.
+bool isFeedbackInput(const PluginDescriptor& d, int port) {
+  int index = 0;
+  for (const auto& p : d.ports) {
+    if (p.direction != PortDirection::Input) continue;
+    if (index++ == port) return p.feedback;
+  }
+  return false;
+}
 
 std::string seconds(Timestamp t) {
   char buf[32];
@@ -150,7 +164,7 @@ RunRecord runNode(const RunSetup& s, const std::vector<SyntheticInput>& inputs, 
   RecordingOutput out(r);
   const bool ran = stage(r, "process", [&] {
     for (const auto& in : inputs) {
-      out.at(header(in.message).t);
+      out.at(header(in.message).t, isFeedbackInput(*s.plugin, in.port));
       inst.node->process(Input{in.port, in.channel, in.message}, out);
       ++r.epochs;
     }

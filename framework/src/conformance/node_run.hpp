@@ -18,6 +18,7 @@ struct Emission {
   Message message;
   Timestamp now = 0;          // executor time when it was emitted
   bool after_finish = false;  // emitted from finish() or stop()
+  bool in_feedback = false;   // emitted while handling a feedback input (PortSpec::feedback)
 };
 
 struct RunRecord {

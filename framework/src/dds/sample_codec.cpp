@@ -199,6 +199,7 @@ void encodeEnvelope(const StreamEnvelope& envelope, void* sample) {
   e.stream_seq = envelope.seq;
   e.kind = static_cast<imanav_dds_idl_StreamKind>(envelope.kind);
   e.watermark = envelope.watermark;
+  e.channel = envelope.channel;
 }
 
 bool decodeEnvelope(const void* sample, StreamEnvelope& envelope) {
@@ -209,6 +210,7 @@ bool decodeEnvelope(const void* sample, StreamEnvelope& envelope) {
   envelope.seq = e.stream_seq;
   envelope.kind = static_cast<StreamKind>(kind);
   envelope.watermark = e.watermark;
+  envelope.channel = e.channel;
   return true;
 }
 

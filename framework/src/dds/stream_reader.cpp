@@ -147,6 +147,7 @@ struct StreamReader::State {
     switch (env.kind) {
       case StreamKind::Data: {
         StreamEvent& e = push(StreamEvent::Kind::Data, env.writer_id, env.seq);
+        e.channel = env.channel;
         if (const char* problem = decodeMessage(type, sample, e.message)) {
           e.kind = StreamEvent::Kind::Malformed;
           e.text = problem;

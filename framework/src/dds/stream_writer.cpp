@@ -30,8 +30,8 @@ StreamWriter::~StreamWriter() {
   dds_delete(topic_entity_);
 }
 
-void StreamWriter::send(StreamKind kind) {
-  encodeEnvelope({writer_id_, seq_, kind, watermark_}, sample_.at(0));
+void StreamWriter::send(StreamKind kind, std::uint32_t channel) {
+  encodeEnvelope({writer_id_, seq_, kind, watermark_, channel}, sample_.at(0));
   const dds_return_t rc = dds_write(writer_, sample_.at(0));
   if (rc == DDS_RETCODE_TIMEOUT) {
     throw DdsError("DDS write on topic '" + topic_ + "' blocked for 10 s: a reliable reader does not keep up");
@@ -40,7 +40,7 @@ void StreamWriter::send(StreamKind kind) {
   ++seq_;
 }
 
-void StreamWriter::write(const Message& message) {
+void StreamWriter::write(const Message& message, std::uint32_t channel) {
   if (closed_) throw std::logic_error("write on the closed DDS stream '" + topic_ + "'");
   if (messageType(message) != type_) {
     throw std::invalid_argument("DDS stream '" + topic_ + "' carries " + std::string(messageTypeName(type_)) +
@@ -51,7 +51,7 @@ void StreamWriter::write(const Message& message) {
                                 topic_ + "' is not after the watermark " + std::to_string(watermark_) + " ns");
   }
   encodeMessage(message, sample_.at(0));
-  send(StreamKind::Data);
+  send(StreamKind::Data, channel);
 }
 
 void StreamWriter::watermark(Timestamp w) {

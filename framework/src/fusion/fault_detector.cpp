@@ -28,7 +28,9 @@ FaultDetector::FaultDetector(int imu_count, const FaultConfig& config)
       ring_pos_(static_cast<std::size_t>(imu_count), 0),
       ring_fill_(static_cast<std::size_t>(imu_count), 0),
       ring_sum_(static_cast<std::size_t>(imu_count), 0.0),
-      scratch_(static_cast<std::size_t>(imu_count * 3), 0.0) {
+      scratch_(static_cast<std::size_t>(imu_count * 3), 0.0),
+      nis_failed_(static_cast<std::size_t>(imu_count), 0),
+      reasons_(static_cast<std::size_t>(imu_count)) {
   if (config.nis_window < 1 || config.nis_window > kMaxWindow)
     throw std::invalid_argument("FaultConfig: nis_window must be in [1, 256]");
   if (!(config.gate_probability > 0.0 && config.gate_probability < 1.0))
@@ -52,6 +54,43 @@ bool FaultDetector::exclude(int i, ExclusionReason reason, Timestamp t, const ch
   h.excluded_at = t;
   std::snprintf(h.detail.data(), h.detail.size(), "%s", detail);
   return true;
+}
+
+bool FaultDetector::assessLocalUpdates(int reference, const bool* ok, const double* nis, Timestamp t,
+                                       std::vector<ImuHealth>& health) {
+  int active = 0, failed = 0;
+  for (int i = 0; i < imu_count_; ++i) {
+    const std::size_t k = static_cast<std::size_t>(i);
+    nis_failed_[k] = 0;
+    if (i == reference || !health[k].included) continue;
+    ++active;
+    if (!ok[i]) {
+      exclude(i, ExclusionReason::kFilterFailure, t, "local filter failed (NaN, non-PD or numerical)", health);
+      continue;
+    }
+    nis_failed_[k] = nisWindowFailed(i, nis[i], health, reasons_[k]) ? 1 : 0;
+    failed += nis_failed_[k];
+  }
+  if (failed == 0) return false;
+  // Elevated: the window sum is past half-way from its expectation to the
+  // threshold. If most local filters are elevated when one fails, their
+  // common element, the reference, is at fault.
+  int elevated = 0;
+  const double expected = 9.0 * config_.nis_window;
+  for (int i = 0; i < imu_count_; ++i) {
+    const ImuHealth& h = health[static_cast<std::size_t>(i)];
+    if (i != reference && h.included && h.window_nis_sum > 0.5 * (expected + h.window_threshold)) ++elevated;
+  }
+  if (elevated >= 2 && 2 * elevated > active) {
+    char detail[kReasonSize];
+    std::snprintf(detail, sizeof detail, "NIS windows of %d of %d local filters elevated together: reference at fault",
+                  elevated, active);
+    return exclude(reference, ExclusionReason::kInnovationOutOfGate, t, detail, health);
+  }
+  for (int i = 0; i < imu_count_; ++i)
+    if (nis_failed_[static_cast<std::size_t>(i)])
+      exclude(i, ExclusionReason::kInnovationOutOfGate, t, reasons_[static_cast<std::size_t>(i)].data(), health);
+  return false;
 }
 
 bool FaultDetector::nisWindowFailed(int i, double nis, std::vector<ImuHealth>& health, Reason& detail) {

@@ -39,8 +39,8 @@ ThreeLayerEngine::ThreeLayerEngine(ThreeLayerConfig config)
       xhat_(static_cast<std::size_t>(n_), Vector9d::Zero()),
       metric_(static_cast<std::size_t>(n_), Vector9d::Zero()),
       included_(new bool[static_cast<std::size_t>(n_)]),
-      nis_failed_(new bool[static_cast<std::size_t>(n_)]),
-      reasons_(static_cast<std::size_t>(n_)),
+      local_ok_(new bool[static_cast<std::size_t>(n_)]),
+      local_nis_(static_cast<std::size_t>(n_), 0.0),
       health_(static_cast<std::size_t>(n_)),
       faults_(n_, config_.fault),
       compensation_(n_, ref_, config_.compensation),
@@ -51,7 +51,7 @@ ThreeLayerEngine::ThreeLayerEngine(ThreeLayerConfig config)
     // Every IMU gets a local filter, so that the reference can be switched
     // without allocating when it is isolated.
     local_[static_cast<std::size_t>(i)] = std::make_unique<LocalFilter>(i, config_.local, config_.local_filter());
-    nis_failed_[i] = false;
+    local_ok_[i] = false;
   }
 }
 
@@ -120,10 +120,13 @@ EngineStatus ThreeLayerEngine::addImu(std::span<const nav::ImuMeasurement> sampl
     return EngineStatus::kPrimed;
   }
   runLocalLayer(dt);
-  fuseAndPredict(dt);
-  if (has_pending_ && pending_.t <= t_) {
-    has_pending_ = false;
-    processGnss(pending_);
+  // A fix held for this epoch enters eq. (21) before the joint prediction, so
+  // that layer 3 predicts and updates about the same Y*_IMA (eq. 23).
+  const bool fix_due = has_pending_ && pending_.t <= t_;
+  has_pending_ = has_pending_ && !fix_due;
+  fuseAndPredict(dt, fix_due ? &pending_ : nullptr);
+  if (fix_due) {
+    jointUpdate(pending_);
   } else if (config_.interpretation == Interpretation::kClosedLoop &&
              toSeconds(t_ - last_recentre_) >= config_.recentre_period - 1e-9) {
     feedback();
@@ -133,47 +136,22 @@ EngineStatus ThreeLayerEngine::addImu(std::span<const nav::ImuMeasurement> sampl
 
 void ThreeLayerEngine::runLocalLayer(double dt) {
   const nav::NavState& ref = nav_[static_cast<std::size_t>(ref_)];
-  int active = 0, failed = 0;
   for (int i = 0; i < n_; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
-    nis_failed_[i] = false;
+    local_ok_[i] = false;
     if (i == ref_ || !health_[k].included) continue;
-    ++active;
     LocalFilter& lf = *local_[k];
     const filters::FilterStatus ps =
         lf.predict(errorContext(prev_nav_[k], sample_[k]), errorContext(nav_[k], sample_[k]), dt);
     LocalUpdate u;
     if (ps.ok()) u = lf.update(nav_[k], ref);
-    if (!ps.ok() || !u.status.ok() || !std::isfinite(u.nis)) {
-      faults_.exclude(i, ExclusionReason::kFilterFailure, t_, "local filter failed (NaN, non-PD or numerical)",
-                      health_);
-      continue;
-    }
-    nis_failed_[i] = faults_.nisWindowFailed(i, u.nis, health_, reasons_[k]);
-    failed += nis_failed_[i] ? 1 : 0;
+    local_ok_[i] = ps.ok() && u.status.ok() && std::isfinite(u.nis);
+    local_nis_[k] = u.nis;
+    if (!local_ok_[i]) continue;
     xhat_[k] = lf.estimate();
     metric_[k] = metricError(xhat_[k], ref.llh);
   }
-  // Elevated: the window sum is past half-way from its expectation to the
-  // threshold. If most local filters are elevated when one fails, their
-  // common element, the reference, is at fault.
-  int elevated = 0;
-  const double expected = 9.0 * config_.fault.nis_window;
-  for (int i = 0; i < n_ && failed > 0; ++i) {
-    const ImuHealth& h = health_[static_cast<std::size_t>(i)];
-    if (i != ref_ && h.included && h.window_nis_sum > 0.5 * (expected + h.window_threshold)) ++elevated;
-  }
-  if (failed > 0 && elevated >= 2 && 2 * elevated > active) {
-    char detail[kReasonSize];
-    std::snprintf(detail, sizeof detail, "NIS windows of %d of %d local filters elevated together: reference at fault",
-                  elevated, active);
-    if (faults_.exclude(ref_, ExclusionReason::kInnovationOutOfGate, t_, detail, health_)) switchReference();
-  } else if (failed > 0) {
-    for (int i = 0; i < n_; ++i)
-      if (nis_failed_[i])
-        faults_.exclude(i, ExclusionReason::kInnovationOutOfGate, t_, reasons_[static_cast<std::size_t>(i)].data(),
-                        health_);
-  }
+  if (faults_.assessLocalUpdates(ref_, local_ok_.get(), local_nis_.data(), t_, health_)) switchReference();
   metric_[static_cast<std::size_t>(ref_)].setZero();
   if (faults_.checkArray(metric_.data(), t_, health_) == ref_) switchReference();
   int count = 0;
@@ -225,9 +203,10 @@ void ThreeLayerEngine::computeFusedSample() {
   }
 }
 
-void ThreeLayerEngine::fuseAndPredict(double dt) {
+void ThreeLayerEngine::fuseAndPredict(double dt, const nav::GnssMeasurement* fix) {
   computeFusedSample();
   const nav::NavState& y_hat = compensation_.fuse(nav_.data(), xhat_.data(), included_.get());  // eq. (22)
+  if (fix) updateOffset(*fix);                                                                  // eq. (21)
   const nav::NavState y_star_ima = compensation_.compensated();                                 // eq. (23)
   joint_->predict(errorContext(joint_prev_nominal_, fused_sample_), errorContext(y_star_ima, fused_sample_), dt);
   joint_prev_nominal_ = y_star_ima;
@@ -237,6 +216,13 @@ void ThreeLayerEngine::fuseAndPredict(double dt) {
   out_.solution = joint_->output(y_star_ima, y_hat);  // eqs. (27)-(28)
   out_.solution.t = t_;
   out_.applied_offset = compensation_.appliedOffset();
+}
+
+void ThreeLayerEngine::updateOffset(const nav::GnssMeasurement& fix) {
+  nav::NavState gps = compensation_.fused();
+  gps.llh = fix.llh;
+  gps.vel_enu = fix.vel_enu;
+  out_.raw_offset = compensation_.updateOffset(nav_.data(), included_.get(), gps);  // eq. (21)
 }
 
 GnssDecision ThreeLayerEngine::addGnss(const nav::GnssMeasurement& fix) {
@@ -262,12 +248,13 @@ GnssDecision ThreeLayerEngine::addGnss(const nav::GnssMeasurement& fix) {
 }
 
 void ThreeLayerEngine::processGnss(const nav::GnssMeasurement& fix) {
-  nav::NavState gps = out_.ima_fused;
-  gps.llh = fix.llh;
-  gps.vel_enu = fix.vel_enu;
-  out_.raw_offset = compensation_.updateOffset(nav_.data(), included_.get(), gps);  // eq. (21)
-  const nav::NavState y_star_ima = compensation_.compensated();                    // eq. (23)
-  last_gnss_ = joint_->update(y_star_ima, fix);                                      // eq. (26)
+  updateOffset(fix);
+  jointUpdate(fix);
+}
+
+void ThreeLayerEngine::jointUpdate(const nav::GnssMeasurement& fix) {
+  const nav::NavState y_star_ima = compensation_.compensated();  // eq. (23)
+  last_gnss_ = joint_->update(y_star_ima, fix);                   // eq. (26)
   if (last_gnss_.verdict == GnssVerdict::kAccepted) {
     ++gnss_accepted_;
   } else {

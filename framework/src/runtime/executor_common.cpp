@@ -1,11 +1,27 @@
 #include "executor_common.hpp"
 
 #include <atomic>
+#include <mutex>
 
 namespace imanav {
 
 namespace {
 std::atomic<bool> g_stop{false};
+std::mutex g_schedule_mutex;
+std::optional<RealtimeSchedule> g_schedule;
+}  // namespace
+
+std::optional<RealtimeSchedule> realtimeSchedule() {
+  std::lock_guard lock(g_schedule_mutex);
+  return g_schedule;
+}
+void setRealtimeSchedule(const RealtimeSchedule& s) {
+  std::lock_guard lock(g_schedule_mutex);
+  if (!g_schedule) g_schedule = s;
+}
+void clearRealtimeSchedule() {
+  std::lock_guard lock(g_schedule_mutex);
+  g_schedule.reset();
 }
 
 void requestStop() { g_stop.store(true); }
@@ -14,7 +30,11 @@ void clearStopRequest() { g_stop.store(false); }
 
 namespace detail {
 
-void checkEmission(const NodeInstance& n, int port, const Message& m, Timestamp now) {
+void checkEmission(const NodeInstance& n, int port, const Message& m, Timestamp now, bool in_feedback) {
+  if (in_feedback) {
+    throw RuntimeFault("node '" + n.spec.id + "' emitted while handling a feedback input; a node may only emit while "
+                       "handling its ordinary inputs (docs/architecture.md)");
+  }
   if (port < 0 || port >= static_cast<int>(n.outputs.size())) {
     throw RuntimeFault("node '" + n.spec.id + "' emitted on output port #" + std::to_string(port) +
                        " but declares " + std::to_string(n.outputs.size()) + " outputs");
@@ -34,17 +54,19 @@ void checkEmission(const NodeInstance& n, int port, const Message& m, Timestamp 
   }
 }
 
-void startAll(Graph& g) {
+void startAll(Graph& g, const std::vector<bool>* local) {
   std::size_t started = 0;
   try {
     for (int i : g.topologicalOrder()) {
-      g.nodes()[i].node->start();
+      if (!local || (*local)[static_cast<std::size_t>(i)]) g.nodes()[i].node->start();
       ++started;
     }
   } catch (...) {
     for (std::size_t k = 0; k < started; ++k) {
+      const int i = g.topologicalOrder()[k];
+      if (local && !(*local)[static_cast<std::size_t>(i)]) continue;
       try {
-        g.nodes()[g.topologicalOrder()[k]].node->stop();
+        g.nodes()[i].node->stop();
       } catch (...) {
       }
     }
@@ -52,8 +74,9 @@ void startAll(Graph& g) {
   }
 }
 
-void stopAll(Graph& g) noexcept {
+void stopAll(Graph& g, const std::vector<bool>* local) noexcept {
   for (int i : g.topologicalOrder()) {
+    if (local && !(*local)[static_cast<std::size_t>(i)]) continue;
     try {
       g.nodes()[i].node->stop();
     } catch (const std::exception& e) {

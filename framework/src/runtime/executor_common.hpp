@@ -22,10 +22,13 @@ struct InputIndex {
 };
 
 // Checks an emission against the node's declared ports; throws RuntimeFault.
-void checkEmission(const NodeInstance& n, int port, const Message& m, Timestamp now);
+// `in_feedback`: the node is handling a feedback input (PortSpec::feedback),
+// where emitting is not allowed.
+void checkEmission(const NodeInstance& n, int port, const Message& m, Timestamp now, bool in_feedback);
 
-// start() every node in topological order; on failure stop() those started.
-void startAll(Graph& g);
-void stopAll(Graph& g) noexcept;
+// start() every node (of `local`, when given) in topological order; on
+// failure stop() those started.
+void startAll(Graph& g, const std::vector<bool>* local = nullptr);
+void stopAll(Graph& g, const std::vector<bool>* local = nullptr) noexcept;
 
 }  // namespace imanav::detail

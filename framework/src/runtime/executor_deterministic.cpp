@@ -14,6 +14,8 @@ class DeterministicExecutor final : public Executor, private Output {
   RunStats run(Graph& graph, const RunOptions& options) override {
     graph_ = &graph;
     stats_ = RunStats{};
+    profile_ = options.profile;
+    if (profile_) stats_.node_seconds.assign(graph.nodes().size(), 0.0);
     const auto wall_start = std::chrono::steady_clock::now();
     indices_.clear();
     for (const auto& n : graph.nodes()) indices_.emplace_back(n);
@@ -41,7 +43,9 @@ class DeterministicExecutor final : public Executor, private Output {
           current_ = src;
           now_ = src_t;
           if (first) stats_.first_time = src_t, first = false;
+          const auto t0 = profile_ ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
           graph.nodes()[src].node->asSource()->emitNext(*this);
+          if (profile_) addBusy(src, t0);
           if (options.progress && (++ticks_ & 0x3ff) == 0) options.progress(now_);
           continue;
         }
@@ -84,14 +88,25 @@ class DeterministicExecutor final : public Executor, private Output {
     current_ = p.node;
     now_ = p.t;
     Input in{p.port, p.channel, slab_[p.slot]};
-    graph_->nodes()[p.node].node->process(in, *this);
+    NodeInstance& n = graph_->nodes()[p.node];
+    handling_feedback_ = n.input_feedback[static_cast<std::size_t>(p.port)];
+    const auto t0 = profile_ ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
+    n.node->process(in, *this);
+    if (profile_) addBusy(p.node, t0);
+    handling_feedback_ = false;
     free_.push_back(p.slot);
     ++stats_.delivered;
   }
 
+  // Time of node i's call since t0 (its emissions into the queue included).
+  void addBusy(int i, std::chrono::steady_clock::time_point t0) {
+    stats_.node_seconds[static_cast<std::size_t>(i)] +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+
   void emit(int port, const Message& m, int channel) override {
     const NodeInstance& n = graph_->nodes()[current_];
-    checkEmission(n, port, m, now_);
+    checkEmission(n, port, m, now_, handling_feedback_);
     ++stats_.emitted;
     const auto& routes = n.outputs[port];
     if (channel >= 0 && channel < static_cast<int>(routes.by_channel.size())) {
@@ -126,6 +141,8 @@ class DeterministicExecutor final : public Executor, private Output {
   std::uint64_t arrival_ = 0;
   std::uint64_t ticks_ = 0;
   int current_ = -1;
+  bool handling_feedback_ = false;
+  bool profile_ = false;
   Timestamp now_ = 0;
 };
 

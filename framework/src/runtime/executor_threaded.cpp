@@ -1,16 +1,23 @@
 // Threaded executor: one thread per node, bounded queues per connection.
 // Each node merges its inputs in (time, input port, channel) order, helped by
 // watermarks ("no message at or before t will follow on this channel"), so it
-// sees exactly the sequence the deterministic executor would give it.
+// sees exactly the sequence the deterministic executor would give it. A
+// channel whose watermark reached the end counts as finished (a node whose
+// ordinary inputs ended still drains its feedback inputs before it closes).
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <exception>
 #include <limits>
 #include <mutex>
+#include <optional>
+#include <set>
 #include <thread>
 #include <vector>
 
 #include "executor_common.hpp"
+#include "imanav/runtime/deployment.hpp"
+#include "imanav/runtime/logging.hpp"
 
 namespace imanav::detail {
 
@@ -54,6 +61,10 @@ struct Channel {
   Ring ring;
   Timestamp watermark = kNever;  // future messages have t > watermark
   bool closed = false;
+  bool feedback = false;  // PortSpec::feedback: not part of the node's emission bound
+  bool lost = false;      // closed because its remote producer was lost (Deployment)
+  bool tell_end = false;  // the node is still to hear of the loss (Node::inputEnded)
+  bool tell_resume = false;
   int port = 0;
   int channel = 0;
   std::uint64_t dropped = 0;
@@ -63,6 +74,7 @@ struct Inbox {
   std::mutex mutex;
   std::condition_variable changed;
   bool consumer_waiting = false;  // the node waits for a channel to become safe
+  Timestamp promised = kNever;    // the node's latest published watermark (or processed time)
   std::vector<Channel> channels;  // by flat input index
 };
 
@@ -71,11 +83,30 @@ struct Link {  // one place a node's output lands
   int flat;
 };
 
+struct SinkLink {  // an output port of a local node read in other processes
+  int port = 0;
+  bool all_channels = false;  // a remote node reads the whole array port
+  std::vector<int> channels;  // else these channels
+  std::unique_ptr<RemoteSink> sink;
+  Timestamp watermark = kNever;
+  bool wants(int channel) const {
+    return all_channels || std::find(channels.begin(), channels.end(), channel) != channels.end();
+  }
+};
+
+struct SourceLink {  // an output port of a remote node read here
+  int node = 0;
+  std::unique_ptr<RemoteSource> source;
+  std::vector<std::vector<Route>> by_channel;  // into local nodes, per channel
+  std::vector<Route> every_channel;            // into local nodes, whole port
+};
+
 }  // namespace
 
 class ThreadedExecutor final : public Executor {
  public:
-  explicit ThreadedExecutor(const ExecutorSpec& spec) : spec_(spec) {}
+  explicit ThreadedExecutor(const ExecutorSpec& spec, const Deployment* deployment = nullptr)
+      : spec_(spec), deployment_(deployment ? std::optional<Deployment>(*deployment) : std::nullopt) {}
 
   RunStats run(Graph& graph, const RunOptions& options) override {
     graph_ = &graph;
@@ -86,6 +117,12 @@ class ThreadedExecutor final : public Executor {
     links_.assign(count, {});
     failure_ = nullptr;
     aborted_ = false;
+    remote_done_ = false;
+    local_.assign(static_cast<std::size_t>(count), true);
+    if (deployment_) {
+      for (int i = 0; i < count; ++i)
+        local_[static_cast<std::size_t>(i)] = processOf(graph.nodes()[i].spec) == deployment_->process;
+    }
     for (auto& n : graph.nodes()) {
       auto inbox = std::make_unique<Inbox>();
       InputIndex idx(n);
@@ -95,6 +132,7 @@ class ThreadedExecutor final : public Executor {
           inbox->channels.emplace_back(static_cast<std::size_t>(spec_.queue_capacity));
           inbox->channels.back().port = static_cast<int>(p);
           inbox->channels.back().channel = c;
+          inbox->channels.back().feedback = n.input_feedback[p];
         }
       }
       inboxes_.push_back(std::move(inbox));
@@ -115,8 +153,10 @@ class ThreadedExecutor final : public Executor {
       for (std::size_t k = 0; k < used.size(); ++k) inboxes_[i]->channels[k].closed = !used[k];
     }
     for (int i = 0; i < count; ++i) {
+      if (!local_[static_cast<std::size_t>(i)]) continue;
       for (const auto& out : graph.nodes()[i].outputs) {
         auto add = [&](const Route& r) {
+          if (!local_[static_cast<std::size_t>(r.node)]) return;
           Link l{r.node, indices_[r.node].flat(r.port, r.channel)};
           for (const auto& e : links_[i]) {
             if (e.node == l.node && e.flat == l.flat) return;
@@ -128,11 +168,26 @@ class ThreadedExecutor final : public Executor {
       }
     }
 
+    makeRemoteLinks(graph);
+
     RunStats stats;
-    startAll(graph);
+    clearRealtimeSchedule();
+    startAll(graph, &local_);
     std::vector<std::thread> threads;
     std::vector<RunStats> per_node(count);
+    std::vector<RunStats> per_source(sources_.size());
+    std::vector<std::thread> readers;
+    for (std::size_t k = 0; k < sources_.size(); ++k) {
+      readers.emplace_back([this, k, &per_source] {
+        try {
+          runRemoteSource(sources_[k], per_source[k]);
+        } catch (...) {
+          fail(std::current_exception());
+        }
+      });
+    }
     for (int i = 0; i < count; ++i) {
+      if (!local_[static_cast<std::size_t>(i)]) continue;
       threads.emplace_back([this, i, &per_node, &options] {
         try {
           if (graph_->nodes()[i].node->asSource()) runSource(i, per_node[i], options);
@@ -143,8 +198,17 @@ class ThreadedExecutor final : public Executor {
       });
     }
     for (auto& t : threads) t.join();
-    stopAll(graph);
+    remote_done_ = true;
+    for (auto& l : sources_) l.source->interrupt();
+    for (auto& t : readers) t.join();
+    stopAll(graph, &local_);
+    sources_.clear();
+    sinks_.clear();
     if (failure_) std::rethrow_exception(failure_);
+    for (const auto& s : per_source) {
+      stats.remote_gaps += s.remote_gaps;
+      stats.remote_lost += s.remote_lost;
+    }
     stats.first_time = kEnd;
     for (const auto& s : per_node) {
       stats.delivered += s.delivered;
@@ -167,16 +231,19 @@ class ThreadedExecutor final : public Executor {
     NodeOutput(ThreadedExecutor& ex, int node, RunStats& stats) : ex_(ex), node_(node), stats_(stats) {}
     void emit(int port, const Message& m, int channel) override {
       const NodeInstance& n = ex_.graph_->nodes()[node_];
-      checkEmission(n, port, m, now_);
+      checkEmission(n, port, m, now_, in_feedback_);
       ++stats_.emitted;
       const auto& routes = n.outputs[port];
       if (channel >= 0 && channel < static_cast<int>(routes.by_channel.size())) {
         for (const Route& r : routes.by_channel[channel]) ex_.push(r, m, stats_);
       }
       for (const Route& r : routes.every_channel) ex_.push(r, m, stats_);
+      for (SinkLink& l : ex_.sinks_[static_cast<std::size_t>(node_)])
+        if (l.port == port && l.wants(channel)) l.sink->write(m, channel);
     }
     Timestamp now() const override { return now_; }
     Timestamp now_ = 0;
+    bool in_feedback_ = false;
 
    private:
     ThreadedExecutor& ex_;
@@ -201,6 +268,7 @@ class ThreadedExecutor final : public Executor {
   bool shouldAbort() const { return aborted_.load(std::memory_order_relaxed); }
 
   void push(const Route& r, const Message& m, RunStats& stats) {
+    if (!local_[static_cast<std::size_t>(r.node)]) return;  // served by a RemoteSink
     Inbox& inbox = *inboxes_[r.node];
     std::unique_lock lock(inbox.mutex);
     Channel& ch = inbox.channels[indices_[r.node].flat(r.port, r.channel)];
@@ -243,6 +311,15 @@ class ThreadedExecutor final : public Executor {
       else continue;
       inbox.changed.notify_all();
     }
+    if (sinks_.empty()) return;
+    for (SinkLink& l : sinks_[static_cast<std::size_t>(i)]) {
+      if (close) {
+        l.sink->close();
+      } else if (w > l.watermark) {
+        l.watermark = w;
+        l.sink->watermark(w);
+      }
+    }
   }
 
   void runSource(int i, RunStats& stats, const RunOptions& options) {
@@ -260,7 +337,10 @@ class ThreadedExecutor final : public Executor {
       }
       const auto t = src.nextTime();
       if (!t) break;
-      if (first) t0 = *t, stats.first_time = *t, first = false;
+      if (first) {
+        t0 = *t, stats.first_time = *t, first = false;
+        if (spec_.realtime) setRealtimeSchedule({wall0, t0, spec_.speed});
+      }
       if (spec_.realtime) {
         const auto due = wall0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                      std::chrono::duration<double>(toSeconds(*t - t0) / spec_.speed));
@@ -278,9 +358,199 @@ class ThreadedExecutor final : public Executor {
 
   int firstSource() const {
     for (int i : graph_->topologicalOrder()) {
-      if (graph_->nodes()[i].node->asSource()) return i;
+      if (graph_->nodes()[i].node->asSource() && local_[static_cast<std::size_t>(i)]) return i;
     }
     return -1;
+  }
+
+  // A pending loss/resume notice of one channel: +1 ended, -1 resumed, 0 none.
+  static int takeNotice(Inbox& inbox, int& port, int& channel) {
+    for (Channel& c : inbox.channels) {
+      if (c.tell_end && c.ring.empty()) {
+        c.tell_end = false;
+        port = c.port, channel = c.channel;
+        return 1;
+      }
+      if (c.tell_resume) {
+        c.tell_resume = false;
+        port = c.port, channel = c.channel;
+        return -1;
+      }
+    }
+    return 0;
+  }
+
+  // The routes of output port p of node i that lead into this process
+  // (into_local) or out of it: per channel, and those of the whole port.
+  struct PortRoutes {
+    int port = 0;
+    std::vector<std::vector<Route>> by_channel;
+    std::vector<Route> every_channel;
+    bool empty() const {
+      if (!every_channel.empty()) return false;
+      for (const auto& c : by_channel)
+        if (!c.empty()) return false;
+      return true;
+    }
+    const Route& first() const {
+      if (!every_channel.empty()) return every_channel.front();
+      for (const auto& c : by_channel)
+        if (!c.empty()) return c.front();
+      throw std::logic_error("PortRoutes::first on an empty set");
+    }
+  };
+
+  std::vector<PortRoutes> portsInto(const Graph& g, int i, bool into_local) const {
+    std::vector<PortRoutes> out;
+    const NodeInstance& n = g.nodes()[i];
+    auto wanted = [&](const Route& r) { return local_[static_cast<std::size_t>(r.node)] == into_local; };
+    for (std::size_t p = 0; p < n.outputs.size(); ++p) {
+      PortRoutes pr;
+      pr.port = static_cast<int>(p);
+      const auto& o = n.outputs[p];
+      pr.by_channel.resize(o.by_channel.size());
+      for (std::size_t k = 0; k < o.by_channel.size(); ++k)
+        for (const Route& r : o.by_channel[k])
+          if (wanted(r)) pr.by_channel[k].push_back(r);
+      for (const Route& r : o.every_channel)
+        if (wanted(r)) pr.every_channel.push_back(r);
+      if (!pr.empty()) out.push_back(std::move(pr));
+    }
+    return out;
+  }
+
+  void makeRemoteLinks(Graph& g) {
+    sinks_.clear();
+    sinks_.resize(g.nodes().size());
+    sources_.clear();
+    if (!deployment_) return;
+    if (!deployment_->transport) throw RuntimeFault("a split graph needs a transport (Deployment::transport)");
+    for (int i = 0; i < static_cast<int>(g.nodes().size()); ++i) {
+      const bool here = local_[static_cast<std::size_t>(i)];
+      for (PortRoutes& pr : portsInto(g, i, !here)) {
+        const ConnectionSpec& c = g.connections()[static_cast<std::size_t>(pr.first().connection)];
+        if (here) {
+          std::set<std::string> readers;
+          SinkLink l;
+          l.port = pr.port;
+          l.all_channels = !pr.every_channel.empty();
+          for (const Route& r : pr.every_channel) readers.insert(processOf(g.nodes()[r.node].spec));
+          for (std::size_t k = 0; k < pr.by_channel.size(); ++k) {
+            if (pr.by_channel[k].empty()) continue;
+            l.channels.push_back(static_cast<int>(k));
+            for (const Route& r : pr.by_channel[k]) readers.insert(processOf(g.nodes()[r.node].spec));
+          }
+          l.sink = deployment_->transport->makeSink(g, i, pr.port, c, static_cast<int>(readers.size()));
+          sinks_[static_cast<std::size_t>(i)].push_back(std::move(l));
+        } else {
+          SourceLink l;
+          l.node = i;
+          l.source = deployment_->transport->makeSource(g, i, pr.port, c);
+          l.by_channel = std::move(pr.by_channel);
+          l.every_channel = std::move(pr.every_channel);
+          sources_.push_back(std::move(l));
+        }
+      }
+    }
+    deployment_->transport->connect();
+  }
+
+  // Calls f(route) for every local route of `link`, or of its channel `channel` only.
+  template <class F>
+  static void forRoutes(const SourceLink& link, int channel, F&& f) {
+    if (channel >= 0) {
+      if (channel < static_cast<int>(link.by_channel.size()))
+        for (const Route& r : link.by_channel[static_cast<std::size_t>(channel)]) f(r);
+    } else {
+      for (const auto& c : link.by_channel)
+        for (const Route& r : c) f(r);
+    }
+    for (const Route& r : link.every_channel) f(r);
+  }
+
+  void runRemoteSource(SourceLink& link, RunStats& stats) {
+    auto log = graph_->nodes()[link.node].context.log;
+    RemoteSource::Event e;
+    bool lost = false;
+    while (!shouldAbort() && !remote_done_) {
+      if (!link.source->next(e, std::chrono::milliseconds(100))) continue;
+      switch (e.kind) {
+        case RemoteSource::Event::Kind::Data:
+          if (lost) lost = !resume(link, header(e.message).t, log);
+          if (!lost) forRoutes(link, e.channel, [&](const Route& r) { push(r, e.message, stats); });
+          break;
+        case RemoteSource::Event::Kind::Watermark:
+          if (!lost) forRoutes(link, -1, [&](const Route& r) { advance(r, e.watermark, false, false); });
+          break;
+        case RemoteSource::Event::Kind::End:
+          forRoutes(link, -1, [&](const Route& r) { advance(r, kEnd, true, false); });
+          return;
+        case RemoteSource::Event::Kind::Lost:
+          ++stats.remote_lost;
+          log->warn("{}: producer lost ({}); its consumers here go on without it", link.source->describe(), e.text);
+          forRoutes(link, -1, [&](const Route& r) { advance(r, kEnd, true, true); });
+          lost = true;
+          break;
+        case RemoteSource::Event::Kind::Gap:
+          stats.remote_gaps += e.missing;
+          log->warn("{}: {} samples missing ({})", link.source->describe(), e.missing, e.text);
+          break;
+      }
+    }
+  }
+
+  // Watermark or end of a channel fed from another process.
+  void advance(const Route& r, Timestamp w, bool close, bool lost) {
+    Inbox& inbox = *inboxes_[r.node];
+    std::lock_guard lock(inbox.mutex);
+    Channel& ch = inbox.channels[indices_[r.node].flat(r.port, r.channel)];
+    if (close) {
+      if (ch.closed) return;
+      ch.closed = true;
+      ch.lost = lost;
+      ch.tell_end = lost;
+    } else if (w > ch.watermark) {
+      ch.watermark = w;
+    } else {
+      return;
+    }
+    inbox.changed.notify_all();
+  }
+
+  // A lost producer came back. Its messages can only continue after what
+  // each consumer has already promised downstream; returns false (and the
+  // message is dropped) while it is not there yet.
+  bool resume(SourceLink& link, Timestamp t, const std::shared_ptr<spdlog::logger>& log) {
+    bool ready = true;
+    forRoutes(link, -1, [&](const Route& r) {
+      Inbox& inbox = *inboxes_[r.node];
+      std::lock_guard lock(inbox.mutex);
+      if (t <= inbox.promised) ready = false;
+    });
+    if (!ready) return false;
+    forRoutes(link, -1, [&](const Route& r) {
+      Inbox& inbox = *inboxes_[r.node];
+      std::lock_guard lock(inbox.mutex);
+      Channel& ch = inbox.channels[indices_[r.node].flat(r.port, r.channel)];
+      ch.closed = ch.lost = ch.tell_end = false;
+      ch.tell_resume = true;
+      ch.watermark = inbox.promised;
+      inbox.changed.notify_all();
+    });
+    log->warn("{}: producer back at {:.3f} s; its consumers take it up again", link.source->describe(), toSeconds(t));
+    return true;
+  }
+
+  // Nothing at or before the returned time can still arrive on the node's
+  // ordinary (non-feedback) inputs, so nothing at or before it can be emitted.
+  static Timestamp ordinaryBound(const Inbox& inbox) {
+    Timestamp low = kEnd;
+    for (const Channel& c : inbox.channels) {
+      if (c.feedback) continue;
+      const Timestamp bound = !c.ring.empty() ? header(c.ring.front()).t - 1 : (c.closed ? kEnd : c.watermark);
+      low = std::min(low, bound);
+    }
+    return low;
   }
 
   void runNode(int i, RunStats& stats) {
@@ -289,9 +559,11 @@ class ThreadedExecutor final : public Executor {
     NodeOutput out(*this, i, stats);
     Message current;
     bool first = true;
+    Timestamp published = kNever;
     for (;;) {
       int pick = -1;
       Timestamp low = kEnd;
+      int notice = 0, notice_port = 0, notice_channel = 0;
       {
         std::unique_lock lock(inbox.mutex);
         for (;;) {
@@ -305,7 +577,7 @@ class ThreadedExecutor final : public Executor {
               all_done = false;
               const Timestamp t = header(ch.ring.front()).t;
               if (pick < 0 || t < best) best = t, pick = static_cast<int>(k);
-            } else if (!ch.closed) {
+            } else if (!ch.closed && ch.watermark != kEnd) {
               all_done = false;
             }
           }
@@ -314,32 +586,49 @@ class ThreadedExecutor final : public Executor {
             break;
           }
           if (pick >= 0) {
+            // A feedback message stamped t precedes ordinary inputs stamped
+            // > t: the channel is safe once everything before `best` is known.
             bool safe = true;
             for (std::size_t k = 0; k < inbox.channels.size(); ++k) {
               const Channel& ch = inbox.channels[k];
-              if (ch.ring.empty() && !ch.closed && ch.watermark < best) {
+              const Timestamp needed = ch.feedback ? best - 1 : best;
+              if (ch.ring.empty() && !ch.closed && ch.watermark < needed) {
                 safe = false;
                 break;
               }
             }
             if (safe) break;
           }
+          // Before waiting, tell consumers what can no longer come from this
+          // node, so that a loop closed through a feedback input moves on.
+          if (const Timestamp bound = ordinaryBound(inbox); bound > published) {
+            published = bound;
+            inbox.promised = std::max(inbox.promised, bound);
+            lock.unlock();
+            publish(i, bound, false);
+            lock.lock();
+            continue;
+          }
           inbox.consumer_waiting = true;
           inbox.changed.notify_all();
           inbox.changed.wait(lock);
           inbox.consumer_waiting = false;
         }
+        if (pick != -1) notice = takeNotice(inbox, notice_port, notice_channel);
         if (pick >= 0) {
           Channel& ch = inbox.channels[pick];
           current = ch.ring.front();
           ch.ring.pop();
           inbox.changed.notify_all();
-          // What this node can still receive bounds what it can still emit.
-          for (const Channel& c : inbox.channels) {
-            const Timestamp bound = !c.ring.empty() ? header(c.ring.front()).t - 1 : (c.closed ? kEnd : c.watermark);
-            low = std::min(low, bound);
-          }
+          low = ordinaryBound(inbox);
+          inbox.promised = std::max(inbox.promised, std::max(header(current).t, low));
         }
+      }
+      if (notice != 0) {  // a remote producer was lost or came back (Deployment)
+        out.in_feedback_ = true;
+        if (notice > 0) n.node->inputEnded(notice_port, notice_channel);
+        else n.node->inputResumed(notice_port, notice_channel);
+        out.in_feedback_ = false;
       }
       if (pick < 0) break;
       const Channel& ch = inbox.channels[pick];
@@ -347,15 +636,25 @@ class ThreadedExecutor final : public Executor {
       if (first) stats.first_time = t, first = false;
       stats.last_time = t;
       out.now_ = t;
+      out.in_feedback_ = ch.feedback;
       n.node->process(Input{ch.port, ch.channel, current}, out);
+      out.in_feedback_ = false;
       ++stats.delivered;
-      publish(i, low, false);
+      if (low > published) {
+        published = low;
+        publish(i, low, false);
+      }
     }
     if (!shouldAbort()) n.node->finish();
     publish(i, kEnd, true);
   }
 
   ExecutorSpec spec_;
+  std::optional<Deployment> deployment_;
+  std::vector<bool> local_;                       // nodes run by this process
+  std::vector<std::vector<SinkLink>> sinks_;      // per node
+  std::vector<SourceLink> sources_;
+  std::atomic<bool> remote_done_{false};
   Graph* graph_ = nullptr;
   std::vector<std::unique_ptr<Inbox>> inboxes_;
   std::vector<InputIndex> indices_;
@@ -375,5 +674,11 @@ std::unique_ptr<Executor> makeExecutor(const ExecutorSpec& spec) {
   if (spec.type == "threaded") return std::make_unique<detail::ThreadedExecutor>(spec);
   return detail::makeDeterministicExecutor();
 }
+
+std::unique_ptr<Executor> makeExecutor(const ExecutorSpec& spec, const Deployment& deployment) {
+  return std::make_unique<detail::ThreadedExecutor>(spec, &deployment);
+}
+
+std::string processOf(const NodeSpec& node) { return node.process.empty() ? "main" : node.process; }
 
 }  // namespace imanav

@@ -99,6 +99,8 @@ std::unique_ptr<Graph> Graph::build(const GraphSpec& spec, PluginRegistry& regis
   for (auto& n : graph->nodes_) {
     n.outputs.resize(portNames(n.plugin->ports, PortDirection::Output).size());
     n.input_channels.assign(portNames(n.plugin->ports, PortDirection::Input).size(), 0);
+    for (const auto& p : n.plugin->ports)
+      if (p.direction == PortDirection::Input) n.input_feedback.push_back(p.feedback);
   }
 
   struct Resolved {
@@ -183,7 +185,8 @@ std::unique_ptr<Graph> Graph::build(const GraphSpec& spec, PluginRegistry& regis
       if (static_cast<int>(out.by_channel.size()) <= k) out.by_channel.resize(k + 1);
       out.by_channel[k].push_back(route);
     }
-    if (std::find(to.upstream.begin(), to.upstream.end(), r.from_node) == to.upstream.end()) to.upstream.push_back(r.from_node);
+    if (!r.to_spec->feedback && std::find(to.upstream.begin(), to.upstream.end(), r.from_node) == to.upstream.end())
+      to.upstream.push_back(r.from_node);
   }
 
   // Required inputs.
@@ -251,7 +254,8 @@ std::unique_ptr<Graph> Graph::build(const GraphSpec& spec, PluginRegistry& regis
       if (c.to.node == graph->nodes_[path[0]].spec.id && c.from.node == graph->nodes_[path[1]].spec.id) where = c.where;
     }
     issues.add(where, "the graph has a cycle: " + text,
-               "connections must form a directed acyclic graph; feedback belongs inside a node");
+               "connections must form a directed acyclic graph; a loop may only close through a feedback input "
+               "(docs/architecture.md)");
   }
   issues.throwIfAny();
   for (int r = 0; r < count; ++r) graph->nodes_[graph->order_[r]].rank = r;

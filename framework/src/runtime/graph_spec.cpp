@@ -33,6 +33,20 @@ std::string formatNumber(double v) {
 
 // ---- includes -------------------------------------------------------------
 
+// Included files merge key by key (the including file wins), except that the
+// `connections` lists add up: included connections first.
+ConfigNodePtr mergeGraphFiles(const ConfigNodePtr& base, const ConfigNodePtr& overlay) {
+  ConfigNodePtr merged = ConfigNode::merge(base, overlay);
+  const ConfigNode::Entry* a = base ? base->entry("connections") : nullptr;
+  const ConfigNode::Entry* b = overlay->entry("connections");
+  if (!a || !b || !a->value->isSequence() || !b->value->isSequence()) return merged;
+  ConfigNodePtr all = ConfigNode::makeSequence(b->value->location());
+  for (const auto& c : a->value->items()) all->append(c);
+  for (const auto& c : b->value->items()) all->append(c);
+  merged->set("connections", all, b->key_location);
+  return merged;
+}
+
 ConfigNodePtr loadWithIncludes(const std::string& path, std::vector<std::string>& stack) {
   const std::string canonical = fs::weakly_canonical(path).string();
   if (std::find(stack.begin(), stack.end(), canonical) != stack.end()) {
@@ -60,12 +74,12 @@ ConfigNodePtr loadWithIncludes(const std::string& path, std::vector<std::string>
         throw ConfigError(f->location(), "included file '" + f->scalar() + "' not found (looked for " + p.string() + ")",
                           "include paths are relative to the including file");
       }
-      merged = ConfigNode::merge(merged, loadWithIncludes(p.string(), stack));
+      merged = mergeGraphFiles(merged, loadWithIncludes(p.string(), stack));
     }
     doc->erase("include");
   }
   stack.pop_back();
-  return merged ? ConfigNode::merge(merged, doc) : doc;
+  return merged ? mergeGraphFiles(merged, doc) : doc;
 }
 
 // ---- overrides ------------------------------------------------------------
@@ -407,6 +421,7 @@ GraphSpec loadGraphSpec(const std::string& file, const std::vector<std::string>&
             vars["i"] = i;
             n.id = substitute(e.key, vars, false, e.key_location);
             n.params = substituteTree(base.params, vars, false);
+            n.process = substitute(base.process, vars, false, e.key_location);
             n.replica = i;
             n.group = e.key;
           } else {

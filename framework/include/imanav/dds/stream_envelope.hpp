@@ -27,6 +27,7 @@ struct StreamEnvelope {
   std::uint64_t seq = 0;         // 0, 1, 2, ... per writer, over data, watermarks and END
   StreamKind kind = StreamKind::Data;
   Timestamp watermark = kNoWatermark;  // the writer's latest watermark, on every sample
+  std::uint32_t channel = 0;     // data: output channel of an array port (one stream per port)
 };
 
 }  // namespace imanav::dds

@@ -28,6 +28,7 @@ struct StreamEvent {
   std::uint64_t writer = 0;
   std::uint64_t seq = 0;
   std::uint64_t missing = 0;
+  std::uint32_t channel = 0;  // Data: the writer's output channel
   Timestamp watermark = 0;
   Message message;
   FixedString<256> text;

@@ -32,7 +32,9 @@ class StreamWriter {
   // t <= the last watermark, std::logic_error after close(), DdsError when
   // DDS fails (a reliable write blocked longer than 10 s by a reader that
   // does not keep up).
-  void write(const Message& message);
+  // `channel`: the output channel of an array port (all channels of a port
+  // share one stream, so their interleaving is kept); 0 otherwise.
+  void write(const Message& message, std::uint32_t channel = 0);
 
   // "No data with t <= w will follow." Throws std::invalid_argument when w is
   // below the previous watermark, std::logic_error after close().
@@ -63,7 +65,7 @@ class StreamWriter {
   void skipSequenceForTesting(std::uint64_t count) { seq_ += count; }
 
  private:
-  void send(StreamKind kind);
+  void send(StreamKind kind, std::uint32_t channel = 0);
 
   std::string topic_;
   MessageType type_;

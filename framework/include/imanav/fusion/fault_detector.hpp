@@ -42,6 +42,14 @@ class FaultDetector {
   // engine decides whether IMU i or the reference, common to every local
   // filter, is at fault). Writes the reason into `detail`.
   bool nisWindowFailed(int i, double nis, std::vector<ImuHealth>& health, Reason& detail);
+  // Tests 1-2 for the local updates of one epoch. For every included IMU
+  // i != reference: ok[i] (its local filter succeeded with a finite NIS) and
+  // nis[i]. Excludes the IMUs whose filter failed and those whose NIS window
+  // failed, unless the windows of most local filters are elevated together:
+  // then the common element, the reference, is excluded instead and true is
+  // returned (the caller switches the reference).
+  bool assessLocalUpdates(int reference, const bool* ok, const double* nis, Timestamp t,
+                          std::vector<ImuHealth>& health);
   // Exclusion for a reason found elsewhere (e.g. mechanization failure).
   bool exclude(int i, ExclusionReason reason, Timestamp t, const char* detail, std::vector<ImuHealth>& health);
   // Test 3 over all included IMUs; metric[i] = H X_i (zero for the reference).
@@ -63,6 +71,8 @@ class FaultDetector {
   std::vector<int> ring_fill_;
   std::vector<double> ring_sum_;
   std::vector<double> scratch_;  // median work space, sized once
+  std::vector<char> nis_failed_; // per IMU, assessLocalUpdates
+  std::vector<Reason> reasons_;  // per IMU, assessLocalUpdates
 };
 
 }  // namespace imanav::fusion

@@ -2,9 +2,11 @@
 // The whole positioning system of Fig. 2 (KF-GINS style driver):
 //   addImu(samples of all IMUs at epoch k) -> mechanization of every IMU,
 //     layer 1 (LocalFilter per s != reference), fault checks, layer 2
-//     (ImaCompensation::fuse, eq. 22), joint-filter prediction, output;
-//   addGnss(fix) -> at the IMU epoch of the fix: eq. (21), eq. (26) update,
-//     eqs. (27)-(28), and in the closed-loop interpretation the feedback.
+//     (ImaCompensation::fuse, eq. 22; at the epoch of a fix also eq. 21),
+//     joint-filter prediction about Y*_IMA (eq. 23), at the epoch of a fix
+//     the eq. (26) update, eqs. (27)-(28), and in the closed-loop
+//     interpretation the feedback;
+//   addGnss(fix) -> held until the IMU epoch with t >= fix.t.
 // Everything is sized at construction; addImu/addGnss do not allocate.
 #include <memory>
 #include <string>
@@ -72,8 +74,10 @@ class ThreeLayerEngine {
 
  private:
   void runLocalLayer(double dt);
-  void fuseAndPredict(double dt);
+  void fuseAndPredict(double dt, const nav::GnssMeasurement* fix);
+  void updateOffset(const nav::GnssMeasurement& fix);
   void processGnss(const nav::GnssMeasurement& fix);
+  void jointUpdate(const nav::GnssMeasurement& fix);
   void feedback();
   void switchReference();
   void computeFusedSample();
@@ -90,8 +94,8 @@ class ThreeLayerEngine {
   std::vector<Vector9d> xhat_;                   // layer-1 estimates (0 for the reference)
   std::vector<Vector9d> metric_;                 // H X hat for the fault test
   std::unique_ptr<bool[]> included_;
-  std::unique_ptr<bool[]> nis_failed_;
-  std::vector<Reason> reasons_;
+  std::unique_ptr<bool[]> local_ok_;             // layer-1 outcome of the epoch
+  std::vector<double> local_nis_;
   std::vector<ImuHealth> health_;
   FaultDetector faults_;
   ImaCompensation compensation_;

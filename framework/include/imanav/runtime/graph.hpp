@@ -31,7 +31,8 @@ struct NodeInstance {
   std::vector<OutputRoutes> outputs;  // per output port
   // input_channels[port] = number of connections into that port
   std::vector<int> input_channels;
-  std::vector<int> upstream;  // node indices feeding this node
+  std::vector<bool> input_feedback;  // per input port: PortSpec::feedback
+  std::vector<int> upstream;  // node indices feeding this node, feedback inputs excepted
 };
 
 struct BuildOptions {

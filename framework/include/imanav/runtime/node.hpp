@@ -79,6 +79,12 @@ class Node {
   // not possible any more (downstream nodes have been told the stream ended).
   virtual void finish() {}
   virtual void stop() {}
+  // An input channel ended early: its producer, in another process, was lost
+  // (docs/distributed.md). Called in order, after that channel's last
+  // message; the node carries on without it (degraded) and may not emit
+  // here. inputResumed: the producer came back; its messages follow.
+  virtual void inputEnded(int port, int channel) {}
+  virtual void inputResumed(int port, int channel) {}
   // Number of channels of a multi output port once configured, or -1 if
   // any index is acceptable.
   virtual int outputChannels(int port) const { return -1; }

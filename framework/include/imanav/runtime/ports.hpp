@@ -18,12 +18,23 @@ struct PortSpec {
   bool multi = false;
   bool required = true;  // inputs only: must be connected
   std::string doc;
+  // Inputs only: carries feedback from downstream (e.g. the fused solution
+  // that re-centres a mechanization). Connections into it may close a loop;
+  // a message stamped t is delivered after the node's inputs stamped <= t
+  // that caused it and before its inputs stamped > t. A node must not emit
+  // while it handles a feedback input (executors raise a RuntimeFault).
+  bool feedback = false;
 
   static PortSpec input(std::string name, MessageType type, std::string doc, bool required = true) {
     return {std::move(name), PortDirection::Input, type, false, required, std::move(doc)};
   }
   static PortSpec inputs(std::string name, MessageType type, std::string doc, bool required = true) {
     return {std::move(name), PortDirection::Input, type, true, required, std::move(doc)};
+  }
+  static PortSpec feedbackInput(std::string name, MessageType type, std::string doc, bool required = false) {
+    PortSpec p{std::move(name), PortDirection::Input, type, false, required, std::move(doc)};
+    p.feedback = true;
+    return p;
   }
   static PortSpec output(std::string name, MessageType type, std::string doc) {
     return {std::move(name), PortDirection::Output, type, false, false, std::move(doc)};

@@ -1,0 +1,16 @@
+# GPS + IMA, the three layers inside one `three_layer` node (ThreeLayerEngine),
+# closed loop; `--set nodes.three_layer.params.mode=faithful` for the literal
+# reading. Same numbers as the layered graph three_layer.yaml (tests/layers).
+include: base.yaml
+graph: paper-three-layer-engine
+nodes:
+  three_layer:
+    plugin: three_layer
+    params: {imu_count: "${imus}", mode: closed_loop}
+connections:
+  - sim.truth -> three_layer.init
+  - sim.gnss -> three_layer.gnss
+  - sim.imu -> three_layer.imu
+  - sim.truth -> metrics.truth
+  - three_layer.nav -> metrics.nav
+  - three_layer.nav -> writer.nav

@@ -1,0 +1,242 @@
+// Fusion plugin `joint_filter`: layer 3 of Wang et al. 2020 (sec. II.D) as
+// its own node (fusion::JointFilter): an error-state filter about the layer-2
+// output Y*_IMA, predicted with the mean calibrated sample of the IMUs in the
+// array (eq. 25, or eq. 3 with 9 states), updated with the GNSS fix (eq. 26),
+// output Y* by eqs. (27)-(28). In the closed-loop reading it sends Y* on
+// `feedback` at every fix (and every recentre_period), which re-centres the
+// mechanizations and restarts the local filters (docs/paper-mapping.md).
+#include <array>
+#include <bitset>
+#include <optional>
+#include <vector>
+
+#include "fusion_node_common.hpp"
+#include "imanav/fusion/joint_filter.hpp"
+#include "imanav/fusion/process_noise.hpp"
+#include "imanav/fusion/three_layer_config.hpp"
+
+namespace {
+
+namespace nav = imanav::nav;
+namespace fusion = imanav::fusion;
+namespace fn = imanav::fusion_nodes;
+
+class JointFilterNode final : public imanav::Node {
+ public:
+  void configure(imanav::NodeContext& ctx) override {
+    const auto& p = ctx.params;
+    id_ = ctx.id;
+    producer_ = ctx.id;
+    log_ = ctx.log;
+    init_port_ = ctx.inputPort("init");
+    gnss_port_ = ctx.inputPort("gnss");
+    imu_port_ = ctx.inputPort("imu");
+    ima_port_ = ctx.inputPort("ima");
+    compensated_port_ = ctx.inputPort("compensated");
+    nav_out_ = ctx.outputPort("nav");
+    feedback_out_ = ctx.outputPort("feedback");
+    health_out_ = ctx.outputPort("health");
+    n_ = static_cast<int>(p.integer("imu_count"));
+    closed_loop_ = p.text("mode") == "closed_loop";
+    // The presets of ThreeLayerEngine (three_layer_config.cpp).
+    const nav::ImuNoiseModel noise = fn::loadNoise(ctx);
+    fusion::ThreeLayerConfig preset = closed_loop_ ? fusion::closedLoopConfig(noise, n_) : fusion::faithfulConfig(noise, n_);
+    fusion::GnssInsConfig g = preset.joint;
+    fn::applyGnssParams(p, g);
+    g.noise = fusion::processNoiseFrom(noise, p.has("joint_bias_window") ? p.real("joint_bias_window") : preset.joint_bias_window,
+                                       1.0 / n_);  // Q of the mean of S + 1 IMUs
+    recentre_period_ = p.has("recentre_period") ? p.real("recentre_period") : preset.recentre_period;
+    calibrators_.clear();
+    for (const auto& e : fn::loadCalibration(ctx, n_)) calibrators_.emplace_back(e);
+    joint_.emplace(g, fn::filterFactory(ctx)());
+    log_->info("{} IMUs, {} ({} states), filter {}", n_, p.text("mode"), joint_->core().dim(), p.text("filter"));
+  }
+
+  void start() override {
+    initialized_ = false;
+    seen_.reset();
+    has_ima_ = has_pending_ = false;
+    imu_t_ = prev_imu_t_ = -1;
+    seq_ = health_seq_ = accepted_ = rejected_ = feedbacks_ = 0;
+  }
+
+  void process(const imanav::Input& in, imanav::Output& out) override {
+    if (in.port == init_port_) {
+      if (!initialized_) initialize(fn::toState(in.as<imanav::NavSolution>()));
+      return;
+    }
+    if (!initialized_) return;
+    if (in.port == gnss_port_) {
+      if (imu_t_ < 0) return;  // before the priming epoch, as ThreeLayerEngine (not ready)
+      pending_ = fn::toMeasurement(in.as<imanav::GnssFix>());
+      has_pending_ = true;  // processed at the first epoch with t >= fix.t
+    } else if (in.port == imu_port_) {
+      collect(in.as<imanav::ImuSample>());
+    } else if (in.port == ima_port_) {
+      y_hat_ = fn::toState(in.as<imanav::NavSolution>());
+      mask_ = in.as<imanav::NavSolution>().imus_mask;
+      used_ = in.as<imanav::NavSolution>().imus_used;
+      has_ima_ = true;
+    } else if (in.port == compensated_port_) {
+      const auto& c = in.as<imanav::NavSolution>();
+      if (!has_ima_ || y_hat_.t != c.header.t || imu_t_ != c.header.t || prev_imu_t_ < 0) {
+        if (unmatched_++ < 10) log_->warn("{:.3f} s: Y*_IMA without the epoch's Y_IMA hat or IMU samples, skipped", c.header.t * 1e-9);
+        return;
+      }
+      has_ima_ = false;
+      runEpoch(fn::toState(c), out);
+    }
+  }
+
+  void finish() override {
+    fn::requireInitialized(initialized_, "joint_filter", id_);
+    if (unmatched_ > 0) log_->warn("{} epochs skipped (inputs did not match)", unmatched_);
+    log_->info("{} solutions, GNSS accepted {} rejected {}, {} feedbacks", seq_, accepted_, rejected_, feedbacks_);
+  }
+
+ private:
+  void initialize(const nav::NavState& initial) {
+    joint_->reset(initial.llh);
+    prev_nominal_ = initial;
+    last_recentre_ = initial.t;
+    initialized_ = true;
+  }
+
+  void collect(const imanav::ImuSample& s) {
+    const int i = static_cast<int>(s.imu_index);
+    if (i < 0 || i >= n_) return;
+    if (s.header.t != imu_t_) {  // a new epoch of samples
+      seen_.reset();
+      prev_imu_t_ = imu_t_;
+      imu_t_ = s.header.t;
+    }
+    nav::ImuMeasurement m = fn::toMeasurement(s);
+    sample_[static_cast<std::size_t>(i)] = calibrators_.empty() ? m : calibrators_[static_cast<std::size_t>(i)].apply(m);
+    seen_.set(static_cast<std::size_t>(i));
+  }
+
+  // Mean calibrated sample of the IMUs in the array (ThreeLayerEngine::computeFusedSample).
+  nav::ImuMeasurement fusedSample() const {
+    Eigen::Vector3d w = Eigen::Vector3d::Zero(), f = Eigen::Vector3d::Zero();
+    int count = 0;
+    for (int i = 0; i < n_; ++i) {
+      const bool in_array = mask_ == 0 || (mask_ >> i) & 1u;
+      if (!in_array || !seen_.test(static_cast<std::size_t>(i))) continue;
+      w += sample_[static_cast<std::size_t>(i)].gyro;
+      f += sample_[static_cast<std::size_t>(i)].accel;
+      ++count;
+    }
+    nav::ImuMeasurement m = sample_[0];
+    m.t = imu_t_;
+    if (count > 0) {
+      m.gyro = w / count;
+      m.accel = f / count;
+    }
+    return m;
+  }
+
+  void runEpoch(const nav::NavState& y_star_ima, imanav::Output& out) {
+    const imanav::Timestamp t = y_star_ima.t;
+    const nav::ImuMeasurement fused = fusedSample();
+    const double dt = imanav::toSeconds(imu_t_ - prev_imu_t_);
+    joint_->predict(fusion::errorContext(prev_nominal_, fused), fusion::errorContext(y_star_ima, fused), dt);  // eq. (25)
+    prev_nominal_ = y_star_ima;
+    nav::NavState solution = joint_->output(y_star_ima, y_hat_);  // eqs. (27)-(28)
+    fusion::GnssDecision d;
+    bool recentre = false;
+    if (has_pending_ && pending_.t <= t) {
+      has_pending_ = false;
+      d = joint_->update(y_star_ima, pending_);  // eq. (26)
+      if (d.verdict == fusion::GnssVerdict::kAccepted) ++accepted_;
+      else ++rejected_;
+      reportGnss(d, t, out);
+      solution = joint_->output(y_star_ima, y_hat_);
+      recentre = closed_loop_;
+    } else if (closed_loop_ && imanav::toSeconds(t - last_recentre_) >= recentre_period_ - 1e-9) {
+      recentre = true;
+    }
+    solution.t = t;
+    imanav::NavSolution sol;
+    fn::fillSolution(sol, solution);
+    sol.header.seq = seq_++;
+    sol.producer = producer_;
+    sol.covariance = joint_->core().covariance9();
+    sol.flags = imanav::kNavHasAttitude | imanav::kNavHasCovariance | fn::gnssFlags(d, t);
+    if (used_ < static_cast<std::uint32_t>(n_)) sol.flags |= imanav::kNavDegraded;
+    sol.imus_used = used_;
+    sol.imus_mask = mask_;
+    out.emit(nav_out_, imanav::Message(sol));
+    if (recentre) {
+      // Closed loop: every IMU restarts from Y*, the joint error is zero again
+      // (ThreeLayerEngine::feedback).
+      joint_->clearError();
+      prev_nominal_ = solution;
+      last_recentre_ = t;
+      ++feedbacks_;
+      out.emit(feedback_out_, imanav::Message(sol));
+    }
+  }
+
+  void reportGnss(const fusion::GnssDecision& d, imanav::Timestamp t, imanav::Output& out) {
+    if (d.verdict != fusion::GnssVerdict::kGated && d.verdict != fusion::GnssVerdict::kInvalid &&
+        d.verdict != fusion::GnssVerdict::kFilterError)
+      return;
+    std::array<char, 160> text{};
+    std::snprintf(text.data(), text.size(), "GNSS fix %s: %s", fusion::toString(d.verdict), d.reason.data());
+    log_->warn("{:.3f} s: {}", d.t * 1e-9, text.data());
+    out.emit(health_out_, imanav::Message(fn::healthMessage(producer_, t, health_seq_++, imanav::HealthLevel::Degraded,
+                                                            static_cast<int>(used_), n_, text.data())));
+  }
+
+  std::string id_;
+  imanav::ProducerName producer_;
+  std::shared_ptr<spdlog::logger> log_;
+  int init_port_ = 0, gnss_port_ = 1, imu_port_ = 2, ima_port_ = 3, compensated_port_ = 4;
+  int nav_out_ = 0, feedback_out_ = 1, health_out_ = 2;
+  int n_ = 5;
+  bool closed_loop_ = true;
+  double recentre_period_ = 1.0;
+  std::vector<nav::ImuCalibrator> calibrators_;
+  std::optional<fusion::JointFilter> joint_;
+  std::array<nav::ImuMeasurement, fusion::kMaxImus> sample_{};
+  std::bitset<fusion::kMaxImus> seen_;
+  nav::NavState y_hat_, prev_nominal_;
+  nav::GnssMeasurement pending_;
+  std::uint64_t mask_ = 0;
+  std::uint32_t used_ = 0;
+  imanav::Timestamp imu_t_ = -1, prev_imu_t_ = -1, last_recentre_ = 0;
+  bool initialized_ = false, has_ima_ = false, has_pending_ = false;
+  std::uint64_t seq_ = 0, health_seq_ = 0, accepted_ = 0, rejected_ = 0, feedbacks_ = 0, unmatched_ = 0;
+};
+
+imanav::PluginDescriptor describe() {
+  imanav::PluginDescriptor d;
+  d.name = "joint_filter";
+  d.kind = imanav::PluginKind::Fusion;
+  d.version = "1.0.0";
+  d.summary = "Layer 3: GPS-IMA joint filter about Y*_IMA (eqs. 24-28), closed-loop feedback";
+  auto& s = d.params;
+  s.integer("imu_count").def(std::int64_t{5}).in(2, fusion::kMaxImus).help("IMUs in the array (S + 1)");
+  s.text("mode").def(std::string("closed_loop")).oneOf({"closed_loop", "faithful"})
+      .help("closed_loop: 9 states and feedback; faithful: 6 states (eq. 24), no gate, open loop (docs/paper-mapping.md)");
+  fn::declareCommonParams(s);
+  s.real("recentre_period").si("s").atLeast(0.01).help("closed loop: re-centre the IMUs at least this often; unset: preset (1 s)");
+  s.real("joint_bias_window").si("s").atLeast(0).help("bias window of the layer-3 Q; unset: preset (10 s)");
+  // At equal timestamps: fix, samples, Y_IMA hat, then Y*_IMA (which runs the epoch).
+  d.ports = {
+      imanav::PortSpec::input("init", imanav::MessageType::Nav, "first message sets the initial state (e.g. truth)"),
+      imanav::PortSpec::input("gnss", imanav::MessageType::Gnss, "GNSS fixes (eq. 26)"),
+      imanav::PortSpec::inputs("imu", imanav::MessageType::Imu, "raw samples of every IMU (the prediction's mean sample)"),
+      imanav::PortSpec::input("ima", imanav::MessageType::Nav, "Y_IMA hat of layer 2 (eq. 22; attitude of eq. 28)"),
+      imanav::PortSpec::input("compensated", imanav::MessageType::Nav, "Y*_IMA of layer 2 (eq. 23)"),
+      imanav::PortSpec::output("nav", imanav::MessageType::Nav, "final solution Y* (eqs. 27-28) at every epoch"),
+      imanav::PortSpec::output("feedback", imanav::MessageType::Nav, "closed loop: Y* when the IMUs are to be re-centred"),
+      imanav::PortSpec::output("health", imanav::MessageType::Health, "one message per rejected GNSS fix"),
+  };
+  d.create_node = [] { return std::make_unique<JointFilterNode>(); };
+  return d;
+}
+
+}  // namespace
+
+IMANAV_PLUGIN(describe)

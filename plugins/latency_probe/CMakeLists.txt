@@ -1,0 +1,1 @@
+imanav_add_plugin(latency_probe SOURCES latency_probe_plugin.cpp)

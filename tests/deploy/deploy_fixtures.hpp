@@ -1,0 +1,59 @@
+#pragma once
+// Helpers for the split-graph tests: run the imanav binary (launch or run),
+// bounded in time, and read what it wrote.
+#include <sys/wait.h>
+
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+
+namespace imanav::test {
+
+namespace fs = std::filesystem;
+
+inline fs::path freshDir(const std::string& name) {
+  static std::mt19937_64 rng(std::random_device{}());
+  auto dir = fs::temp_directory_path() / ("imanav-deploy-" + name + "-" + std::to_string(rng()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+inline std::string readFile(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+inline std::string writeFile(const fs::path& path, const std::string& text) {
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+inline std::string imanavBinary() { return std::string(IMANAV_BINARY_DIR) + "/bin/imanav"; }
+
+// A DDS domain of this test process's own (parallel ctest runs never meet).
+inline int testDomain() { return 1 + static_cast<int>(::getpid() % 200); }
+
+// Runs `imanav ARGS` with a time limit; returns the exit code (124: timeout).
+inline int runImanav(const std::string& args, const fs::path& log, int seconds = 120) {
+  const std::string cmd = "IMANAV_DDS_DOMAIN=" + std::to_string(testDomain()) + " timeout -k 5 " +
+                          std::to_string(seconds) + " " + imanavBinary() + " " + args + " > " + log.string() + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Everything under dir/logs, for failure messages.
+inline std::string allLogs(const fs::path& dir) {
+  std::string text;
+  if (!fs::exists(dir / "logs")) return text;
+  for (const auto& e : fs::directory_iterator(dir / "logs")) text += "== " + e.path().filename().string() + "\n" + readFile(e.path());
+  return text;
+}
+
+}  // namespace imanav::test
