@@ -29,6 +29,10 @@ WGS84_A = 6378137.0
 WGS84_E2 = 6.69437999014e-3
 
 
+# Pipelines of compare.yaml that run without GNSS.
+UNAIDED = {"single_imu_inertial", "ima_uncompensated"}
+
+
 def read_columns(path):
     with open(path, newline="") as f:
         rows = csv.reader(f)
@@ -98,20 +102,29 @@ def main():
         fig.savefig(os.path.join(out, "trajectory.png"), dpi=120)
         plt.close(fig)
         written.append("trajectory.png")
-    fig, axes = plt.subplots(3, 1, figsize=(8, 8), sharex=True)
-    for name, cols in series.items():
-        axes[0].plot(cols["t_s"], [math.degrees(v) for v in cols["att_e_rad"]], label=name, linewidth=0.8)
-        axes[1].plot(cols["t_s"], cols["vel_e_mps"], label=name, linewidth=0.8)
-        axes[2].plot(cols["t_s"], cols["pos_e_m"], label=name, linewidth=0.8)
-    for ax, label in zip(axes, ["attitude error about E [deg]", "east velocity error [m/s]", "east position error [m]"]):
-        ax.set_ylabel(label)
-        ax.grid(True, alpha=0.3)
-    axes[2].set_xlabel("time [s]")
-    axes[0].legend()
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "east.png"), dpi=120)
-    plt.close(fig)
-    written.append("east.png")
+    # GNSS-aided pipelines (the paper's Figs. 5-13) apart from the free-inertial
+    # baselines, whose errors grow by orders of magnitude more.
+    aided = {k: v for k, v in series.items() if k not in UNAIDED}
+    unaided = {k: v for k, v in series.items() if k in UNAIDED}
+    for name, group, title in (("east.png", aided, "GNSS-aided pipelines"),
+                               ("free_inertial.png", unaided, "without GNSS (free inertial)")):
+        if not group:
+            continue
+        fig, axes = plt.subplots(3, 1, figsize=(8, 8), sharex=True)
+        for pipeline, cols in group.items():
+            axes[0].plot(cols["t_s"], [math.degrees(v) for v in cols["att_e_rad"]], label=pipeline, linewidth=0.8)
+            axes[1].plot(cols["t_s"], cols["vel_e_mps"], label=pipeline, linewidth=0.8)
+            axes[2].plot(cols["t_s"], cols["pos_e_m"], label=pipeline, linewidth=0.8)
+        for ax, label in zip(axes, ["attitude error about E [deg]", "east velocity error [m/s]", "east position error [m]"]):
+            ax.set_ylabel(label)
+            ax.grid(True, alpha=0.3)
+        axes[0].set_title(title)
+        axes[2].set_xlabel("time [s]")
+        axes[0].legend()
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, name), dpi=120)
+        plt.close(fig)
+        written.append(name)
     plot_series(series, "attitude_rad", "attitude error [rad]", "attitude error magnitude, eq. (29)",
                 os.path.join(out, "attitude.png"), log=True)
     plot_series(series, "velocity_mps", "velocity error [m/s]", "velocity error magnitude, eq. (29)",

@@ -13,6 +13,8 @@
       <ParticipantIndex>auto</ParticipantIndex>
       <MaxAutoParticipantIndex>50</MaxAutoParticipantIndex>
       <Peers><Peer address="127.0.0.1"/></Peers>
+      <!-- A process that dies is noticed after 2 s (default 10 s). -->
+      <LeaseDuration>2 s</LeaseDuration>
     </Discovery>
   </Domain>
 </CycloneDDS>

@@ -45,7 +45,8 @@ nodes:
     params: {imu_index: "{i+1}"}
   ima_uncompensated:
     plugin: ima_compensation
-    params: {imu_count: "${imus}"}
+    # Open loop like the faithful reading: no fault detection (see there).
+    params: {imu_count: "${imus}", fault_detection: false}
   faithful_ima:
     plugin: ima_compensation
     params: {imu_count: "${imus}", eq22: literal, offset: hold, fault_detection: false}

@@ -13,7 +13,8 @@ nodes:
     params: {imu_index: "{i+1}"}
   ima_uncompensated:
     plugin: ima_compensation
-    params: {imu_count: "${imus}"}
+    # Open loop like the faithful reading: no fault detection (see there).
+    params: {imu_count: "${imus}", fault_detection: false}
 connections:
   - sim.truth -> ol_ins_{i}.init
   - sim.imu[{i}] -> ol_ins_{i}.imu

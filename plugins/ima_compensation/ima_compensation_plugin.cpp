@@ -37,8 +37,8 @@ class ImaCompensationNode final : public imanav::Node {
     reset_port_ = ctx.inputPort("reset");
     ima_port_ = ctx.outputPort("ima");
     compensated_port_ = ctx.outputPort("compensated");
-    health_port_ = ctx.outputPort("health");
     n_ = static_cast<int>(p.integer("imu_count"));
+    reporter_.configure(producer_, log_, ctx.outputPort("health"), n_);
     ref_ = static_cast<int>(p.integer("reference_imu"));
     if (ref_ >= n_) {
       throw ConfigError(p.where("reference_imu"), "node '" + id_ + "': reference_imu beyond imu_count",
@@ -64,12 +64,12 @@ class ImaCompensationNode final : public imanav::Node {
     for (int i = 0; i < n_; ++i) included_[static_cast<std::size_t>(i)] = true;
     navs_.reset();
     locals_.reset();
-    excluded_.reset();
+    reporter_.reset();
     lost_nav_.reset();
     lost_local_.reset();
     channel_imu_.fill(-1);
     has_pending_ = primed_ = false;
-    seq_ = health_seq_ = incomplete_ = fixes_ = 0;
+    seq_ = incomplete_ = fixes_ = 0;
     warned_ = false;
   }
 
@@ -151,7 +151,7 @@ class ImaCompensationNode final : public imanav::Node {
       log_->warn("{:.3f} s: IMU {} leaves the array: {}", epoch_t_ * 1e-9, imu, h.detail.data());
     } else if (!lost_nav_.test(k) && !lost_local_.test(k)) {
       h = fusion::ImuHealth{};
-      excluded_.reset(k);
+      reporter_.forget(imu);
       log_->warn("{:.3f} s: IMU {} rejoins the array", epoch_t_ * 1e-9, imu);
     }
   }
@@ -193,7 +193,8 @@ class ImaCompensationNode final : public imanav::Node {
       included_[static_cast<std::size_t>(i)] = health_[static_cast<std::size_t>(i)].included;
       used += included_[static_cast<std::size_t>(i)] ? 1 : 0;
     }
-    reportExclusions(used, out);
+    reporter_.exclusions(epoch_t_, used, [&](int i) -> const fusion::ImuHealth& { return health_[static_cast<std::size_t>(i)]; },
+                         out);
 
     const nav::NavState& y_hat = compensation_->fuse(nav_.data(), xhat_.data(), included_.data());  // eq. (22)
     std::uint32_t flags = imanav::kNavHasAttitude | (used < n_ ? imanav::kNavDegraded : 0u);
@@ -224,24 +225,12 @@ class ImaCompensationNode final : public imanav::Node {
     out.emit(compensated_port_, imanav::Message(comp));
   }
 
-  void reportExclusions(int used, imanav::Output& out) {
-    for (int i = 0; i < n_; ++i) {
-      const fusion::ImuHealth& h = health_[static_cast<std::size_t>(i)];
-      if (h.included || excluded_.test(static_cast<std::size_t>(i))) continue;
-      excluded_.set(static_cast<std::size_t>(i));
-      std::array<char, 160> text{};
-      std::snprintf(text.data(), text.size(), "IMU %d excluded (%s): %s", i, fusion::toString(h.reason), h.detail.data());
-      log_->warn("{:.3f} s: {}", epoch_t_ * 1e-9, text.data());
-      out.emit(health_port_, imanav::Message(fn::healthMessage(producer_, epoch_t_, health_seq_++,
-                                                               imanav::HealthLevel::Degraded, used, n_, text.data())));
-    }
-  }
-
   std::string id_;
   imanav::ProducerName producer_, compensated_producer_;
   std::shared_ptr<spdlog::logger> log_;
   int gnss_port_ = 0, nav_in_ = 1, local_in_ = 2, reset_port_ = 3;
-  int ima_port_ = 0, compensated_port_ = 1, health_port_ = 2;
+  int ima_port_ = 0, compensated_port_ = 1;
+  fn::DecisionReporter reporter_;
   int n_ = 5, ref_ = 0;
   std::optional<fusion::ImaCompensation> compensation_;
   std::optional<fusion::FaultDetector> faults_;
@@ -250,12 +239,12 @@ class ImaCompensationNode final : public imanav::Node {
   std::vector<double> nis_;
   std::vector<fusion::ImuHealth> health_;
   std::array<bool, fusion::kMaxImus> included_{}, local_ok_{};
-  std::bitset<fusion::kMaxImus> navs_, locals_, excluded_, lost_nav_, lost_local_;
+  std::bitset<fusion::kMaxImus> navs_, locals_, lost_nav_, lost_local_;
   std::array<int, fusion::kMaxImus> channel_imu_{};
   nav::GnssMeasurement pending_;
   imanav::Timestamp epoch_t_ = 0;
   bool has_pending_ = false, primed_ = false, warned_ = false;
-  std::uint64_t seq_ = 0, health_seq_ = 0, incomplete_ = 0, fixes_ = 0;
+  std::uint64_t seq_ = 0, incomplete_ = 0, fixes_ = 0;
 };
 
 imanav::PluginDescriptor describe() {

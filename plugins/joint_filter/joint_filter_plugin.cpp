@@ -35,8 +35,8 @@ class JointFilterNode final : public imanav::Node {
     compensated_port_ = ctx.inputPort("compensated");
     nav_out_ = ctx.outputPort("nav");
     feedback_out_ = ctx.outputPort("feedback");
-    health_out_ = ctx.outputPort("health");
     n_ = static_cast<int>(p.integer("imu_count"));
+    reporter_.configure(producer_, log_, ctx.outputPort("health"), n_);
     closed_loop_ = p.text("mode") == "closed_loop";
     // The presets of ThreeLayerEngine (three_layer_config.cpp).
     const nav::ImuNoiseModel noise = fn::loadNoise(ctx);
@@ -57,7 +57,8 @@ class JointFilterNode final : public imanav::Node {
     seen_.reset();
     has_ima_ = has_pending_ = false;
     imu_t_ = prev_imu_t_ = -1;
-    seq_ = health_seq_ = accepted_ = rejected_ = feedbacks_ = 0;
+    seq_ = accepted_ = rejected_ = feedbacks_ = 0;
+    reporter_.reset();
   }
 
   void process(const imanav::Input& in, imanav::Output& out) override {
@@ -149,7 +150,7 @@ class JointFilterNode final : public imanav::Node {
       d = joint_->update(y_star_ima, pending_);  // eq. (26)
       if (d.verdict == fusion::GnssVerdict::kAccepted) ++accepted_;
       else ++rejected_;
-      reportGnss(d, t, out);
+      reporter_.gnss(d, t, static_cast<int>(used_), out);
       solution = joint_->output(y_star_ima, y_hat_);
       recentre = closed_loop_;
     } else if (closed_loop_ && imanav::toSeconds(t - last_recentre_) >= recentre_period_ - 1e-9) {
@@ -177,22 +178,12 @@ class JointFilterNode final : public imanav::Node {
     }
   }
 
-  void reportGnss(const fusion::GnssDecision& d, imanav::Timestamp t, imanav::Output& out) {
-    if (d.verdict != fusion::GnssVerdict::kGated && d.verdict != fusion::GnssVerdict::kInvalid &&
-        d.verdict != fusion::GnssVerdict::kFilterError)
-      return;
-    std::array<char, 160> text{};
-    std::snprintf(text.data(), text.size(), "GNSS fix %s: %s", fusion::toString(d.verdict), d.reason.data());
-    log_->warn("{:.3f} s: {}", d.t * 1e-9, text.data());
-    out.emit(health_out_, imanav::Message(fn::healthMessage(producer_, t, health_seq_++, imanav::HealthLevel::Degraded,
-                                                            static_cast<int>(used_), n_, text.data())));
-  }
-
   std::string id_;
   imanav::ProducerName producer_;
   std::shared_ptr<spdlog::logger> log_;
   int init_port_ = 0, gnss_port_ = 1, imu_port_ = 2, ima_port_ = 3, compensated_port_ = 4;
-  int nav_out_ = 0, feedback_out_ = 1, health_out_ = 2;
+  int nav_out_ = 0, feedback_out_ = 1;
+  fn::DecisionReporter reporter_;
   int n_ = 5;
   bool closed_loop_ = true;
   double recentre_period_ = 1.0;
@@ -206,7 +197,7 @@ class JointFilterNode final : public imanav::Node {
   std::uint32_t used_ = 0;
   imanav::Timestamp imu_t_ = -1, prev_imu_t_ = -1, last_recentre_ = 0;
   bool initialized_ = false, has_ima_ = false, has_pending_ = false;
-  std::uint64_t seq_ = 0, health_seq_ = 0, accepted_ = 0, rejected_ = 0, feedbacks_ = 0, unmatched_ = 0;
+  std::uint64_t seq_ = 0, accepted_ = 0, rejected_ = 0, feedbacks_ = 0, unmatched_ = 0;
 };
 
 imanav::PluginDescriptor describe() {

@@ -3,6 +3,8 @@
 // virtual_imu_gps): message <-> nav type conversion, the estimator built
 // through the filter plugin system, calibration and noise files, and the
 // GNSS filter parameters. Adapters only; the maths is in imanav::fusion.
+#include <array>
+#include <bitset>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
@@ -173,5 +175,57 @@ inline HealthStatus healthMessage(const ProducerName& node, Timestamp t, std::ui
   h.text = text;
   return h;
 }
+
+// Observable decisions of a fusion node (three_layer, ima_compensation,
+// joint_filter): one health message and one warning per IMU newly excluded
+// from the array and per GNSS fix that was not used.
+class DecisionReporter {
+ public:
+  void configure(const ProducerName& producer, std::shared_ptr<spdlog::logger> log, int health_port, int imus) {
+    producer_ = producer;
+    log_ = std::move(log);
+    port_ = health_port;
+    imus_ = imus;
+  }
+  void reset() {
+    reported_.reset();
+    seq_ = 0;
+  }
+  // health_of(i) -> const fusion::ImuHealth&, for i in [0, imus).
+  template <class HealthOf>
+  void exclusions(Timestamp t, int used, HealthOf&& health_of, Output& out) {
+    for (int i = 0; i < imus_; ++i) {
+      const fusion::ImuHealth& h = health_of(i);
+      if (h.included || reported_.test(static_cast<std::size_t>(i))) continue;
+      reported_.set(static_cast<std::size_t>(i));
+      std::array<char, 160> text{};
+      std::snprintf(text.data(), text.size(), "IMU %d excluded (%s): %s", i, fusion::toString(h.reason), h.detail.data());
+      emit(t, used, text.data(), out);
+    }
+  }
+  // IMU i is back in the array: a later exclusion is reported again.
+  void forget(int i) { reported_.reset(static_cast<std::size_t>(i)); }
+  // A fix gated, invalid or refused by the filter; accepted fixes are not reported.
+  void gnss(const fusion::GnssDecision& d, Timestamp t, int used, Output& out) {
+    if (d.verdict != fusion::GnssVerdict::kGated && d.verdict != fusion::GnssVerdict::kInvalid &&
+        d.verdict != fusion::GnssVerdict::kFilterError)
+      return;
+    std::array<char, 160> text{};
+    std::snprintf(text.data(), text.size(), "GNSS fix %s: %s", fusion::toString(d.verdict), d.reason.data());
+    emit(t, used, text.data(), out);
+  }
+
+ private:
+  void emit(Timestamp t, int used, const char* text, Output& out) {
+    log_->warn("{:.3f} s: {}", t * 1e-9, text);
+    out.emit(port_, Message(healthMessage(producer_, t, seq_++, HealthLevel::Degraded, used, imus_, text)));
+  }
+
+  ProducerName producer_;
+  std::shared_ptr<spdlog::logger> log_;
+  int port_ = 0, imus_ = 0;
+  std::bitset<fusion::kMaxImus> reported_;
+  std::uint64_t seq_ = 0;
+};
 
 }  // namespace imanav::fusion_nodes

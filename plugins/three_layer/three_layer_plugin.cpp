@@ -29,8 +29,8 @@ class ThreeLayerNode final : public imanav::Node {
     gnss_port_ = ctx.inputPort("gnss");
     nav_port_ = ctx.outputPort("nav");
     ima_port_ = ctx.outputPort("ima");
-    health_port_ = ctx.outputPort("health");
     n_ = static_cast<int>(p.integer("imu_count"));
+    reporter_.configure(producer_, log_, ctx.outputPort("health"), n_);
 
     const nav::ImuNoiseModel noise = fn::loadNoise(ctx);
     fusion::ThreeLayerConfig c = p.text("mode") == "faithful" ? fusion::faithfulConfig(noise, n_)
@@ -60,10 +60,10 @@ class ThreeLayerNode final : public imanav::Node {
     initialized_ = false;
     seen_.reset();
     count_ = 0;
-    seq_ = health_seq_ = incomplete_ = before_init_ = bad_ = 0;
+    seq_ = incomplete_ = before_init_ = bad_ = 0;
     last_decision_t_ = -1;
     warned_index_ = false;
-    excluded_.reset();
+    reporter_.reset();
   }
 
   void process(const imanav::Input& in, imanav::Output& out) override {
@@ -128,7 +128,9 @@ class ThreeLayerNode final : public imanav::Node {
       if (bad_++ < 10) log_->warn("epoch {:.3f} s: engine status {}", epoch_t_ * 1e-9, fusion::toString(st));
       return;
     }
-    reportExclusions(out);
+    reporter_.exclusions(epoch_t_, engine_->layers().included_imus, [&](int i) -> const fusion::ImuHealth& {
+      return engine_->health(i);
+    }, out);
     const fusion::GnssDecision& d = engine_->lastGnssDecision();
     if (d.t == epoch_t_ && d.t != last_decision_t_) reportGnss(d, out);
 
@@ -155,6 +157,11 @@ class ThreeLayerNode final : public imanav::Node {
     out.emit(ima_port_, imanav::Message(ima));
   }
 
+  void reportGnss(const fusion::GnssDecision& d, imanav::Output& out) {
+    last_decision_t_ = d.t;
+    reporter_.gnss(d, d.t, engine_->layers().included_imus, out);
+  }
+
   std::uint64_t mask() const {
     std::uint64_t m = 0;
     for (int i = 0; i < n_; ++i)
@@ -162,44 +169,19 @@ class ThreeLayerNode final : public imanav::Node {
     return m;
   }
 
-  void reportExclusions(imanav::Output& out) {
-    for (int i = 0; i < n_; ++i) {
-      const fusion::ImuHealth& h = engine_->health(i);
-      if (h.included || excluded_.test(static_cast<std::size_t>(i))) continue;
-      excluded_.set(static_cast<std::size_t>(i));
-      std::array<char, 160> text{};
-      std::snprintf(text.data(), text.size(), "IMU %d excluded (%s): %s", i, fusion::toString(h.reason), h.detail.data());
-      log_->warn("{:.3f} s: {}", epoch_t_ * 1e-9, text.data());
-      out.emit(health_port_, imanav::Message(fn::healthMessage(producer_, epoch_t_, health_seq_++,
-                                                               imanav::HealthLevel::Degraded,
-                                                               engine_->layers().included_imus, n_, text.data())));
-    }
-  }
-
-  void reportGnss(const fusion::GnssDecision& d, imanav::Output& out) {
-    last_decision_t_ = d.t;
-    if (d.verdict != fusion::GnssVerdict::kGated && d.verdict != fusion::GnssVerdict::kInvalid &&
-        d.verdict != fusion::GnssVerdict::kFilterError)
-      return;
-    std::array<char, 160> text{};
-    std::snprintf(text.data(), text.size(), "GNSS fix %s: %s", fusion::toString(d.verdict), d.reason.data());
-    log_->warn("{:.3f} s: {}", d.t * 1e-9, text.data());
-    out.emit(health_port_, imanav::Message(fn::healthMessage(producer_, d.t, health_seq_++, imanav::HealthLevel::Degraded,
-                                                             engine_->layers().included_imus, n_, text.data())));
-  }
-
   std::string id_;
   imanav::ProducerName producer_, ima_producer_;
   std::shared_ptr<spdlog::logger> log_;
-  int init_port_ = 0, gnss_port_ = 1, nav_port_ = 0, ima_port_ = 1, health_port_ = 2;
+  int init_port_ = 0, gnss_port_ = 1, nav_port_ = 0, ima_port_ = 1;
+  fn::DecisionReporter reporter_;
   int n_ = 5;
   std::unique_ptr<fusion::ThreeLayerEngine> engine_;
   std::array<nav::ImuMeasurement, fusion::kMaxImus> epoch_{};
-  std::bitset<fusion::kMaxImus> seen_, excluded_;
+  std::bitset<fusion::kMaxImus> seen_;
   int count_ = 0;
   imanav::Timestamp epoch_t_ = 0, last_decision_t_ = -1;
   bool initialized_ = false, warned_index_ = false;
-  std::uint64_t seq_ = 0, health_seq_ = 0, incomplete_ = 0, before_init_ = 0, bad_ = 0;
+  std::uint64_t seq_ = 0, incomplete_ = 0, before_init_ = 0, bad_ = 0;
 };
 
 imanav::PluginDescriptor describe() {

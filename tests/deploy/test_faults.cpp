@@ -67,3 +67,37 @@ TEST_CASE("a killed local filter degrades the fusion, and restarted it rejoins",
   CHECK(field(summary, "degraded") < field(summary, "samples"));
   CHECK(field(summary, "velocity_rmse") < 0.5);
 }
+
+TEST_CASE("Ctrl-C on the launcher stops every process cleanly, files complete", "[deploy][faults]") {
+  const auto dir = freshDir("sigint");
+  const auto out = dir / "dds";
+  const std::string graph = std::string(IMANAV_SOURCE_DIR) + "/configs/paper/three_layer_dds.yaml";
+  const std::string cmd = "IMANAV_DDS_DOMAIN=" + std::to_string(testDomain()) + " timeout -k 5 120 " + imanavBinary() +
+                          " launch " + graph + " --out " + out.string() +
+                          " --set vars.duration=60 --set executor.realtime=true --set executor.speed=4"
+                          " --set nodes.metrics.params.series=false > " + (dir / "launch.log").string() +
+                          " 2>&1 & echo $! > " + (dir / "pid").string();
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  for (int k = 0; k < 200 && pidOf(out, "lf_4") <= 0; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  std::this_thread::sleep_for(std::chrono::seconds(3));
+  // `timeout` runs the launcher as its child: signal the launcher itself.
+  const int timeout_pid = std::stoi(readFile(dir / "pid"));
+  const std::string launcher = "pgrep -P " + std::to_string(timeout_pid) + " > " + (dir / "launcher").string();
+  REQUIRE(std::system(launcher.c_str()) == 0);
+  const int pid = std::stoi(readFile(dir / "launcher"));
+  REQUIRE(::kill(pid, SIGINT) == 0);
+  for (int k = 0; k < 600 && ::kill(timeout_pid, 0) == 0; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  const std::string launch = readFile(dir / "launch.log");
+  INFO(launch << allLogs(out));
+  CHECK(launch.find("stopping every process") != std::string::npos);
+  for (const char* p : {"main", "lf_1", "lf_2", "lf_3", "lf_4"}) {
+    CHECK(launch.find(std::string(p) + " (pid") != std::string::npos);  // its exit is reported
+  }
+  // What was written is complete: the summary, and the CSV ends with a full line.
+  const std::string summary = readFile(out / "summary.json");
+  CHECK(field(summary, "samples") > 100);
+  CHECK(field(summary, "samples") < 6000);  // stopped early
+  const std::string csv = readFile(out / "three_layer.csv");
+  REQUIRE(!csv.empty());
+  CHECK(csv.back() == '\n');
+}

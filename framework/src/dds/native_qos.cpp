@@ -16,6 +16,9 @@ NativeQos::NativeQos(const QosSpec& spec) : qos_(dds_create_qos()) {
                        kMaxWriteBlocking);
   if (spec.history == History::KeepAll) {
     dds_qset_history(qos_, DDS_HISTORY_KEEP_ALL, 0);
+    // Bounded memory: a reader that does not keep up holds at most this many
+    // samples; the reliable writer then waits (flow control, up to 10 s).
+    dds_qset_resource_limits(qos_, kKeepAllSampleLimit, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
   } else {
     dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, spec.depth);
   }

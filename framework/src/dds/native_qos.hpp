@@ -12,6 +12,8 @@ namespace imanav::dds {
 
 // How long a reliable write may block on readers that do not keep up.
 inline constexpr dds_duration_t kMaxWriteBlocking = DDS_SECS(10);
+// Samples a keep_all writer or reader holds at most (resource limits).
+inline constexpr int32_t kKeepAllSampleLimit = 8192;
 
 class NativeQos {
  public:

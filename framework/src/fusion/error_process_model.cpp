@@ -49,6 +49,7 @@ nav::ErrorModelContext errorContext(const nav::NavState& nominal, const nav::Imu
   c.c_bn = nominal.q_nb.toRotationMatrix();
   c.f_b = sample.accel;
   c.w_ib_b = sample.gyro;
+  nav::prepareErrorContext(c);
   return c;
 }
 

@@ -28,50 +28,54 @@ struct TrueState {
   Eigen::Vector3d w_en;    // omega_en^n of the true state
 };
 
-TrueState trueState(const Eigen::Vector3d& dv, double dlat, double dh, const ErrorModelContext& c) {
+using NominalState = ErrorModelNominal;
+
+NominalState computeNominal(const ErrorModelContext& c) {
+  NominalState n;
+  n.rm0 = meridianRadius(c.llh.x());
+  n.rn0 = normalRadius(c.llh.x());
+  n.rm = n.rm0 + c.llh.z();
+  n.rn = n.rn0 + c.llh.z();
+  n.cos_lat = std::cos(c.llh.x());
+  n.gravity = normalGravity(c.llh.x(), c.llh.z());
+  n.w_ie = earthRateEnu(c.llh.x());
+  n.w_en = Eigen::Vector3d(-c.vel_enu.y() / n.rm, c.vel_enu.x() / n.rn, c.vel_enu.x() * std::tan(c.llh.x()) / n.rn);
+  n.f_n = c.c_bn * c.f_b;
+  n.valid = true;
+  return n;
+}
+
+NominalState nominalState(const ErrorModelContext& c) { return c.nominal.valid ? c.nominal : computeNominal(c); }
+
+TrueState trueState(const Eigen::Vector3d& dv, double dlat, double dh, const ErrorModelContext& c,
+                    const NominalState& n) {
   TrueState t;
   t.lat = c.llh.x() - dlat;
   t.vel = c.vel_enu - dv;
   const double h = c.llh.z() - dh;
-  t.rm = meridianRadius(c.llh.x()) + h;
-  t.rn = normalRadius(c.llh.x()) + h;
+  t.rm = n.rm0 + h;
+  t.rn = n.rn0 + h;
   t.w_ie = earthRateEnu(t.lat);
   t.w_en = Eigen::Vector3d(-t.vel.y() / t.rm, t.vel.x() / t.rn, t.vel.x() * std::tan(t.lat) / t.rn);
   return t;
 }
 
-struct NominalState {
-  Eigen::Vector3d w_ie, w_en, f_n;
-  double rm, rn;
-};
-
-NominalState nominalState(const ErrorModelContext& c) {
-  NominalState n;
-  n.rm = meridianRadius(c.llh.x()) + c.llh.z();
-  n.rn = normalRadius(c.llh.x()) + c.llh.z();
-  n.w_ie = earthRateEnu(c.llh.x());
-  n.w_en = Eigen::Vector3d(-c.vel_enu.y() / n.rm, c.vel_enu.x() / n.rn, c.vel_enu.x() * std::tan(c.llh.x()) / n.rn);
-  n.f_n = c.c_bn * c.f_b;
-  return n;
-}
-
 // Velocity/position rows (3..8) of f for a given attitude error.
-void translationalDynamics(const Eigen::Vector3d& phi, const Eigen::Vector3d& dv, double dlat, double dh,
+void translationalDynamics(const Eigen::Vector3d& phi, const Eigen::Vector3d& dv, double dh, const TrueState& t,
                            const ErrorModelContext& c, const NominalState& n, double* out) {
-  const TrueState t = trueState(dv, dlat, dh, c);
   const Eigen::Vector3d omega_nom = 2.0 * n.w_ie + n.w_en;
   const Eigen::Vector3d omega_true = 2.0 * t.w_ie + t.w_en;
   const SensorErrorResidual& r = c.residual;
   // eq. (3), velocity: -phi x f^n + C_b^n([dK_A]+[dA]) f^b + nabla^n + Coriolis difference.
   Eigen::Vector3d dv_dot = -phi.cross(n.f_n) + c.c_bn * (r.accel_matrix * c.f_b + r.accel_bias) -
                            omega_nom.cross(c.vel_enu) + omega_true.cross(t.vel);
-  if (c.gravity_error) dv_dot.z() += -normalGravity(c.llh.x(), c.llh.z()) + normalGravity(c.llh.x(), c.llh.z() - dh);
+  if (c.gravity_error) dv_dot.z() += -n.gravity + normalGravity(c.llh.x(), c.llh.z() - dh);
   out[0] = dv_dot.x();
   out[1] = dv_dot.y();
   out[2] = dv_dot.z();
   // eq. (3), position.
   out[3] = c.vel_enu.y() / n.rm - t.vel.y() / t.rm;
-  out[4] = c.vel_enu.x() / (n.rn * std::cos(c.llh.x())) - t.vel.x() / (t.rn * std::cos(t.lat));
+  out[4] = c.vel_enu.x() / (n.rn * n.cos_lat) - t.vel.x() / (t.rn * std::cos(t.lat));
   out[5] = dv.z();
 }
 
@@ -101,24 +105,28 @@ RateDerivatives rateDerivatives(const TrueState& t) {
 
 }  // namespace
 
+void prepareErrorContext(ErrorModelContext& ctx) {
+  ctx.nominal = computeNominal(ctx);
+}
+
 Vector9d errorDynamics(const Vector9d& x, const ErrorModelContext& c) {
   const Eigen::Vector3d phi = x.segment<3>(0);
   const Eigen::Vector3d dv = x.segment<3>(3);
   const NominalState n = nominalState(c);
-  const TrueState t = trueState(dv, x(6), x(8), c);
+  const TrueState t = trueState(dv, x(6), x(8), c, n);
   const Eigen::Vector3d d_w_in = (n.w_ie + n.w_en) - (t.w_ie + t.w_en);
   const SensorErrorResidual& r = c.residual;
   Vector9d out;
   // eq. (3), attitude: phi x w_in^n + dw_in^n - C_b^n([dK_G]+[dG]) w_ib^b - eps^n.
   out.segment<3>(0) = phi.cross(n.w_ie + n.w_en) + d_w_in - c.c_bn * (r.gyro_matrix * c.w_ib_b + r.gyro_bias);
-  translationalDynamics(phi, dv, x(6), x(8), c, n, out.data() + 3);
+  translationalDynamics(phi, dv, x(8), t, c, n, out.data() + 3);
   return out;
 }
 
 Matrix9d errorJacobian(const Vector9d& x, const ErrorModelContext& c) {
   const Eigen::Vector3d dv = x.segment<3>(3);
   const NominalState n = nominalState(c);
-  const TrueState t = trueState(dv, x(6), x(8), c);
+  const TrueState t = trueState(dv, x(6), x(8), c, n);
   const RateDerivatives d = rateDerivatives(t);
   // Columns of the 3x5 blocks: dV_E dV_N dV_U dL dh -> state indices 3 4 5 6 8.
   constexpr int kCols[5] = {3, 4, 5, 6, 8};
@@ -161,8 +169,9 @@ Matrix9d errorTransition(const Vector9d& x, const ErrorModelContext& ctx0, const
 
 Vector6d errorDynamics6(const Vector6d& x, const ErrorModelContext& c) {
   const NominalState n = nominalState(c);
+  const TrueState t = trueState(x.head<3>(), x(3), x(5), c, n);
   Vector6d out;
-  translationalDynamics(Eigen::Vector3d::Zero(), x.head<3>(), x(3), x(5), c, n, out.data());
+  translationalDynamics(Eigen::Vector3d::Zero(), x.head<3>(), x(5), t, c, n, out.data());
   return out;
 }
 

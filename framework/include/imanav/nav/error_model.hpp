@@ -37,6 +37,18 @@ struct SensorErrorResidual {
 };
 
 // Nominal trajectory and inputs the error dynamics are linearized about.
+// Quantities of the nominal state that every evaluation of the model about
+// one context shares (radii, rates, gravity, f^n). prepareErrorContext()
+// computes them once; without it each evaluation does (same values).
+struct ErrorModelNominal {
+  bool valid = false;
+  double rm0 = 0, rn0 = 0;  // R_M(L), R_N(L)
+  double rm = 0, rn = 0;    // R_M(L) + h, R_N(L) + h
+  double cos_lat = 1;
+  double gravity = 0;       // normal gravity at (L, h)
+  Eigen::Vector3d w_ie = Eigen::Vector3d::Zero(), w_en = Eigen::Vector3d::Zero(), f_n = Eigen::Vector3d::Zero();
+};
+
 struct ErrorModelContext {
   Eigen::Vector3d llh = Eigen::Vector3d::Zero();      // nominal L, lambda, h
   Eigen::Vector3d vel_enu = Eigen::Vector3d::Zero();  // nominal V^n
@@ -45,7 +57,12 @@ struct ErrorModelContext {
   Eigen::Vector3d w_ib_b = Eigen::Vector3d::Zero();   // angular rate [rad/s]
   SensorErrorResidual residual;
   bool gravity_error = true;
+  ErrorModelNominal nominal;  // prepared by prepareErrorContext(); call it after the last change above
 };
+
+// Fills ctx.nominal (the filters evaluate the model about one context 2n+1
+// times per step: eq. 10's sigma points).
+void prepareErrorContext(ErrorModelContext& ctx);
 
 // dX/dt = f(X; context), eq. (3)/(5).
 Vector9d errorDynamics(const Vector9d& x, const ErrorModelContext& ctx);
