@@ -72,21 +72,25 @@ TEST_CASE("Ctrl-C on the launcher stops every process cleanly, files complete", 
   const auto dir = freshDir("sigint");
   const auto out = dir / "dds";
   const std::string graph = std::string(IMANAV_SOURCE_DIR) + "/configs/paper/three_layer_dds.yaml";
-  const std::string cmd = "IMANAV_DDS_DOMAIN=" + std::to_string(testDomain()) + " timeout -k 5 120 " + imanavBinary() +
-                          " launch " + graph + " --out " + out.string() +
+  // The launcher runs directly in the background (its pid is what gets the
+  // signal); the test bounds the wait itself.
+  const std::string cmd = "IMANAV_DDS_DOMAIN=" + std::to_string(testDomain()) + " " + imanavBinary() + " launch " + graph +
+                          " --out " + out.string() +
                           " --set vars.duration=60 --set executor.realtime=true --set executor.speed=4"
                           " --set nodes.metrics.params.series=false > " + (dir / "launch.log").string() +
                           " 2>&1 & echo $! > " + (dir / "pid").string();
   REQUIRE(std::system(cmd.c_str()) == 0);
+  const int pid = std::stoi(readFile(dir / "pid"));
   for (int k = 0; k < 200 && pidOf(out, "lf_4") <= 0; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   std::this_thread::sleep_for(std::chrono::seconds(3));
-  // `timeout` runs the launcher as its child: signal the launcher itself.
-  const int timeout_pid = std::stoi(readFile(dir / "pid"));
-  const std::string launcher = "pgrep -P " + std::to_string(timeout_pid) + " > " + (dir / "launcher").string();
-  REQUIRE(std::system(launcher.c_str()) == 0);
-  const int pid = std::stoi(readFile(dir / "launcher"));
   REQUIRE(::kill(pid, SIGINT) == 0);
-  for (int k = 0; k < 600 && ::kill(timeout_pid, 0) == 0; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  bool ended = false;
+  for (int k = 0; k < 600 && !ended; ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    ended = readFile(dir / "launch.log").find("paper position") != std::string::npos;
+  }
+  if (!ended) ::kill(pid, SIGKILL);
+  CHECK(ended);
   const std::string launch = readFile(dir / "launch.log");
   INFO(launch << allLogs(out));
   CHECK(launch.find("stopping every process") != std::string::npos);

@@ -90,6 +90,19 @@ TEST_CASE("each single-pipeline file runs alone", "[layers]") {
   }
 }
 
+TEST_CASE("every shipped paper and bench graph validates", "[layers]") {
+  for (const char* f : {"paper/outages.yaml", "paper/three_layer_dds.yaml", "bench/latency.yaml", "bench/latency_dds.yaml",
+                        "paper/three_layer_engine.yaml", "paper/ima_uncompensated.yaml", "paper/single_imu_inertial.yaml"}) {
+    INFO(f);
+    const std::string log = (fs::temp_directory_path() / "imanav-validate.log").string();
+    const std::string cmd = std::string(IMANAV_BINARY_DIR) + "/bin/imanav validate " + IMANAV_SOURCE_DIR + "/configs/" + f +
+                            " > " + log + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    INFO(readFile(log));
+    CHECK((WIFEXITED(status) && WEXITSTATUS(status) == 0));
+  }
+}
+
 TEST_CASE("three_layer with ukf, ekf, ckf, srukf gives the same accuracy", "[layers]") {
   // Stated tolerance: 2 % relative (the engine's test_filter_kinds finds the
   // estimators equivalent on this linear-measurement problem).

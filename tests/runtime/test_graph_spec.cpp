@@ -87,6 +87,23 @@ nodes:
   CHECK_THAT(spec.nodes[0].params->get("count")->location().str(), Catch::Contains("over.yaml:5:"));
 }
 
+TEST_CASE("connections of included files add up, included ones first", "[graph]") {
+  const auto dir = freshDir("include-conn");
+  writeFile(dir / "base.yaml", kReplicated);
+  const auto file = writeFile(dir / "more.yaml", R"(include: base.yaml
+graph: more
+nodes:
+  rec2: {plugin: test_recorder}
+connections:
+  - mix_{i}.nav -> rec2.nav
+)");
+  const GraphSpec spec = loadGraphSpec(file);
+  REQUIRE(spec.connections.size() == 3 * 4 + 4);
+  CHECK(spec.connections[0].from.str() == "src.imu[1]");
+  CHECK(spec.connections[12].to.str() == "rec2.nav");
+  CHECK(spec.connections[15].from.str() == "mix_3.nav");
+}
+
 TEST_CASE("an override with a bad value is reported at the command line", "[graph]") {
   const auto dir = freshDir("override");
   const auto file = writeFile(dir / "g.yaml", kReplicated);

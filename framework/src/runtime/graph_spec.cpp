@@ -43,6 +43,7 @@ ConfigNodePtr mergeGraphFiles(const ConfigNodePtr& base, const ConfigNodePtr& ov
   ConfigNodePtr all = ConfigNode::makeSequence(b->value->location());
   for (const auto& c : a->value->items()) all->append(c);
   for (const auto& c : b->value->items()) all->append(c);
+  merged->erase("connections");
   merged->set("connections", all, b->key_location);
   return merged;
 }
