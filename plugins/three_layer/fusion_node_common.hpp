@@ -116,6 +116,8 @@ inline void declareGnssParams(ParamSchema& s) {
   s.real("gnss_gate_probability").in(0.5, 1.0 - 1e-12).help("gate probability (chi-square quantile); unset: preset (0.9999)");
   s.flag("gnss_use_velocity").help("use the GNSS velocity rows of eq. (26); unset: preset (true)");
   s.real("initial_velocity_sigma").si("m/s").atLeast(0).help("P0 of the GNSS filter, velocity; unset: preset (0.1)");
+  s.integer("gnss_gate_reset_after").in(0, 1000)
+      .help("after this many consecutive gated fixes the gate re-opens with a raised covariance (0: never); unset: preset (5)");
 }
 
 inline void declareCommonParams(ParamSchema& s) {
@@ -162,6 +164,7 @@ inline void applyGnssParams(const ParamSet& p, fusion::GnssInsConfig& g) {
   if (p.has("gnss_gate_probability")) g.gate_probability = p.real("gnss_gate_probability");
   if (p.has("gnss_use_velocity")) g.use_velocity = p.flag("gnss_use_velocity");
   if (p.has("initial_velocity_sigma")) g.initial_velocity_sigma = p.real("initial_velocity_sigma");
+  if (p.has("gnss_gate_reset_after")) g.gate_reset_after = static_cast<int>(p.integer("gnss_gate_reset_after"));
 }
 
 inline HealthStatus healthMessage(const ProducerName& node, Timestamp t, std::uint64_t seq, HealthLevel level,
@@ -205,10 +208,11 @@ class DecisionReporter {
   }
   // IMU i is back in the array: a later exclusion is reported again.
   void forget(int i) { reported_.reset(static_cast<std::size_t>(i)); }
-  // A fix gated, invalid or refused by the filter; accepted fixes are not reported.
+  // A fix gated, invalid or refused by the filter, or accepted only by
+  // re-opening the gate; other accepted fixes are not reported.
   void gnss(const fusion::GnssDecision& d, Timestamp t, int used, Output& out) {
     if (d.verdict != fusion::GnssVerdict::kGated && d.verdict != fusion::GnssVerdict::kInvalid &&
-        d.verdict != fusion::GnssVerdict::kFilterError)
+        d.verdict != fusion::GnssVerdict::kFilterError && !d.recovered)
       return;
     std::array<char, 160> text{};
     std::snprintf(text.data(), text.size(), "GNSS fix %s: %s", fusion::toString(d.verdict), d.reason.data());

@@ -95,6 +95,7 @@ class VirtualImuGpsNode final : public imanav::Node {
     const fusion::GnssDecision& d = engine_->engine().lastGnssDecision();
     if (d.t == epoch_t_ && d.verdict == fusion::GnssVerdict::kGated)
       log_->warn("{:.3f} s: GNSS fix gated, NIS {:.1f} > {:.1f}", d.t * 1e-9, d.nis, d.threshold);
+    if (d.t == epoch_t_ && d.recovered) log_->warn("{:.3f} s: GNSS fix {}", d.t * 1e-9, d.reason.data());
     imanav::NavSolution sol;
     fn::fillSolution(sol, engine_->solution());
     sol.header.seq = seq_++;

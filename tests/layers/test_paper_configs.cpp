@@ -148,34 +148,24 @@ TEST_CASE("the layered graph gives the single-node engine's numbers", "[layers]"
   }
 }
 
-TEST_CASE("the single-node engine reports IMU exclusions and flags degraded solutions", "[layers]") {
-  const fs::path out = freshDir("engine-fault");
-  const std::string p = " --set nodes.three_layer.params.";
-  const std::string json = run("three_layer_engine.yaml", out / "run",
-                               p + "fault_attitude_threshold=0" + p + "fault_velocity_threshold=0" + p +
-                                   "fault_position_threshold=0" + p + "fault_spread_factor=0",
-                               10.0);
-  const std::string log = readFile(out.string() + "/run.log");
-  INFO(log);
-  CHECK(log.find("IMU 0 excluded (relative_error_threshold)") != std::string::npos);
-  CHECK(log.find("IMU 3 excluded") == std::string::npos);
-  CHECK(value(json, "three_layer", "degraded") > 0);
-}
-
 TEST_CASE("three_layer reports IMU exclusions and flags degraded solutions", "[layers]") {
   const fs::path out = freshDir("fault");
-  const std::string p = " --set nodes.ima.params.";
   // Zero relative-error thresholds: the median test excludes IMUs one by one
-  // down to fault_min_included (2).
-  const std::string json = run("three_layer.yaml", out / "run",
-                               p + "fault_attitude_threshold=0" + p + "fault_velocity_threshold=0" + p +
-                                   "fault_position_threshold=0" + p + "fault_spread_factor=0",
-                               10.0);
-  const std::string log = readFile(out.string() + "/run.log");
-  INFO(log);
-  CHECK(log.find("IMU 0 excluded (relative_error_threshold)") != std::string::npos);
-  CHECK(log.find("IMU 3 excluded") == std::string::npos);
-  CHECK(value(json, "three_layer", "degraded") > 0);
+  // down to fault_min_included (2). The layered graph's layer-2 node and the
+  // single-node engine decide alike.
+  for (const auto& [config, node] : {std::pair{"three_layer.yaml", "ima"}, std::pair{"three_layer_engine.yaml", "three_layer"}}) {
+    INFO(config);
+    const std::string p = std::string(" --set nodes.") + node + ".params.";
+    const std::string json = run(config, out / node,
+                                 p + "fault_attitude_threshold=0" + p + "fault_velocity_threshold=0" + p +
+                                     "fault_position_threshold=0" + p + "fault_spread_factor=0",
+                                 10.0);
+    const std::string log = readFile(out.string() + "/" + node + ".log");
+    INFO(log);
+    CHECK(log.find("IMU 0 excluded (relative_error_threshold)") != std::string::npos);
+    CHECK(log.find("IMU 3 excluded") == std::string::npos);
+    CHECK(value(json, "three_layer", "degraded") > 0);
+  }
   const std::string clean = run("three_layer.yaml", out / "clean", "", 10.0);
   CHECK(value(clean, "three_layer", "degraded") == 0);
 }

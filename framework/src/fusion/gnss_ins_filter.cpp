@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "imanav/fusion/gnss_ins_filter.hpp"
 
 #include <Eigen/Cholesky>
@@ -45,6 +46,7 @@ GnssInsFilter::GnssInsFilter(const GnssInsConfig& config, std::unique_ptr<filter
 }
 
 filters::FilterStatus GnssInsFilter::reset(const Eigen::Vector3d& llh) {
+  consecutive_gated_ = 0;
   const double rm = nav::meridianRadius(llh.x()) + llh.z();
   const double rn = (nav::normalRadius(llh.x()) + llh.z()) * std::cos(llh.x());
   const Eigen::Vector3d& a = config_.initial_attitude_sigma;
@@ -105,10 +107,37 @@ GnssDecision GnssInsFilter::update(const nav::NavState& nominal, const nav::Gnss
   const Eigen::LLT<filters::MeasMatrix> llt(S);
   d.nis = llt.info() == Eigen::Success ? nu.dot(llt.solve(nu)) : INFINITY;
   if (config_.gate && !(d.nis <= d.threshold)) {
-    d.verdict = GnssVerdict::kGated;
-    std::snprintf(d.reason.data(), d.reason.size(), "NIS %.2f > chi2(%d, %.6g) gate %.2f", d.nis, m,
-                  config_.gate_probability, d.threshold);
-    return d;
+    const bool reopen = config_.gate_reset_after > 0 && consecutive_gated_ >= config_.gate_reset_after &&
+                        std::isfinite(d.nis);
+    if (!reopen) {
+      ++consecutive_gated_;
+      d.verdict = GnssVerdict::kGated;
+      std::snprintf(d.reason.data(), d.reason.size(), "NIS %.2f > chi2(%d, %.6g) gate %.2f", d.nis, m,
+                    config_.gate_probability, d.threshold);
+      return d;
+    }
+    // Re-open the gate: every measured state's variance at least the square
+    // of what this fix says its error is, plus the fix's own variance;
+    // the correlations of those states are dropped.
+    filters::StateMatrix P1 = P;
+    for (int k = 0; k < m; ++k) {
+      const int i = o + first + k;
+      const double hk = H(k, i);
+      const double need = (nu(k) * nu(k) + R(k, k)) / (hk * hk);
+      if (need > P1(i, i)) {
+        const double keep = P1(i, i);
+        P1.row(i).setZero();
+        P1.col(i).setZero();
+        P1(i, i) = std::max(need, keep);
+      }
+    }
+    const filters::FilterStatus rs = filter_->reset(filter_->state(), P1);
+    if (!rs.ok()) {
+      d.verdict = GnssVerdict::kFilterError;
+      std::snprintf(d.reason.data(), d.reason.size(), "gate re-opening failed: %.80s", rs.message());
+      return d;
+    }
+    d.recovered = true;
   }
   const filters::FilterStatus st = filter_->update(measurement_, z, R);
   if (!st.ok()) {
@@ -117,7 +146,13 @@ GnssDecision GnssInsFilter::update(const nav::NavState& nominal, const nav::Gnss
     return d;
   }
   d.verdict = GnssVerdict::kAccepted;
-  std::snprintf(d.reason.data(), d.reason.size(), "NIS %.2f <= gate %.2f", d.nis, d.threshold);
+  if (d.recovered) {
+    std::snprintf(d.reason.data(), d.reason.size(), "accepted after %d gated fixes, covariance raised (NIS %.2f)",
+                  consecutive_gated_, d.nis);
+  } else {
+    std::snprintf(d.reason.data(), d.reason.size(), "NIS %.2f <= gate %.2f", d.nis, d.threshold);
+  }
+  consecutive_gated_ = 0;
   return d;
 }
 

@@ -28,6 +28,7 @@ struct GnssDecision {
   double nis = 0.0;        // innovation' S^-1 innovation
   double threshold = 0.0;  // chi-square gate for `dim` degrees of freedom
   int dim = 0;             // measurement size (6 with velocity, 3 without)
+  bool recovered = false;  // accepted only after the gate re-opened (GnssInsConfig::gate_reset_after)
   Reason reason{};
 };
 

@@ -30,6 +30,11 @@ struct GnssInsConfig {
   Eigen::Vector3d initial_position_sigma{1.0, 1.0, 1.0};                  // m E N U
   bool gate = true;
   double gate_probability = 0.9999;
+  // After this many consecutive gated fixes (e.g. after a GNSS outage, when
+  // the filter's covariance has not grown as fast as the real drift) the next
+  // fix re-opens the gate: the velocity and position variances are raised to
+  // cover its innovation and it is used (GnssDecision::recovered). 0: never.
+  int gate_reset_after = 5;
   bool use_velocity = true;  // GNSS velocity rows (if the fix has them)
 };
 
@@ -65,6 +70,7 @@ class GnssInsFilter {
   filters::LinearMeasurementModel measurement_;
   filters::StateVector qc_;
   double gate3_ = 0.0, gate6_ = 0.0;
+  int consecutive_gated_ = 0;
 };
 
 }  // namespace imanav::fusion
