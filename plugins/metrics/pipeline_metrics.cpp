@@ -1,6 +1,7 @@
 #include "pipeline_metrics.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <stdexcept>
 
 namespace imanav::metrics {
@@ -39,9 +40,11 @@ void PipelineMetrics::close() {
 void PipelineMetrics::add(Timestamp t, const nav::NavError& e, bool has_attitude) {
   stats_.add(e, has_attitude);
   if (!series_) return;
-  const double att = has_attitude ? e.attitude.norm() : 0.0;
+  // A solution without attitude (gps_only) has no attitude error: NaN, not 0.
+  const Eigen::Vector3d a = has_attitude ? e.attitude : Eigen::Vector3d::Constant(std::nan(""));
+  const double att = has_attitude ? e.attitude.norm() : std::nan("");
   std::fprintf(series_, "%.9f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", toSeconds(t),
-               e.attitude.x(), e.attitude.y(), e.attitude.z(), e.velocity.x(), e.velocity.y(), e.velocity.z(),
+               a.x(), a.y(), a.z(), e.velocity.x(), e.velocity.y(), e.velocity.z(),
                e.position.x(), e.position.y(), e.position.z(), att, e.velocity.norm(), e.position.norm(),
                e.position.head<2>().norm());
 }
