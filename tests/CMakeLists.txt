@@ -14,6 +14,7 @@ function(imanav_add_test_area area)
   endif()
   add_executable(test_${area} ${sources} $<TARGET_OBJECTS:imanav_catch_main>)
   target_link_libraries(test_${area} PRIVATE Catch2::Catch2 ${ARG_LIBS})
+  target_include_directories(test_${area} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(test_${area} PRIVATE
     IMANAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     IMANAV_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -17,7 +17,6 @@ namespace {
 class LatencyProbe final : public imanav::Node {
  public:
   void configure(imanav::NodeContext& ctx) override {
-    id_ = ctx.id;
     log_ = ctx.log;
     path_ = ctx.output_dir.empty() ? std::string() : ctx.output_dir + "/" + ctx.params.text("file");
     skip_ = ctx.params.real("skip_initial");
@@ -61,7 +60,7 @@ class LatencyProbe final : public imanav::Node {
   }
 
  private:
-  std::string id_, path_;
+  std::string path_;
   std::shared_ptr<spdlog::logger> log_;
   std::vector<double> seconds_;
   std::size_t capacity_ = 1'000'000;

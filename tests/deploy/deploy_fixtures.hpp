@@ -7,33 +7,13 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <random>
-#include <sstream>
 #include <string>
+
+#include "test_files.hpp"
 
 namespace imanav::test {
 
 namespace fs = std::filesystem;
-
-inline fs::path freshDir(const std::string& name) {
-  static std::mt19937_64 rng(std::random_device{}());
-  auto dir = fs::temp_directory_path() / ("imanav-deploy-" + name + "-" + std::to_string(rng()));
-  fs::create_directories(dir);
-  return dir;
-}
-
-inline std::string readFile(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-inline std::string writeFile(const fs::path& path, const std::string& text) {
-  std::ofstream(path) << text;
-  return path.string();
-}
 
 inline std::string imanavBinary() { return std::string(IMANAV_BINARY_DIR) + "/bin/imanav"; }
 

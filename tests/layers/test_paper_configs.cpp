@@ -13,28 +13,18 @@
 #include <sstream>
 #include <string>
 
+#include "test_files.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
+using imanav::test::freshDir;
+using imanav::test::readFile;
 
 const char* const kPipelines[] = {"gps_only",   "single_imu_gps",       "single_imu_inertial", "ima_uncompensated",
                                   "three_layer", "three_layer_faithful", "virtual_imu"};
 const char* const kFields[] = {"attitude_rmse", "velocity_rmse", "position_rmse", "horizontal_rmse",
                                "velocity_max", "horizontal_max", "samples"};
-
-fs::path freshDir(const std::string& name) {
-  static std::mt19937_64 rng(std::random_device{}());
-  auto dir = fs::temp_directory_path() / ("imanav-layers-" + name + "-" + std::to_string(rng()));
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::string config(const std::string& name) { return std::string(IMANAV_SOURCE_DIR) + "/configs/paper/" + name; }
 

@@ -9,27 +9,9 @@
 
 #include "imanav/runtime/executor.hpp"
 #include "imanav/runtime/graph.hpp"
+#include "test_files.hpp"
 
 namespace imanav::test {
-
-inline std::filesystem::path freshDir(const std::string& name) {
-  static std::mt19937_64 rng(std::random_device{}());
-  auto dir = std::filesystem::temp_directory_path() / ("imanav-" + name + "-" + std::to_string(rng()));
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
-inline std::string writeFile(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream(path) << text;
-  return path.string();
-}
-
-inline std::string readFile(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 inline void loadTestPlugins(PluginRegistry& r) {
   for (const char* name : {"test_ticker", "test_mixer", "test_recorder"}) {

@@ -15,29 +15,11 @@
 
 #include "imanav/runtime/executor.hpp"
 #include "imanav/runtime/graph.hpp"
+#include "test_files.hpp"
 
 namespace imanav::test {
 
 namespace fs = std::filesystem;
-
-inline fs::path freshDir(const std::string& name) {
-  static std::mt19937_64 rng(std::random_device{}());
-  auto dir = fs::temp_directory_path() / ("imanav-src-" + name + "-" + std::to_string(rng()));
-  fs::create_directories(dir);
-  return dir;
-}
-
-inline std::string writeFile(const fs::path& path, const std::string& text) {
-  std::ofstream(path) << text;
-  return path.string();
-}
-
-inline std::string readFile(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 inline std::size_t lineCount(const fs::path& path) {
   const std::string text = readFile(path);
