@@ -2,6 +2,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <algorithm>
+#include <cmath>
 
 #include "conformance_util.hpp"
 #include "imanav/filters/benchmarks.hpp"
@@ -59,14 +60,17 @@ CheckResult checkLinearGaussian(const FilterFactory& make, const LinearCheckOpti
 
       const MeasMatrix S = H * P * H.transpose() + R;
       const GainMatrix K = P * H.transpose() * S.inverse();
-      x = x + K * (z - H * x);
+      const MeasVector nu = z - H * x;
+      const double nis = nu.dot(S.inverse() * nu);
+      x = x + K * nu;
       P = (StateMatrix::Identity(4, 4) - K * H) * P;
       s = f->update(meas, z, R);
       if (!s.ok()) return result(kName, false, worst, o.tolerance, s.message());
       compare();
+      worst = worse(worst, std::abs(f->lastNis() - nis) / std::max(1.0, nis));
     }
     return result(kName, worst <= o.tolerance, worst, o.tolerance,
-                  format("max |x - x_kf|, |P - P_kf| over %d steps", o.steps));
+                  format("max |x - x_kf|, |P - P_kf| and relative |NIS - NIS_kf| over %d steps", o.steps));
   });
 }
 

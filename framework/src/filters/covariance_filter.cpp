@@ -5,6 +5,7 @@ namespace imanav::filters::detail {
 CovarianceFilter::CovarianceFilter(const CheckParams& checks) : checks_(checks) {}
 
 FilterStatus CovarianceFilter::reset(const StateVector& x0, const StateMatrix& P0) {
+  state_factor_current_ = false;
   FilterStatus s = checks_.stateAndCovariance(x0, P0);
   if (!s.ok()) return s;
   const int n = static_cast<int>(x0.size());
@@ -26,6 +27,7 @@ FilterStatus CovarianceFilter::setState(const StateVector& x) {
 }
 
 FilterStatus CovarianceFilter::setState(const StateVector& x, const StateMatrix& P) {
+  state_factor_current_ = false;
   FilterStatus s = checks_.state(x, n_);
   if (!s.ok()) return s;
   s = checks_.stateAndCovariance(x, P);
@@ -37,24 +39,13 @@ FilterStatus CovarianceFilter::setState(const StateVector& x, const StateMatrix&
 }
 
 FilterStatus CovarianceFilter::commitPrediction() {
-  if (!x_new_.allFinite())
-    return FilterStatus::error(StatusCode::NumericalFailure, "%.*s: state not finite",
-                               static_cast<int>(name().size()), name().data());
-  if (!checks_.symmetricPositiveDefinite(P_new_))
-    return FilterStatus::error(StatusCode::NumericalFailure,
-                               "%.*s: covariance lost positive definiteness",
-                               static_cast<int>(name().size()), name().data());
-  x_ = x_new_;
-  P_ = P_new_;
-  return FilterStatus::success();
+  const bool factor_ok = checks_.symmetricPositiveDefinite(P_new_);
+  return commitFactored(factor_ok, checks_.stateLlt().matrixL(), false);
 }
 
 FilterStatus CovarianceFilter::commitUpdate() {
-  FilterStatus s = commitPrediction();
-  if (!s.ok()) return s;
-  nu_ = nu_new_;
-  S_ = S_new_;
-  return s;
+  const bool factor_ok = checks_.symmetricPositiveDefinite(P_new_);
+  return commitFactored(factor_ok, checks_.stateLlt().matrixL(), true);
 }
 
 }  // namespace imanav::filters::detail

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "imanav/filters/detail/small_cholesky.hpp"
+
 namespace imanav::filters {
 
 const char* CheckParams::validate() const {
@@ -13,6 +15,26 @@ const char* CheckParams::validate() const {
 }
 
 namespace detail {
+namespace {
+
+template <int N>
+bool choleskySized(const StateMatrix& A, StateMatrix& L) {
+  Eigen::Matrix<double, N, N> f = A;
+  if (!choleskyLowerInPlace(f)) return false;
+  L = f;
+  return true;
+}
+
+// L L^T = A (lower L) on fixed-size types for the common sizes.
+bool choleskyFactor(const StateMatrix& A, StateMatrix& L) {
+  switch (A.rows()) {
+    case 9: return choleskySized<9>(A, L);
+    case 6: return choleskySized<6>(A, L);
+    default: L = A; return choleskyLowerInPlace(L);
+  }
+}
+
+}  // namespace
 
 InputChecks::InputChecks(const CheckParams& params)
     : params_(params),
@@ -60,6 +82,11 @@ FilterStatus InputChecks::process(const ProcessModel& model, const StateMatrix& 
   if (!Q.allFinite()) return FilterStatus::error(StatusCode::NonFiniteInput, "Q not finite");
   if (relativeAsymmetry(Q) > params_.symmetry_tolerance)
     return FilterStatus::error(StatusCode::NotPositiveDefinite, "Q not symmetric");
+  // A positive definite Q (the usual case) is proven so by its Cholesky
+  // factor, which is also the square root processNoiseSqrt() gives; only
+  // otherwise the pivoted LDL^T decides semi-definiteness.
+  q_factor_valid_ = choleskyFactor(Q, q_factor_);
+  if (q_factor_valid_) return FilterStatus::success();
   ldlt_q_.compute(Q);
   const double floor = -params_.psd_tolerance * Q.cwiseAbs().maxCoeff();
   if (ldlt_q_.info() != Eigen::Success || ldlt_q_.vectorD().minCoeff() < floor)
@@ -85,12 +112,18 @@ FilterStatus InputChecks::measurement(const MeasurementModel& model, const MeasV
     return FilterStatus::error(StatusCode::DimensionMismatch, "R is %dx%d, model dim %d",
                                static_cast<int>(R.rows()), static_cast<int>(R.cols()), m);
   if (!z.allFinite()) return FilterStatus::error(StatusCode::NonFiniteInput, "z not finite");
+  // A filter's R rarely changes: the one accepted last (bit for bit) has
+  // passed the checks below and llt_meas_ still holds its factor.
+  if (last_r_accepted_ && R.rows() == last_r_.rows() && R == last_r_) return FilterStatus::success();
+  last_r_accepted_ = false;
   if (!R.allFinite()) return FilterStatus::error(StatusCode::NonFiniteInput, "R not finite");
   if (relativeAsymmetry(R) > params_.symmetry_tolerance)
     return FilterStatus::error(StatusCode::NotPositiveDefinite, "R not symmetric");
   llt_meas_.compute(R);
   if (llt_meas_.info() != Eigen::Success)
     return FilterStatus::error(StatusCode::NotPositiveDefinite, "R not positive definite");
+  last_r_ = R;
+  last_r_accepted_ = true;
   return FilterStatus::success();
 }
 
@@ -102,6 +135,10 @@ bool InputChecks::symmetricPositiveDefinite(StateMatrix& P) {
 }
 
 void InputChecks::processNoiseSqrt(StateMatrix& G) const {
+  if (q_factor_valid_) {
+    G = q_factor_;
+    return;
+  }
   const Eigen::Index n = ldlt_q_.rows();
   G = ldlt_q_.matrixL();
   for (Eigen::Index j = 0; j < n; ++j) G.col(j) *= std::sqrt(std::max(ldlt_q_.vectorD()(j), 0.0));

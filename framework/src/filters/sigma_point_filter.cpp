@@ -1,144 +1,301 @@
 #include "imanav/filters/detail/sigma_point_filter.hpp"
 
+#include "imanav/filters/detail/small_cholesky.hpp"
+
 namespace imanav::filters::detail {
+namespace {
 
-SigmaPointFilter::SigmaPointFilter(const CheckParams& checks)
-    : CovarianceFilter(checks), llt_p_(kMaxState), llt_s_(kMaxMeas) {}
+// Types of one step for a state of compile-time size N: fixed-size for a
+// fixed N, fixed-maximum-size for Eigen::Dynamic. Locals of these types live
+// on the stack: a step allocates nothing.
+template <int N>
+struct StateShape {
+  static constexpr int kMax = N == Eigen::Dynamic ? kMaxState : N;
+  static constexpr int kMaxPoints = 2 * kMax + 1;
+  using Vector = Eigen::Matrix<double, N, 1, 0, kMax, 1>;
+  using Matrix = Eigen::Matrix<double, N, N, 0, kMax, kMax>;
+  using Points = Eigen::Matrix<double, N, Eigen::Dynamic, 0, kMax, kMaxPoints>;
+};
 
-FilterStatus SigmaPointFilter::drawSigmaPoints(const StateVector& x) {
-  llt_p_.compute(P_);
-  if (llt_p_.info() != Eigen::Success)
-    return FilterStatus::error(StatusCode::NumericalFailure, "Cholesky of P failed");
-  L_ = llt_p_.matrixL();  // lower-triangular square root (paper, below eq. 9)
-  const int c = layout_.center ? 1 : 0;
-  X_.resize(n_, points());
-  if (c) X_.col(0) = x;
-  for (int j = 0; j < n_; ++j) {
-    X_.col(c + j) = x + layout_.gamma * L_.col(j);
-    X_.col(c + n_ + j) = x - layout_.gamma * L_.col(j);
+template <int N, int M>
+struct MeasShape {
+  static constexpr int kMax = M == Eigen::Dynamic ? kMaxMeas : M;
+  using Vector = Eigen::Matrix<double, M, 1, 0, kMax, 1>;
+  using Matrix = Eigen::Matrix<double, M, M, 0, kMax, kMax>;
+  using Points = Eigen::Matrix<double, M, Eigen::Dynamic, 0, kMax, StateShape<N>::kMaxPoints>;
+  using Gain = Eigen::Matrix<double, N, M, 0, StateShape<N>::kMax, kMax>;
+  using GainT = Eigen::Matrix<double, M, N, 0, kMax, StateShape<N>::kMax>;
+};
+
+// Eqs. (9)/(13): column 0 = x (with a centre), then x +/- gamma L_j.
+template <class Vec, class Factor, class Points>
+void drawPoints(const Vec& x, const Factor& L, const SigmaLayout& layout, Points& X) {
+  const Eigen::Index n = x.size();
+  const Eigen::Index c = layout.center ? 1 : 0;
+  if (c) X.col(0) = x;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    X.col(c + j) = x + layout.gamma * L.col(j);
+    X.col(c + n + j) = x - layout.gamma * L.col(j);
   }
+}
+
+// out = a b^T = sum_k a_k b_k^T over the columns k of a and b. One output
+// column at a time, accumulated in a local array: with a fixed row count the
+// compiler keeps it in registers and vectorises the row loop (Eigen
+// vectorises none of the odd sizes 9 and 19, and sends 9 x 9 products to its
+// blocked kernels).
+template <class A, class B, class Out>
+void productWithTranspose(const A& a, const B& b, Out& out) {
+  constexpr int kRows = A::RowsAtCompileTime;
+  constexpr int kMaxRows = A::MaxRowsAtCompileTime;
+  const Eigen::Index rows = kRows == Eigen::Dynamic ? a.rows() : kRows;
+  const Eigen::Index terms = a.cols();
+  const double* pa = a.data();  // column-major, compact: column k at pa + k * rows
+  out.resize(rows, b.rows());
+  for (Eigen::Index j = 0; j < b.rows(); ++j) {
+    double acc[kMaxRows] = {};
+    for (Eigen::Index k = 0; k < terms; ++k) {
+      const double c = b(j, k);
+      const double* col = pa + k * rows;
+      for (Eigen::Index i = 0; i < rows; ++i) acc[i] += c * col[i];
+    }
+    for (Eigen::Index i = 0; i < rows; ++i) out(i, j) = acc[i];
+  }
+}
+
+// The sums of eqs. (12) and (16): sum_k w_k a_k a_k^T over the sigma points,
+// the centre weight (if the layout has one) replaced by w0. (Summing only
+// the lower triangle was measured slower: the shortened row loops no longer
+// vectorise.)
+template <class A, class Out>
+void weightedOuterSum(const A& a, const SigmaLayout& layout, const SigmaWeights& w, double w0, Out& out) {
+  A aw = a;
+  for (Eigen::Index k = 0; k < aw.cols(); ++k) aw.col(k) *= (layout.center && k == 0) ? w0 : w(k);
+  productWithTranspose(a, aw, out);
+}
+
+// Eq. (18): K = Pxz S^-1 with S = L L^T, as Y L^T = Pxz then K L = Y, one
+// column at a time (vector operations on the columns; Eigen would send a
+// matrix right-hand side to its blocked solver even for fixed sizes).
+template <class Factor, class Gain>
+void gainFromFactor(const Factor& L, Gain& K) {
+  constexpr int kRows = Gain::RowsAtCompileTime;
+  const Eigen::Index m = L.rows();
+  const Eigen::Index rows = kRows == Eigen::Dynamic ? K.rows() : kRows;
+  double* k = K.data();  // column-major, compact: column j at k + j * rows
+  auto axpy = [rows](double f, const double* x, double* y) {
+    for (Eigen::Index i = 0; i < rows; ++i) y[i] -= f * x[i];
+  };
+  auto scale = [rows](double f, double* y) {
+    for (Eigen::Index i = 0; i < rows; ++i) y[i] *= f;
+  };
+  for (Eigen::Index j = 0; j < m; ++j) {
+    for (Eigen::Index c = 0; c < j; ++c) axpy(L(j, c), k + c * rows, k + j * rows);
+    scale(1.0 / L(j, j), k + j * rows);
+  }
+  for (Eigen::Index j = m - 1; j >= 0; --j) {
+    for (Eigen::Index c = j + 1; c < m; ++c) axpy(L(c, j), k + c * rows, k + j * rows);
+    scale(1.0 / L(j, j), k + j * rows);
+  }
+}
+
+// Symmetrise P and factorise it into L; false if P is not finite or not
+// positive definite.
+template <class Matrix>
+bool symmetricFactor(Matrix& P, Matrix& L) {
+  if (!P.allFinite()) return false;
+  symmetrize(P);
+  L = P;
+  return choleskyLowerInPlace(L);
+}
+
+}  // namespace
+
+SigmaPointFilter::SigmaPointFilter(const CheckParams& checks) : CovarianceFilter(checks) {}
+
+template <class LowerFactor>
+FilterStatus SigmaPointFilter::stateSquareRoot(LowerFactor& L) {
+  if (stateFactorCurrent()) {
+    L = stateFactor();
+    return FilterStatus::success();
+  }
+  L = P_;  // lower-triangular square root (paper, below eq. 9)
+  if (!choleskyLowerInPlace(L))
+    return FilterStatus::error(StatusCode::NumericalFailure, "Cholesky of P failed");
   return FilterStatus::success();
 }
 
-FilterStatus SigmaPointFilter::propagatePoints(const ProcessModel& model, double dt) {
-  Y_.resize(n_, points());
-  for (int k = 0; k < points(); ++k) {
-    xin_ = X_.col(k);
-    model.propagate(xin_, dt, xout_);
-    if (xout_.size() != n_ || !xout_.allFinite())
+template <int N>
+FilterStatus SigmaPointFilter::predictSized(const ProcessModel& model, const StateMatrix& Q, double dt) {
+  using Shape = StateShape<N>;
+  const int n = n_, p = points();
+  typename Shape::Matrix L(n, n);
+  FilterStatus s = stateSquareRoot(L);
+  if (!s.ok()) return s;
+  const typename Shape::Vector x = x_;
+  typename Shape::Points X(n, p);
+  drawPoints(x, L, layout_, X);  // eq. (9)
+
+  typename Shape::Points Y(n, p);
+  StateVector xin(n), xout;
+  for (int k = 0; k < p; ++k) {  // eq. (10)
+    xin = X.col(k);
+    model.propagate(xin, dt, xout);
+    if (xout.size() != n || !xout.allFinite())
       return FilterStatus::error(StatusCode::NumericalFailure,
                                  "process model returned a bad state for sigma point %d", k);
-    Y_.col(k) = xout_;
+    Y.col(k) = xout;
   }
-  return FilterStatus::success();
-}
 
-void SigmaPointFilter::predictedCovariance(const SigmaWeights& w, double w0, const StateMatrix& Q) {
-  D_ = Y_.colwise() - x_new_;
-  DW_ = D_ * w.asDiagonal();
-  if (layout_.center) DW_.col(0) = w0 * D_.col(0);
-  P_new_.noalias() = DW_ * D_.transpose();
-  P_new_ += Q;
+  typename Shape::Vector mean = Shape::Vector::Zero(n);  // eq. (11)
+  for (int k = 0; k < p; ++k) mean += layout_.wm(k) * Y.col(k);
+  Y.colwise() -= mean;
+  typename Shape::Matrix P(n, n);
+  weightedOuterSum(Y, layout_, layout_.wc, centreCovWeight(), P);  // eq. (12)
+  P += Q;
+  typename Shape::Matrix factor(n, n);
+  bool factor_ok = symmetricFactor(P, factor);
+  if (!factor_ok && layout_.psd_fallback && centreCovWeight() < 0.0) {
+    weightedOuterSum(Y, layout_, layout_.wc, 0.0, P);
+    P += Q;
+    factor_ok = symmetricFactor(P, factor);
+    ++fallbacks_;
+  }
+  x_new_ = mean;
+  P_new_ = P;
+  return commitFactored(factor_ok, factor, false);
 }
 
 FilterStatus SigmaPointFilter::predict(const ProcessModel& model, const StateMatrix& Q, double dt) {
   FilterStatus s = checks_.process(model, Q, dt, n_);
   if (!s.ok()) return s;
-  s = drawSigmaPoints(x_);  // eq. (9)
-  if (!s.ok()) return s;
-  s = propagatePoints(model, dt);  // eq. (10)
-  if (!s.ok()) return s;
-  x_new_.noalias() = Y_ * layout_.wm;  // eq. (11)
-  predictedCovariance(layout_.wc, centreCovWeight(), Q);  // eq. (12)
-  if (layout_.psd_fallback && centreCovWeight() < 0.0 &&
-      !checks_.symmetricPositiveDefinite(P_new_)) {
-    predictedCovariance(layout_.wc, 0.0, Q);
-    ++fallbacks_;
+  if (fixed_size_steps_) {
+    if (n_ == 9) return predictSized<9>(model, Q, dt);
+    if (n_ == 6) return predictSized<6>(model, Q, dt);
   }
-  return commitPrediction();
+  return predictSized<Eigen::Dynamic>(model, Q, dt);
 }
 
-FilterStatus SigmaPointFilter::measurePoints(const MeasurementModel& model) {
-  const int m = model.dim();
-  Z_.resize(m, points());
-  for (int k = 0; k < points(); ++k) {
-    xin_ = X_.col(k);
-    model.predict(xin_, zout_);
-    if (zout_.size() != m || !zout_.allFinite())
+template <int N, int M>
+FilterStatus SigmaPointFilter::updateSized(const MeasurementModel& model, const MeasVector& z,
+                                           const MeasMatrix& R) {
+  using Shape = StateShape<N>;
+  using Meas = MeasShape<N, M>;
+  const int n = n_, m = model.dim(), p = points();
+  typename Shape::Matrix L(n, n);
+  FilterStatus s = stateSquareRoot(L);
+  if (!s.ok()) return s;
+  const typename Shape::Vector x = x_;
+  typename Shape::Points X(n, p);
+  drawPoints(x, L, layout_, X);  // eq. (13): redrawn from the predicted covariance
+
+  typename Meas::Points Z(m, p);
+  StateVector xin(n);
+  MeasVector zout;
+  for (int k = 0; k < p; ++k) {  // eq. (14)
+    xin = X.col(k);
+    model.predict(xin, zout);
+    if (zout.size() != m || !zout.allFinite())
       return FilterStatus::error(StatusCode::NumericalFailure,
                                  "measurement model returned a bad value for sigma point %d", k);
-    Z_.col(k) = zout_;
+    Z.col(k) = zout;
   }
-  return FilterStatus::success();
+
+  // Eq. (15), written as Z_0 + sum W(m)_j r(Z_j, Z_0) (equal, as sum W(m) = 1)
+  // so that a wrapping residual() handles angles.
+  const MeasVector zref = Z.col(0);
+  MeasVector zhat = zref, r;
+  for (int k = 1; k < p; ++k) {
+    zout = Z.col(k);
+    model.residual(zout, zref, r);
+    zhat += layout_.wm(k) * r;
+  }
+  for (int k = 0; k < p; ++k) {  // deviations Z_k - zhat, in place
+    zout = Z.col(k);
+    model.residual(zout, zhat, r);
+    Z.col(k) = r;
+  }
+
+  // Eq. (16): standard W(c) by default, the paper's W(m) on request.
+  const SigmaWeights& ws = layout_.innovation_mean_weights ? layout_.wm : layout_.wc;
+  const double ws0 = layout_.center ? ws(0) : 0.0;
+  typename Meas::Matrix S(m, m), s_factor(m, m);
+  weightedOuterSum(Z, layout_, ws, ws0, S);
+  S += R;
+  bool s_ok = symmetricFactor(S, s_factor);
+  if (!s_ok && layout_.psd_fallback && ws0 < 0.0) {
+    weightedOuterSum(Z, layout_, ws, 0.0, S);
+    S += R;
+    s_ok = symmetricFactor(S, s_factor);
+    ++fallbacks_;
+  }
+  if (!s_ok)
+    return FilterStatus::error(StatusCode::NotPositiveDefinite,
+                               "innovation covariance S not positive definite");
+
+  // Eq. (17) with the points paired: X_{c+j} - x = gamma L_j = -(X_{c+n+j} - x)
+  // and the centre deviation is zero, so
+  //   Pxz = sum_j gamma L_j (W_{c+j} dZ_{c+j} - W_{c+n+j} dZ_{c+n+j})^T = L E^T.
+  const int c = layout_.center ? 1 : 0;
+  typename Meas::GainT E(m, n);
+  for (int j = 0; j < n; ++j)
+    E.col(j) = layout_.gamma * (layout_.wc(c + j) * Z.col(c + j) - layout_.wc(c + n + j) * Z.col(c + n + j));
+  typename Meas::Gain Pxz(n, m);
+  productWithTranspose(L, E, Pxz);
+
+  // Eq. (18).
+  typename Meas::Gain K = Pxz;
+  gainFromFactor(s_factor, K);
+
+  // Eq. (19).
+  model.residual(z, zhat, nu_new_);
+  const typename Meas::Vector nu = nu_new_;
+  x_new_ = x + K.lazyProduct(nu);
+
+  // Eq. (20): P - K S K^T, computed as P - K Pxz^T (K S = Pxz by eq. 18).
+  typename Shape::Matrix KPxzT(n, n);
+  productWithTranspose(K, Pxz, KPxzT);
+  typename Shape::Matrix P = P_;
+  P -= KPxzT;
+  typename Shape::Matrix factor(n, n);
+  const bool factor_ok = symmetricFactor(P, factor);
+  P_new_ = P;
+  S_new_ = S;
+  s = commitFactored(factor_ok, factor, true);
+  if (s.ok()) s_factor_ = s_factor;
+  return s;
 }
 
-void SigmaPointFilter::innovationCovariance(const SigmaWeights& w, double w0, const MeasMatrix& R) {
-  DZW_ = DZ_ * w.asDiagonal();
-  if (layout_.center) DZW_.col(0) = w0 * DZ_.col(0);
-  S_new_.noalias() = DZW_ * DZ_.transpose();
-  S_new_ += R;
-  symmetrize(S_new_);
+template <int N>
+FilterStatus SigmaPointFilter::updateForState(const MeasurementModel& model, const MeasVector& z,
+                                              const MeasMatrix& R) {
+  if constexpr (N != Eigen::Dynamic) {
+    switch (model.dim()) {
+      case 3: return updateSized<N, 3>(model, z, R);
+      case 6: return updateSized<N, 6>(model, z, R);
+      case 9: return updateSized<N, 9>(model, z, R);
+      default: break;
+    }
+  }
+  return updateSized<N, Eigen::Dynamic>(model, z, R);
 }
 
 FilterStatus SigmaPointFilter::update(const MeasurementModel& model, const MeasVector& z,
                                       const MeasMatrix& R) {
   FilterStatus s = checks_.measurement(model, z, R, n_);
   if (!s.ok()) return s;
-  s = drawSigmaPoints(x_);  // eq. (13): redrawn from the predicted covariance
-  if (!s.ok()) return s;
-  s = measurePoints(model);  // eq. (14)
-  if (!s.ok()) return s;
-  const int m = model.dim();
-
-  // Eq. (15), written as Z_0 + sum W(m)_j r(Z_j, Z_0) (equal, as sum W(m) = 1)
-  // so that a wrapping residual() handles angles.
-  zref_ = Z_.col(0);
-  zhat_ = zref_;
-  for (int k = 1; k < points(); ++k) {
-    zout_ = Z_.col(k);
-    model.residual(zout_, zref_, r_);
-    zhat_ += layout_.wm(k) * r_;
+  if (fixed_size_steps_) {
+    if (n_ == 9) return updateForState<9>(model, z, R);
+    if (n_ == 6) return updateForState<6>(model, z, R);
   }
-  DZ_.resize(m, points());
-  for (int k = 0; k < points(); ++k) {
-    zout_ = Z_.col(k);
-    model.residual(zout_, zhat_, r_);
-    DZ_.col(k) = r_;
-  }
+  return updateSized<Eigen::Dynamic, Eigen::Dynamic>(model, z, R);
+}
 
-  // Eq. (16): standard W(c) by default, the paper's W(m) on request.
-  const SigmaWeights& ws = layout_.innovation_mean_weights ? layout_.wm : layout_.wc;
-  const double ws0 = layout_.center ? ws(0) : 0.0;
-  innovationCovariance(ws, ws0, R);
-  llt_s_.compute(S_new_);
-  if (llt_s_.info() != Eigen::Success && layout_.psd_fallback && ws0 < 0.0) {
-    innovationCovariance(ws, 0.0, R);
-    llt_s_.compute(S_new_);
-    ++fallbacks_;
-  }
-  if (llt_s_.info() != Eigen::Success)
-    return FilterStatus::error(StatusCode::NotPositiveDefinite,
-                               "innovation covariance S not positive definite");
-
-  // Eq. (17): the centre deviation is zero, so its weight does not matter.
-  D_ = X_.colwise() - x_;
-  DW_ = D_ * layout_.wc.asDiagonal();
-  Pxz_.noalias() = DW_ * DZ_.transpose();
-
-  // Eq. (18): K = Pxz S^-1, solved as S K^T = Pxz^T.
-  KT_ = llt_s_.solve(Pxz_.transpose());
-  K_ = KT_.transpose();
-
-  // Eq. (19).
-  model.residual(z, zhat_, nu_new_);
-  x_new_ = x_;
-  x_new_.noalias() += K_ * nu_new_;
-
-  // Eq. (20).
-  KS_.noalias() = K_ * S_new_;
-  P_new_ = P_;
-  P_new_.noalias() -= KS_ * K_.transpose();
-  return commitUpdate();
+double SigmaPointFilter::lastNis() const {
+  if (nu_.size() == 0) return 0.0;
+  // S = L L^T, so nu^T S^-1 nu = |L^-1 nu|^2.
+  const MeasVector w = s_factor_.triangularView<Eigen::Lower>().solve(nu_);
+  return w.squaredNorm();
 }
 
 }  // namespace imanav::filters::detail

@@ -1,6 +1,5 @@
 #include "imanav/fusion/local_filter.hpp"
 
-#include <Eigen/Cholesky>
 #include <cmath>
 #include <stdexcept>
 
@@ -24,7 +23,7 @@ LocalFilter::LocalFilter(int imu_index, const LocalFilterConfig& config, std::un
     : imu_(imu_index),
       config_(config),
       filter_(std::move(filter)),
-      measurement_(filters::MeasJacobian::Identity(9, 9)),
+      measurement_(filters::MeasVector::Ones(9)),
       r_(9, 9),
       qc_(9) {
   if (!filter_) throw std::invalid_argument("LocalFilter: null filter");
@@ -52,14 +51,10 @@ LocalUpdate LocalFilter::update(const nav::NavState& nav_s, const nav::NavState&
   // eq. (7): Z_s = H_s X_s with X_s = nav_s minus nav_ref.
   const Matrix9d H = nav::measurementMatrixLocal(nav_ref.llh.x(), nav_ref.llh.z());
   z_ = H * navError(nav_s, nav_ref);
-  measurement_.setH(H);
+  measurement_.setDiagonal(H.diagonal());
   LocalUpdate out;
   out.status = filter_->update(measurement_, z_, r_);  // eqs. (13)-(20)
-  if (out.status.ok()) {
-    const filters::MeasVector& nu = filter_->lastInnovation();
-    const Eigen::LLT<filters::MeasMatrix> llt(filter_->lastInnovationCovariance());
-    out.nis = nu.dot(llt.solve(nu));
-  }
+  if (out.status.ok()) out.nis = filter_->lastNis();
   return out;
 }
 

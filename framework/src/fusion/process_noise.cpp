@@ -14,17 +14,41 @@ ProcessNoise processNoiseFrom(const nav::ImuNoiseModel& model, double bias_windo
   return {scale * triadPsd(model.gyro, bias_window), scale * triadPsd(model.accel, bias_window)};
 }
 
+namespace {
+
+// The Q of discreteProcessNoise() on types of compile-time size N (fixed for
+// the 9- and 6-state filters).
+template <int N>
+filters::StateMatrix discreteNoiseSized(const filters::StateMatrix& F_in, const filters::StateVector& qc_in,
+                                        double dt) {
+  constexpr int kMax = N == Eigen::Dynamic ? filters::kMaxState : N;
+  const Eigen::Matrix<double, N, N, 0, kMax, kMax> F = F_in;
+  const Eigen::Matrix<double, N, 1, 0, kMax, 1> qc = qc_in;
+  const Eigen::Index n = qc.size();
+  const double h2 = 0.5 * dt * dt, h3 = dt * dt * dt / 3.0;
+  filters::StateMatrix Q(n, n);
+  // Entry by entry, exploiting the diagonal Qc; the lower triangle is mirrored.
+  for (Eigen::Index j = 0; j < n; ++j) {
+    for (Eigen::Index i = j; i < n; ++i) {
+      double fqf = 0.0;
+      for (Eigen::Index k = 0; k < n; ++k) fqf += F(i, k) * qc(k) * F(j, k);
+      double v = (F(i, j) * qc(j) + F(j, i) * qc(i)) * h2 + fqf * h3;
+      if (i == j) v += qc(i) * dt;
+      Q(i, j) = v;
+      Q(j, i) = v;
+    }
+  }
+  return Q;
+}
+
+}  // namespace
+
 filters::StateMatrix discreteProcessNoise(const filters::StateMatrix& F, const filters::StateVector& qc, double dt) {
-  const int n = static_cast<int>(qc.size());
-  filters::StateMatrix Qc = qc.asDiagonal();
-  filters::StateMatrix FQ(n, n);
-  FQ.noalias() = F * Qc;
-  filters::StateMatrix Q = Qc * dt;
-  Q += (FQ + FQ.transpose()) * (0.5 * dt * dt);
-  filters::StateMatrix FQF(n, n);
-  FQF.noalias() = FQ * F.transpose();
-  Q += FQF * (dt * dt * dt / 3.0);
-  return 0.5 * (Q + Q.transpose());
+  switch (qc.size()) {
+    case 9: return discreteNoiseSized<9>(F, qc, dt);
+    case 6: return discreteNoiseSized<6>(F, qc, dt);
+    default: return discreteNoiseSized<Eigen::Dynamic>(F, qc, dt);
+  }
 }
 
 }  // namespace imanav::fusion

@@ -21,6 +21,9 @@ namespace {
 // nominal latitude.
 struct TrueState {
   double lat;              // L - dL
+  double sin_lat, cos_lat; // of L - dL
+  double inv_rm, inv_rn;   // 1 / rm, 1 / rn
+  double tan_lat, sec_lat; // of L - dL
   Eigen::Vector3d vel;     // V - dV
   double rm;               // R_M(L) + h - dh
   double rn;               // R_N(L) + h - dh
@@ -36,16 +39,48 @@ NominalState computeNominal(const ErrorModelContext& c) {
   n.rn0 = normalRadius(c.llh.x());
   n.rm = n.rm0 + c.llh.z();
   n.rn = n.rn0 + c.llh.z();
+  n.sin_lat = std::sin(c.llh.x());
   n.cos_lat = std::cos(c.llh.x());
-  n.gravity = normalGravity(c.llh.x(), c.llh.z());
+  n.gravity_profile = NormalGravityProfile(c.llh.x());
+  n.gravity = n.gravity_profile.at(c.llh.z());
   n.w_ie = earthRateEnu(c.llh.x());
   n.w_en = Eigen::Vector3d(-c.vel_enu.y() / n.rm, c.vel_enu.x() / n.rn, c.vel_enu.x() * std::tan(c.llh.x()) / n.rn);
   n.f_n = c.c_bn * c.f_b;
+  n.w_in = n.w_ie + n.w_en;
+  n.coriolis = (2.0 * n.w_ie + n.w_en).cross(c.vel_enu);
+  const SensorErrorResidual& r = c.residual;
+  n.gyro_residual_n = c.c_bn * (r.gyro_matrix * c.w_ib_b + r.gyro_bias);
+  n.accel_residual_n = c.c_bn * (r.accel_matrix * c.f_b + r.accel_bias);
+  n.lat_rate = c.vel_enu.y() / n.rm;
+  n.lon_rate = c.vel_enu.x() / (n.rn * n.cos_lat);
   n.valid = true;
   return n;
 }
 
-NominalState nominalState(const ErrorModelContext& c) { return c.nominal.valid ? c.nominal : computeNominal(c); }
+// The prepared nominal terms, or computed into scratch if not prepared.
+const NominalState& nominalState(const ErrorModelContext& c, NominalState& scratch) {
+  if (c.nominal.valid) return c.nominal;
+  scratch = computeNominal(c);
+  return scratch;
+}
+
+// sin and cos of L - dL from those of L by the angle-difference identity,
+// with sin dL and cos dL by their Taylor series: exact to rounding for
+// |dL| < 1e-3 rad (6 km), far beyond any sigma point of a navigation error;
+// larger offsets use the library functions. Saves the trigonometric calls of
+// every sigma-point evaluation (eq. 10).
+void sinCosOfDifference(double lat, double dlat, const NominalState& n, double& s, double& c) {
+  if (std::abs(dlat) < 1e-3) {
+    const double d2 = dlat * dlat;
+    const double sin_d = dlat * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0)));
+    const double cos_d = 1.0 - d2 / 2.0 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0));
+    s = n.sin_lat * cos_d - n.cos_lat * sin_d;
+    c = n.cos_lat * cos_d + n.sin_lat * sin_d;
+  } else {
+    s = std::sin(lat - dlat);
+    c = std::cos(lat - dlat);
+  }
+}
 
 TrueState trueState(const Eigen::Vector3d& dv, double dlat, double dh, const ErrorModelContext& c,
                     const NominalState& n) {
@@ -55,27 +90,30 @@ TrueState trueState(const Eigen::Vector3d& dv, double dlat, double dh, const Err
   const double h = c.llh.z() - dh;
   t.rm = n.rm0 + h;
   t.rn = n.rn0 + h;
-  t.w_ie = earthRateEnu(t.lat);
-  t.w_en = Eigen::Vector3d(-t.vel.y() / t.rm, t.vel.x() / t.rn, t.vel.x() * std::tan(t.lat) / t.rn);
+  sinCosOfDifference(c.llh.x(), dlat, n, t.sin_lat, t.cos_lat);
+  // Reciprocals once: this runs twice per sigma point and step (eq. 10).
+  t.inv_rm = 1.0 / t.rm;
+  t.inv_rn = 1.0 / t.rn;
+  t.sec_lat = 1.0 / t.cos_lat;
+  t.tan_lat = t.sin_lat * t.sec_lat;
+  t.w_ie = Eigen::Vector3d(0.0, wgs84::kOmegaIe * t.cos_lat, wgs84::kOmegaIe * t.sin_lat);
+  t.w_en = Eigen::Vector3d(-t.vel.y() * t.inv_rm, t.vel.x() * t.inv_rn, t.vel.x() * t.tan_lat * t.inv_rn);
   return t;
 }
 
 // Velocity/position rows (3..8) of f for a given attitude error.
 void translationalDynamics(const Eigen::Vector3d& phi, const Eigen::Vector3d& dv, double dh, const TrueState& t,
                            const ErrorModelContext& c, const NominalState& n, double* out) {
-  const Eigen::Vector3d omega_nom = 2.0 * n.w_ie + n.w_en;
   const Eigen::Vector3d omega_true = 2.0 * t.w_ie + t.w_en;
-  const SensorErrorResidual& r = c.residual;
   // eq. (3), velocity: -phi x f^n + C_b^n([dK_A]+[dA]) f^b + nabla^n + Coriolis difference.
-  Eigen::Vector3d dv_dot = -phi.cross(n.f_n) + c.c_bn * (r.accel_matrix * c.f_b + r.accel_bias) -
-                           omega_nom.cross(c.vel_enu) + omega_true.cross(t.vel);
-  if (c.gravity_error) dv_dot.z() += -n.gravity + normalGravity(c.llh.x(), c.llh.z() - dh);
+  Eigen::Vector3d dv_dot = -phi.cross(n.f_n) + n.accel_residual_n - n.coriolis + omega_true.cross(t.vel);
+  if (c.gravity_error) dv_dot.z() += -n.gravity + n.gravity_profile.at(c.llh.z() - dh);
   out[0] = dv_dot.x();
   out[1] = dv_dot.y();
   out[2] = dv_dot.z();
   // eq. (3), position.
-  out[3] = c.vel_enu.y() / n.rm - t.vel.y() / t.rm;
-  out[4] = c.vel_enu.x() / (n.rn * n.cos_lat) - t.vel.x() / (t.rn * std::cos(t.lat));
+  out[3] = n.lat_rate - t.vel.y() * t.inv_rm;
+  out[4] = n.lon_rate - t.vel.x() * t.inv_rn * t.sec_lat;
   out[5] = dv.z();
 }
 
@@ -87,7 +125,7 @@ struct RateDerivatives {
 };
 
 RateDerivatives rateDerivatives(const TrueState& t) {
-  const double sl = std::sin(t.lat), cl = std::cos(t.lat), tl = std::tan(t.lat);
+  const double sl = t.sin_lat, cl = t.cos_lat, tl = t.tan_lat;
   const double we = wgs84::kOmegaIe;
   Eigen::Matrix<double, 3, 5> d_ie = Eigen::Matrix<double, 3, 5>::Zero();
   d_ie(1, 3) = we * sl;  // d/d(dL) of w cos(L - dL)
@@ -112,20 +150,21 @@ void prepareErrorContext(ErrorModelContext& ctx) {
 Vector9d errorDynamics(const Vector9d& x, const ErrorModelContext& c) {
   const Eigen::Vector3d phi = x.segment<3>(0);
   const Eigen::Vector3d dv = x.segment<3>(3);
-  const NominalState n = nominalState(c);
+  NominalState scratch;
+  const NominalState& n = nominalState(c, scratch);
   const TrueState t = trueState(dv, x(6), x(8), c, n);
-  const Eigen::Vector3d d_w_in = (n.w_ie + n.w_en) - (t.w_ie + t.w_en);
-  const SensorErrorResidual& r = c.residual;
+  const Eigen::Vector3d d_w_in = n.w_in - (t.w_ie + t.w_en);
   Vector9d out;
   // eq. (3), attitude: phi x w_in^n + dw_in^n - C_b^n([dK_G]+[dG]) w_ib^b - eps^n.
-  out.segment<3>(0) = phi.cross(n.w_ie + n.w_en) + d_w_in - c.c_bn * (r.gyro_matrix * c.w_ib_b + r.gyro_bias);
+  out.segment<3>(0) = phi.cross(n.w_in) + d_w_in - n.gyro_residual_n;
   translationalDynamics(phi, dv, x(8), t, c, n, out.data() + 3);
   return out;
 }
 
 Matrix9d errorJacobian(const Vector9d& x, const ErrorModelContext& c) {
   const Eigen::Vector3d dv = x.segment<3>(3);
-  const NominalState n = nominalState(c);
+  NominalState scratch;
+  const NominalState& n = nominalState(c, scratch);
   const TrueState t = trueState(dv, x(6), x(8), c, n);
   const RateDerivatives d = rateDerivatives(t);
   // Columns of the 3x5 blocks: dV_E dV_N dV_U dL dh -> state indices 3 4 5 6 8.
@@ -143,7 +182,7 @@ Matrix9d errorJacobian(const Vector9d& x, const ErrorModelContext& c) {
   F.block<3, 3>(3, 3) += -skew(omega_true);  // d(Omega_t x (V - dV))/d dV, direct part
   if (c.gravity_error) F(5, 8) += -normalGravityHeightDerivative(c.llh.x(), c.llh.z() - x(8));
   // Position rows.
-  const double cl = std::cos(t.lat), tl = std::tan(t.lat);
+  const double cl = t.cos_lat, tl = t.tan_lat;
   F(6, 4) = 1.0 / t.rm;
   F(6, 8) = -t.vel.y() / (t.rm * t.rm);
   F(7, 3) = 1.0 / (t.rn * cl);
@@ -168,7 +207,8 @@ Matrix9d errorTransition(const Vector9d& x, const ErrorModelContext& ctx0, const
 }
 
 Vector6d errorDynamics6(const Vector6d& x, const ErrorModelContext& c) {
-  const NominalState n = nominalState(c);
+  NominalState scratch;
+  const NominalState& n = nominalState(c, scratch);
   const TrueState t = trueState(x.head<3>(), x(3), x(5), c, n);
   Vector6d out;
   translationalDynamics(Eigen::Vector3d::Zero(), x.head<3>(), x(5), t, c, n, out.data());

@@ -5,8 +5,23 @@
 
 namespace imanav::nav {
 
+const TriadNoiseProcess::Coefficients& TriadNoiseProcess::coefficients(double dt) {
+  if (dt != coeff_.dt) {
+    const TriadNoise& m = model_;
+    coeff_.dt = dt;
+    if (m.bias_correlation_time > 0.0) {
+      coeff_.markov_a = std::exp(-dt / m.bias_correlation_time);
+      coeff_.markov_s = m.bias_instability * std::sqrt(1.0 - coeff_.markov_a * coeff_.markov_a);
+    }
+    coeff_.walk_s = m.random_walk * std::sqrt(dt);
+    coeff_.white_s = m.white / std::sqrt(dt);
+  }
+  return coeff_;
+}
+
 Eigen::Vector3d TriadNoiseProcess::apply(const Eigen::Vector3d& u, double dt, GaussianRng& rng) {
   const TriadNoise& m = model_;
+  const Coefficients& c = coefficients(dt);
   const bool markov = m.bias_instability > 0.0 && m.bias_correlation_time > 0.0;
   if (!started_) {
     // Start the Gauss-Markov process in its stationary distribution.
@@ -16,19 +31,15 @@ Eigen::Vector3d TriadNoiseProcess::apply(const Eigen::Vector3d& u, double dt, Ga
     started_ = true;
   } else {
     if (markov) {
-      const double a = std::exp(-dt / m.bias_correlation_time);
-      const double s = m.bias_instability * std::sqrt(1.0 - a * a);
-      for (int i = 0; i < 3; ++i) gm_(i) = a * gm_(i) + s * rng();
+      for (int i = 0; i < 3; ++i) gm_(i) = c.markov_a * gm_(i) + c.markov_s * rng();
     }
     if (m.random_walk > 0.0) {
-      const double s = m.random_walk * std::sqrt(dt);
-      for (int i = 0; i < 3; ++i) rw_(i) += s * rng();
+      for (int i = 0; i < 3; ++i) rw_(i) += c.walk_s * rng();
     }
   }
   Eigen::Vector3d y = u + gm_ + rw_;
   if (m.white > 0.0) {
-    const double s = m.white / std::sqrt(dt);
-    for (int i = 0; i < 3; ++i) y(i) += s * rng();
+    for (int i = 0; i < 3; ++i) y(i) += c.white_s * rng();
   }
   if (m.range > 0.0) y = y.cwiseMax(-m.range).cwiseMin(m.range);
   if (m.quantization > 0.0) {

@@ -7,13 +7,15 @@
 
 namespace imanav::nav {
 
-BodyKinematics bodyKinematics(const KinematicPoint& k, const Eigen::Vector3d& llh) {
+namespace {
+
+// bodyKinematics() with C_b^n = dcmFromEuler(k.euler) already computed.
+BodyKinematics bodyKinematicsWith(const KinematicPoint& k, const Eigen::Matrix3d& c_bn, const Eigen::Vector3d& llh) {
   const double sp = std::sin(k.euler.pitch), cp = std::cos(k.euler.pitch);
   const double sr = std::sin(k.euler.roll), cr = std::cos(k.euler.roll);
   // w_nb^b = Ry(g)^T (Rx(t)^T (-psi_dot e_z) + theta_dot e_x) + gamma_dot e_y.
   const Eigen::Vector3d a(k.euler_rate.pitch, -k.euler_rate.yaw * sp, -k.euler_rate.yaw * cp);  // in pitch axes
   const Eigen::Vector3d w_nb_b(cr * a.x() - sr * a.z(), a.y() + k.euler_rate.roll, sr * a.x() + cr * a.z());
-  const Eigen::Matrix3d c_bn = dcmFromEuler(k.euler);
   const Eigen::Vector3d v_b(0.0, k.speed, 0.0);
   BodyKinematics out;
   out.q_nb = Eigen::Quaterniond(c_bn).normalized();
@@ -25,6 +27,19 @@ BodyKinematics bodyKinematics(const KinematicPoint& k, const Eigen::Vector3d& ll
   out.f_b = c_bn.transpose() * f_n;
   out.w_ib_b = w_nb_b + c_bn.transpose() * (w_ie + w_en);
   return out;
+}
+
+// BodyKinematics::vel_enu alone (same operations, same values): the RK4
+// position steps need only the velocity.
+Eigen::Vector3d bodyVelocity(const KinematicPoint& k, const Eigen::Matrix3d& c_bn) {
+  const Eigen::Vector3d v_b(0.0, k.speed, 0.0);
+  return c_bn * v_b;
+}
+
+}  // namespace
+
+BodyKinematics bodyKinematics(const KinematicPoint& k, const Eigen::Vector3d& llh) {
+  return bodyKinematicsWith(k, dcmFromEuler(k.euler), llh);
 }
 
 TrajectoryGenerator::TrajectoryGenerator(const MotionDefinition& def)
@@ -68,7 +83,6 @@ bool TrajectoryGenerator::next(TruthSample& out) {
   const double t0 = toSeconds(t_ns - period_);
   const double dt = toSeconds(period_);
   const double h = dt / substeps_;
-  auto velocity = [&](double t) { return bodyKinematics(profile_.at(t), llh_).vel_enu; };
   Eigen::Vector3d sum_w = Eigen::Vector3d::Zero(), sum_f = Eigen::Vector3d::Zero();
   BodyKinematics b = bodyKinematics(profile_.at(t0), llh_);
   for (int j = 0; j <= substeps_; ++j) {
@@ -79,15 +93,18 @@ bool TrajectoryGenerator::next(TruthSample& out) {
     sum_f += weight * b.f_b;
     if (j == substeps_) break;
     // RK4 step of the geodetic position over [t, t + h] (velocity is closed-form in t).
+    // The end point's kinematics and attitude serve both v4 and the next b.
+    const KinematicPoint k_mid = profile_.at(t + 0.5 * h), k_end = profile_.at(t + h);
+    const Eigen::Matrix3d c_end = dcmFromEuler(k_end.euler);
     const Eigen::Vector3d v1 = b.vel_enu;
-    const Eigen::Vector3d v2 = velocity(t + 0.5 * h);
-    const Eigen::Vector3d v4 = velocity(t + h);
+    const Eigen::Vector3d v2 = bodyVelocity(k_mid, dcmFromEuler(k_mid.euler));
+    const Eigen::Vector3d v4 = bodyVelocity(k_end, c_end);
     const Eigen::Vector3d k1 = llhRate(llh_, v1);
     const Eigen::Vector3d k2 = llhRate(llh_ + 0.5 * h * k1, v2);
     const Eigen::Vector3d k3 = llhRate(llh_ + 0.5 * h * k2, v2);
     const Eigen::Vector3d k4 = llhRate(llh_ + h * k3, v4);
     llh_ += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-    b = bodyKinematics(profile_.at(t + h), llh_);
+    b = bodyKinematicsWith(k_end, c_end, llh_);
   }
   out.w_ib_b = sum_w * (h / 3.0) / dt;
   out.f_b = sum_f * (h / 3.0) / dt;

@@ -35,6 +35,10 @@ class Filter {
   // Innovation z - zhat and its covariance S of the last successful update (for NIS).
   virtual const MeasVector& lastInnovation() const = 0;
   virtual const MeasMatrix& lastInnovationCovariance() const = 0;
+  // Normalised innovation squared nu^T S^-1 nu of the last successful update
+  // (0 before the first). The default factorises S; a filter that keeps its
+  // factor overrides it.
+  virtual double lastNis() const;
 
   // Closed-loop resets, e.g. zero the error state after feedback. Same size
   // as the current state; the covariance is kept or replaced.

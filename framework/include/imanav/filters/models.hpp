@@ -76,4 +76,26 @@ class LinearMeasurementModel : public MeasurementModel {
   MeasJacobian H_;
 };
 
+// z = d .* x: a diagonal H with m = n (the local filters' eq. 7). The same
+// values as LinearMeasurementModel with H = diag(d), at n multiplications per
+// call instead of an n x n product (the sigma-point filters call it 2n + 1
+// times per update).
+class DiagonalMeasurementModel : public MeasurementModel {
+ public:
+  explicit DiagonalMeasurementModel(const MeasVector& d) : d_(d) {}
+  void setDiagonal(const MeasVector& d) { d_ = d; }
+  const MeasVector& diagonal() const { return d_; }
+
+  int dim() const override { return static_cast<int>(d_.size()); }
+  int stateDim() const override { return static_cast<int>(d_.size()); }
+  void predict(const StateVector& x, MeasVector& z) const override { z = d_.cwiseProduct(x); }
+  bool jacobian(const StateVector&, MeasJacobian& H) const override {
+    H = d_.asDiagonal();
+    return true;
+  }
+
+ private:
+  MeasVector d_;
+};
+
 }  // namespace imanav::filters

@@ -64,7 +64,7 @@ class LocalFilter {
   LocalFilterConfig config_;
   std::unique_ptr<filters::Filter> filter_;
   ErrorProcessModel process_{9};
-  filters::LinearMeasurementModel measurement_;
+  filters::DiagonalMeasurementModel measurement_;  // H_s of eq. (7) is diagonal
   filters::MeasMatrix r_;
   filters::StateVector qc_;
   Vector9d z_ = Vector9d::Zero();

@@ -50,13 +50,25 @@ inline double normalRadiusPaper(double lat) {
 
 // Normal gravity magnitude: Somigliana closed formula on the ellipsoid plus
 // the second-order free-air height correction (WGS-84, NIMA TR8350.2 eq. 4-3).
-inline double normalGravity(double lat, double height) {
-  const double s2 = std::sin(lat) * std::sin(lat);
-  const double g0 = wgs84::kGammaEquator * (1.0 + wgs84::kSomiglianaK * s2) / std::sqrt(1.0 - wgs84::kE2 * s2);
-  const double a = wgs84::kA;
-  return g0 * (1.0 - 2.0 / a * (1.0 + wgs84::kF + wgs84::kM - 2.0 * wgs84::kF * s2) * height +
-               3.0 * height * height / (a * a));
-}
+// NormalGravityProfile holds the latitude terms, for evaluating many heights
+// along one vertical (the error model does, once per sigma point).
+struct NormalGravityProfile {
+  double g0 = 0.0;       // Somigliana gravity on the ellipsoid
+  double k_height = 0.0;  // 2/a (1 + f + m - 2 f sin^2 L)
+
+  NormalGravityProfile() = default;
+  explicit NormalGravityProfile(double lat) {
+    const double s2 = std::sin(lat) * std::sin(lat);
+    g0 = wgs84::kGammaEquator * (1.0 + wgs84::kSomiglianaK * s2) / std::sqrt(1.0 - wgs84::kE2 * s2);
+    k_height = 2.0 / wgs84::kA * (1.0 + wgs84::kF + wgs84::kM - 2.0 * wgs84::kF * s2);
+  }
+  double at(double height) const {
+    const double a = wgs84::kA;
+    return g0 * (1.0 - k_height * height + 3.0 * height * height / (a * a));
+  }
+};
+
+inline double normalGravity(double lat, double height) { return NormalGravityProfile(lat).at(height); }
 
 // d g / d h of normalGravity (latitude held fixed).
 inline double normalGravityHeightDerivative(double lat, double height) {

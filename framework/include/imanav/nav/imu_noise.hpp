@@ -46,6 +46,13 @@ class TriadNoiseProcess {
   Eigen::Vector3d rw_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d carry_ = Eigen::Vector3d::Zero();
   bool started_ = false;
+  // Per-interval coefficients, recomputed only when dt changes.
+  struct Coefficients {
+    double dt = -1.0;
+    double markov_a = 0.0, markov_s = 0.0, walk_s = 0.0, white_s = 0.0;
+  };
+  const Coefficients& coefficients(double dt);
+  Coefficients coeff_;
 };
 
 // Simulates one IMU of the array: eq. (1) deterministic errors then noise.

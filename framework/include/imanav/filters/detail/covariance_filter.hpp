@@ -31,6 +31,18 @@ class CovarianceFilter : public Filter {
   // As commitPrediction(), also storing nu_new_ and S_new_ as last innovation.
   FilterStatus commitUpdate();
 
+  // As commitPrediction() (with_innovation false) or commitUpdate(), for a
+  // P_new_ the caller has already symmetrised and factorised: factor_ok says
+  // whether P_new_ is finite and positive definite, L is its lower Cholesky
+  // factor. The factor is kept for the next step (stateFactor()).
+  template <class Factor>
+  FilterStatus commitFactored(bool factor_ok, const Factor& L, bool with_innovation);
+
+  // The lower Cholesky factor of P_, valid while stateFactorCurrent(): set by
+  // every commit, cleared by reset() and setState(x, P).
+  bool stateFactorCurrent() const { return state_factor_current_; }
+  const StateMatrix& stateFactor() const { return state_factor_; }
+
   int n_ = 0;
   StateVector x_;
   StateMatrix P_;
@@ -43,6 +55,31 @@ class CovarianceFilter : public Filter {
   MeasMatrix S_new_;
 
   InputChecks checks_;
+
+ private:
+  bool state_factor_current_ = false;
+  StateMatrix state_factor_;
 };
+
+template <class Factor>
+FilterStatus CovarianceFilter::commitFactored(bool factor_ok, const Factor& L, bool with_innovation) {
+  state_factor_current_ = false;
+  if (!x_new_.allFinite())
+    return FilterStatus::error(StatusCode::NumericalFailure, "%.*s: state not finite",
+                               static_cast<int>(name().size()), name().data());
+  if (!factor_ok)
+    return FilterStatus::error(StatusCode::NumericalFailure,
+                               "%.*s: covariance lost positive definiteness",
+                               static_cast<int>(name().size()), name().data());
+  x_ = x_new_;
+  P_ = P_new_;
+  state_factor_ = L;
+  state_factor_current_ = true;
+  if (with_innovation) {
+    nu_ = nu_new_;
+    S_ = S_new_;
+  }
+  return FilterStatus::success();
+}
 
 }  // namespace imanav::filters::detail

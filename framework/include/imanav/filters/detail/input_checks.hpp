@@ -69,15 +69,19 @@ class InputChecks {
 
   const Eigen::LLT<StateMatrix>& stateLlt() const { return llt_state_; }
   const Eigen::LLT<MeasMatrix>& measLlt() const { return llt_meas_; }
-  // A square root G of the last Q accepted by process(): G G^T = Q (from LDL^T,
-  // so Q may be singular).
+  // A square root G of the last Q accepted by process(): G G^T = Q (its
+  // Cholesky factor, or from LDL^T if Q is singular).
   void processNoiseSqrt(StateMatrix& G) const;
 
  private:
   CheckParams params_;
   Eigen::LLT<StateMatrix> llt_state_;
-  Eigen::LDLT<StateMatrix> ldlt_q_;
+  Eigen::LDLT<StateMatrix> ldlt_q_;   // of the last Q that was not positive definite
+  StateMatrix q_factor_;               // Cholesky factor of the last Q, if q_factor_valid_
+  bool q_factor_valid_ = false;
   Eigen::LLT<MeasMatrix> llt_meas_;
+  MeasMatrix last_r_;
+  bool last_r_accepted_ = false;
 };
 
 }  // namespace detail

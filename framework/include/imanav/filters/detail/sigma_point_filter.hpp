@@ -34,50 +34,41 @@ class SigmaPointFilter : public CovarianceFilter {
   FilterStatus predict(const ProcessModel& model, const StateMatrix& Q, double dt) override;
   FilterStatus update(const MeasurementModel& model, const MeasVector& z,
                       const MeasMatrix& R) override;
+  // From the Cholesky factor of S kept from the last update.
+  double lastNis() const override;
 
   // Number of covariances that needed the PSD fallback since construction.
   long fallbackCount() const { return fallbacks_; }
   const SigmaLayout& layout() const { return layout_; }
+
+  // The steps run on fixed-size Eigen types for the state sizes 6, 9 and 15
+  // with measurement sizes 3, 6 and 9 (the navigation filters' shapes), on
+  // fixed-maximum-size types otherwise. Both are one implementation; false
+  // forces the general one (for tests comparing the two).
+  void setFixedSizeSteps(bool enabled) { fixed_size_steps_ = enabled; }
 
  protected:
   explicit SigmaPointFilter(const CheckParams& checks);
   SigmaLayout layout_;  // set by the derived configure()
 
  private:
+  template <int N>
+  FilterStatus predictSized(const ProcessModel& model, const StateMatrix& Q, double dt);
+  template <int N, int M>
+  FilterStatus updateSized(const MeasurementModel& model, const MeasVector& z, const MeasMatrix& R);
+  template <int N>
+  FilterStatus updateForState(const MeasurementModel& model, const MeasVector& z, const MeasMatrix& R);
+  // Eqs. (9)/(13): the sigma points are drawn from chol(P_), which the last
+  // commit has already computed (CovarianceFilter::stateFactorCurrent()).
+  template <class LowerFactor>
+  FilterStatus stateSquareRoot(LowerFactor& L);
+
   int points() const { return 2 * n_ + (layout_.center ? 1 : 0); }
   double centreCovWeight() const { return layout_.center ? layout_.wc(0) : 0.0; }
-  // Eqs. (9)/(13): sigma points about x from the Cholesky factor of P_.
-  FilterStatus drawSigmaPoints(const StateVector& x);
-  // Eq. (10).
-  FilterStatus propagatePoints(const ProcessModel& model, double dt);
-  // Eq. (12) (weights w, centre weight replaced by w0): P_new_ = sum w D D^T + Q.
-  void predictedCovariance(const SigmaWeights& w, double w0, const StateMatrix& Q);
-  // Eq. (14).
-  FilterStatus measurePoints(const MeasurementModel& model);
-  // Eq. (16) with weights w and centre weight w0.
-  void innovationCovariance(const SigmaWeights& w, double w0, const MeasMatrix& R);
 
   long fallbacks_ = 0;
-  Eigen::LLT<StateMatrix> llt_p_;
-  Eigen::LLT<MeasMatrix> llt_s_;
-  StateMatrix L_;
-  SigmaMatrix X_;   // sigma points
-  SigmaMatrix Y_;   // propagated points f(X)
-  SigmaMatrix D_;   // deviations from the mean
-  SigmaMatrix DW_;  // weighted deviations
-  MeasSigmaMatrix Z_;
-  MeasSigmaMatrix DZ_;
-  MeasSigmaMatrix DZW_;
-  StateVector xin_;
-  StateVector xout_;
-  MeasVector zout_;
-  MeasVector zref_;
-  MeasVector r_;
-  MeasVector zhat_;
-  GainMatrix Pxz_;
-  GainMatrix K_;
-  MeasJacobian KT_;
-  GainMatrix KS_;
+  bool fixed_size_steps_ = true;
+  MeasMatrix s_factor_;  // lower Cholesky factor of S_ (for lastNis)
 };
 
 }  // namespace detail
