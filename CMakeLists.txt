@@ -22,6 +22,10 @@ set(IMANAV_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/imanav/plugins)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# Speed without changing results (docs/performance.md): calls inside one of
+# our shared libraries may be inlined (no symbol interposition), and the math
+# functions need not set errno (nothing reads it), so sqrt is one instruction.
+add_compile_options(-fno-semantic-interposition -fno-math-errno)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

@@ -1,5 +1,7 @@
 #include "imanav/filters/detail/sigma_point_filter.hpp"
 
+#include <array>
+
 #include "imanav/filters/detail/small_cholesky.hpp"
 
 namespace imanav::filters::detail {
@@ -27,15 +29,16 @@ struct MeasShape {
   using GainT = Eigen::Matrix<double, M, N, 0, kMax, StateShape<N>::kMax>;
 };
 
-// Eqs. (9)/(13): column 0 = x (with a centre), then x +/- gamma L_j.
-template <class Vec, class Factor, class Points>
-void drawPoints(const Vec& x, const Factor& L, const SigmaLayout& layout, Points& X) {
+// Eqs. (9)/(13): point 0 = x (with a centre), then x +/- gamma L_j, each in
+// the vector type the models take.
+template <class Vec, class Factor, class PointArray>
+void drawPoints(const Vec& x, const Factor& L, const SigmaLayout& layout, PointArray& X) {
   const Eigen::Index n = x.size();
   const Eigen::Index c = layout.center ? 1 : 0;
-  if (c) X.col(0) = x;
+  if (c) X[0] = x;
   for (Eigen::Index j = 0; j < n; ++j) {
-    X.col(c + j) = x + layout.gamma * L.col(j);
-    X.col(c + n + j) = x - layout.gamma * L.col(j);
+    X[c + j] = x + layout.gamma * L.col(j);
+    X[c + n + j] = x - layout.gamma * L.col(j);
   }
 }
 
@@ -83,7 +86,8 @@ void gainFromFactor(const Factor& L, Gain& K) {
   const Eigen::Index m = L.rows();
   const Eigen::Index rows = kRows == Eigen::Dynamic ? K.rows() : kRows;
   double* k = K.data();  // column-major, compact: column j at k + j * rows
-  auto axpy = [rows](double f, const double* x, double* y) {
+  // Distinct columns of K: __restrict lets the compiler vectorise.
+  auto axpy = [rows](double f, const double* __restrict x, double* __restrict y) {
     for (Eigen::Index i = 0; i < rows; ++i) y[i] -= f * x[i];
   };
   auto scale = [rows](double f, double* y) {
@@ -103,10 +107,19 @@ void gainFromFactor(const Factor& L, Gain& K) {
 // positive definite.
 template <class Matrix>
 bool symmetricFactor(Matrix& P, Matrix& L) {
-  if (!P.allFinite()) return false;
+  if (!allFiniteFast(P)) return false;
   symmetrize(P);
   L = P;
   return choleskyLowerInPlace(L);
+}
+
+FilterStatus badSigmaPoint(int k) {
+  return FilterStatus::error(StatusCode::NumericalFailure, "process model returned a bad state for sigma point %d", k);
+}
+
+FilterStatus badMeasuredPoint(int k) {
+  return FilterStatus::error(StatusCode::NumericalFailure,
+                             "measurement model returned a bad value for sigma point %d", k);
 }
 
 }  // namespace
@@ -133,17 +146,14 @@ FilterStatus SigmaPointFilter::predictSized(const ProcessModel& model, const Sta
   FilterStatus s = stateSquareRoot(L);
   if (!s.ok()) return s;
   const typename Shape::Vector x = x_;
-  typename Shape::Points X(n, p);
+  std::array<StateVector, Shape::kMaxPoints> X;
   drawPoints(x, L, layout_, X);  // eq. (9)
 
   typename Shape::Points Y(n, p);
-  StateVector xin(n), xout;
+  StateVector xout;
   for (int k = 0; k < p; ++k) {  // eq. (10)
-    xin = X.col(k);
-    model.propagate(xin, dt, xout);
-    if (xout.size() != n || !xout.allFinite())
-      return FilterStatus::error(StatusCode::NumericalFailure,
-                                 "process model returned a bad state for sigma point %d", k);
+    model.propagate(X[k], dt, xout);
+    if (xout.size() != n || !allFiniteFast(xout)) return badSigmaPoint(k);
     Y.col(k) = xout;
   }
 
@@ -186,33 +196,25 @@ FilterStatus SigmaPointFilter::updateSized(const MeasurementModel& model, const 
   FilterStatus s = stateSquareRoot(L);
   if (!s.ok()) return s;
   const typename Shape::Vector x = x_;
-  typename Shape::Points X(n, p);
+  std::array<StateVector, Shape::kMaxPoints> X;
   drawPoints(x, L, layout_, X);  // eq. (13): redrawn from the predicted covariance
 
-  typename Meas::Points Z(m, p);
-  StateVector xin(n);
-  MeasVector zout;
+  std::array<MeasVector, Shape::kMaxPoints> zp;
   for (int k = 0; k < p; ++k) {  // eq. (14)
-    xin = X.col(k);
-    model.predict(xin, zout);
-    if (zout.size() != m || !zout.allFinite())
-      return FilterStatus::error(StatusCode::NumericalFailure,
-                                 "measurement model returned a bad value for sigma point %d", k);
-    Z.col(k) = zout;
+    model.predict(X[k], zp[k]);
+    if (zp[k].size() != m || !allFiniteFast(zp[k])) return badMeasuredPoint(k);
   }
 
   // Eq. (15), written as Z_0 + sum W(m)_j r(Z_j, Z_0) (equal, as sum W(m) = 1)
   // so that a wrapping residual() handles angles.
-  const MeasVector zref = Z.col(0);
-  MeasVector zhat = zref, r;
+  MeasVector zhat = zp[0], r;
   for (int k = 1; k < p; ++k) {
-    zout = Z.col(k);
-    model.residual(zout, zref, r);
+    model.residual(zp[k], zp[0], r);
     zhat += layout_.wm(k) * r;
   }
-  for (int k = 0; k < p; ++k) {  // deviations Z_k - zhat, in place
-    zout = Z.col(k);
-    model.residual(zout, zhat, r);
+  typename Meas::Points Z(m, p);  // deviations Z_k - zhat
+  for (int k = 0; k < p; ++k) {
+    model.residual(zp[k], zhat, r);
     Z.col(k) = r;
   }
 

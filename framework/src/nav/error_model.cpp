@@ -43,6 +43,11 @@ NominalState computeNominal(const ErrorModelContext& c) {
   n.cos_lat = std::cos(c.llh.x());
   n.gravity_profile = NormalGravityProfile(c.llh.x());
   n.gravity = n.gravity_profile.at(c.llh.z());
+  {
+    const double a2 = wgs84::kA * wgs84::kA, g0 = n.gravity_profile.g0;
+    n.gravity_dh1 = g0 * (n.gravity_profile.k_height - 6.0 * c.llh.z() / a2);
+    n.gravity_dh2 = 3.0 * g0 / a2;
+  }
   n.w_ie = earthRateEnu(c.llh.x());
   n.w_en = Eigen::Vector3d(-c.vel_enu.y() / n.rm, c.vel_enu.x() / n.rn, c.vel_enu.x() * std::tan(c.llh.x()) / n.rn);
   n.f_n = c.c_bn * c.f_b;
@@ -71,9 +76,10 @@ const NominalState& nominalState(const ErrorModelContext& c, NominalState& scrat
 // every sigma-point evaluation (eq. 10).
 void sinCosOfDifference(double lat, double dlat, const NominalState& n, double& s, double& c) {
   if (std::abs(dlat) < 1e-3) {
+    constexpr double k6 = 1.0 / 6.0, k20 = 1.0 / 20.0, k42 = 1.0 / 42.0, k12 = 1.0 / 12.0, k30 = 1.0 / 30.0;
     const double d2 = dlat * dlat;
-    const double sin_d = dlat * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0)));
-    const double cos_d = 1.0 - d2 / 2.0 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0));
+    const double sin_d = dlat * (1.0 - d2 * k6 * (1.0 - d2 * k20 * (1.0 - d2 * k42)));
+    const double cos_d = 1.0 - d2 * 0.5 * (1.0 - d2 * k12 * (1.0 - d2 * k30));
     s = n.sin_lat * cos_d - n.cos_lat * sin_d;
     c = n.cos_lat * cos_d + n.sin_lat * sin_d;
   } else {
@@ -107,7 +113,9 @@ void translationalDynamics(const Eigen::Vector3d& phi, const Eigen::Vector3d& dv
   const Eigen::Vector3d omega_true = 2.0 * t.w_ie + t.w_en;
   // eq. (3), velocity: -phi x f^n + C_b^n([dK_A]+[dA]) f^b + nabla^n + Coriolis difference.
   Eigen::Vector3d dv_dot = -phi.cross(n.f_n) + n.accel_residual_n - n.coriolis + omega_true.cross(t.vel);
-  if (c.gravity_error) dv_dot.z() += -n.gravity + n.gravity_profile.at(c.llh.z() - dh);
+  // g(h - dh) - g(h), expanded exactly (normalGravity is quadratic in h):
+  // no cancellation of two 9.8 m/s^2 values.
+  if (c.gravity_error) dv_dot.z() += dh * (n.gravity_dh1 + dh * n.gravity_dh2);
   out[0] = dv_dot.x();
   out[1] = dv_dot.y();
   out[2] = dv_dot.z();

@@ -2,6 +2,7 @@
 // rank, destination input, arrival). Same input, bit-identical output.
 #include <algorithm>
 #include <chrono>
+#include <deque>
 #include <limits>
 #include <vector>
 
@@ -18,6 +19,10 @@ class DeterministicExecutor final : public Executor, private Output {
     if (profile_) stats_.node_seconds.assign(graph.nodes().size(), 0.0);
     const auto wall_start = std::chrono::steady_clock::now();
     indices_.clear();
+    heap_.clear();
+    slab_.clear();
+    pending_deliveries_.clear();
+    free_.clear();
     for (const auto& n : graph.nodes()) indices_.emplace_back(n);
     std::vector<int> sources;
     for (int i : graph.topologicalOrder()) {
@@ -94,7 +99,7 @@ class DeterministicExecutor final : public Executor, private Output {
     n.node->process(in, *this);
     if (profile_) addBusy(p.node, t0);
     handling_feedback_ = false;
-    free_.push_back(p.slot);
+    if (--pending_deliveries_[p.slot] == 0) free_.push_back(p.slot);
     ++stats_.delivered;
   }
 
@@ -104,29 +109,42 @@ class DeterministicExecutor final : public Executor, private Output {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
 
+  // One copy of the message, shared by every route it fans out to (the slot
+  // is freed after its last delivery).
   void emit(int port, const Message& m, int channel) override {
     const NodeInstance& n = graph_->nodes()[current_];
     checkEmission(n, port, m, now_, handling_feedback_);
     ++stats_.emitted;
     const auto& routes = n.outputs[port];
-    if (channel >= 0 && channel < static_cast<int>(routes.by_channel.size())) {
-      for (const Route& r : routes.by_channel[channel]) enqueue(r, m);
+    const bool by_channel = channel >= 0 && channel < static_cast<int>(routes.by_channel.size());
+    const std::size_t fan_out =
+        (by_channel ? routes.by_channel[channel].size() : 0) + routes.every_channel.size();
+    if (fan_out == 0) return;
+    const std::uint32_t slot = store(m, static_cast<std::uint32_t>(fan_out));
+    if (by_channel) {
+      for (const Route& r : routes.by_channel[channel]) enqueue(r, header(m).t, slot);
     }
-    for (const Route& r : routes.every_channel) enqueue(r, m);
+    for (const Route& r : routes.every_channel) enqueue(r, header(m).t, slot);
   }
 
-  void enqueue(const Route& r, const Message& m) {
+  std::uint32_t store(const Message& m, std::uint32_t deliveries) {
     std::uint32_t slot;
     if (free_.empty()) {
       slot = static_cast<std::uint32_t>(slab_.size());
       slab_.push_back(m);
+      pending_deliveries_.push_back(deliveries);
     } else {
       slot = free_.back();
       free_.pop_back();
       slab_[slot] = m;
+      pending_deliveries_[slot] = deliveries;
     }
-    heap_.push_back(Pending{header(m).t, graph_->nodes()[r.node].rank, indices_[r.node].flat(r.port, r.channel),
-                            arrival_++, r.node, r.port, r.channel, slot});
+    return slot;
+  }
+
+  void enqueue(const Route& r, Timestamp t, std::uint32_t slot) {
+    heap_.push_back(Pending{t, graph_->nodes()[r.node].rank, indices_[r.node].flat(r.port, r.channel), arrival_++,
+                            r.node, r.port, r.channel, slot});
     std::push_heap(heap_.begin(), heap_.end(), later);
   }
 
@@ -136,7 +154,10 @@ class DeterministicExecutor final : public Executor, private Output {
   RunStats stats_;
   std::vector<InputIndex> indices_;
   std::vector<Pending> heap_;
-  std::vector<Message> slab_;
+  // A deque: a node's emissions may add slots while it still reads its
+  // input from another slot (a vector could move it).
+  std::deque<Message> slab_;
+  std::vector<std::uint32_t> pending_deliveries_;  // per slot
   std::vector<std::uint32_t> free_;
   std::uint64_t arrival_ = 0;
   std::uint64_t ticks_ = 0;

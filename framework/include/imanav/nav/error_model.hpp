@@ -49,6 +49,7 @@ struct ErrorModelNominal {
   double sin_lat = 0, cos_lat = 1;
   double gravity = 0;       // normal gravity at (L, h)
   NormalGravityProfile gravity_profile;  // normal gravity along the vertical at L
+  double gravity_dh1 = 0, gravity_dh2 = 0;  // g(h - dh) - g(h) = dh (dh1 + dh dh2)
   Eigen::Vector3d w_ie = Eigen::Vector3d::Zero(), w_en = Eigen::Vector3d::Zero(), f_n = Eigen::Vector3d::Zero();
   Eigen::Vector3d w_in = Eigen::Vector3d::Zero();      // w_ie + w_en
   Eigen::Vector3d coriolis = Eigen::Vector3d::Zero();  // (2 w_ie + w_en) x V

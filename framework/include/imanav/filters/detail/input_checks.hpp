@@ -38,6 +38,14 @@ double relativeAsymmetry(const M& A) {
   return worst / scale;
 }
 
+// True if every coefficient of A is finite, without a branch per
+// coefficient: x * 0 is 0 for a finite x and NaN for NaN or +-Inf, so one
+// (vectorised) sum decides.
+template <class M>
+bool allFiniteFast(const M& A) {
+  return (A.array() * 0.0).sum() == 0.0;
+}
+
 // A <- (A + A^T) / 2 in place.
 template <class M>
 void symmetrize(M& A) {
