@@ -41,8 +41,8 @@ class SigmaPointFilter : public CovarianceFilter {
   long fallbackCount() const { return fallbacks_; }
   const SigmaLayout& layout() const { return layout_; }
 
-  // The steps run on fixed-size Eigen types for the state sizes 6, 9 and 15
-  // with measurement sizes 3, 6 and 9 (the navigation filters' shapes), on
+  // The steps run on fixed-size Eigen types for the state sizes 6 and 9 with
+  // measurement sizes 3, 6 and 9 (the navigation filters' shapes), on
   // fixed-maximum-size types otherwise. Both are one implementation; false
   // forces the general one (for tests comparing the two).
   void setFixedSizeSteps(bool enabled) { fixed_size_steps_ = enabled; }
