@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace imanav::metrics {
@@ -43,10 +44,21 @@ void PipelineMetrics::add(Timestamp t, const nav::NavError& e, bool has_attitude
   // A solution without attitude (gps_only) has no attitude error: NaN, not 0.
   const Eigen::Vector3d a = has_attitude ? e.attitude : Eigen::Vector3d::Constant(std::nan(""));
   const double att = has_attitude ? e.attitude.norm() : std::nan("");
-  std::fprintf(series_, "%.9f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", toSeconds(t),
-               a.x(), a.y(), a.z(), e.velocity.x(), e.velocity.y(), e.velocity.z(),
-               e.position.x(), e.position.y(), e.position.z(), att, e.velocity.norm(), e.position.norm(),
-               e.position.head<2>().norm());
+  // The text of printf's "%.9f" (time) and "%.9g" (values): std::to_chars
+  // with a precision formats exactly as printf does, at a fraction of the cost
+  // (this runs at the IMU rate for every pipeline).
+  const double values[] = {a.x(), a.y(), a.z(), e.velocity.x(), e.velocity.y(), e.velocity.z(),
+                           e.position.x(), e.position.y(), e.position.z(), att, e.velocity.norm(),
+                           e.position.norm(), e.position.head<2>().norm()};
+  char line[512];
+  char* const end = line + sizeof line - 1;
+  char* p = std::to_chars(line, end, toSeconds(t), std::chars_format::fixed, 9).ptr;
+  for (const double v : values) {
+    *p++ = ',';
+    p = std::to_chars(p, end, v, std::chars_format::general, 9).ptr;
+  }
+  *p++ = '\n';
+  std::fwrite(line, 1, static_cast<std::size_t>(p - line), series_);
 }
 
 std::string PipelineMetrics::json() const {
