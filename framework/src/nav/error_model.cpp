@@ -20,7 +20,6 @@ namespace {
 // Quantities of the true state implied by X, with the radii frozen at the
 // nominal latitude.
 struct TrueState {
-  double lat;              // L - dL
   double sin_lat, cos_lat; // of L - dL
   double inv_rm, inv_rn;   // 1 / rm, 1 / rn
   double tan_lat, sec_lat; // of L - dL
@@ -41,12 +40,11 @@ NominalState computeNominal(const ErrorModelContext& c) {
   n.rn = n.rn0 + c.llh.z();
   n.sin_lat = std::sin(c.llh.x());
   n.cos_lat = std::cos(c.llh.x());
-  n.gravity_profile = NormalGravityProfile(c.llh.x());
-  n.gravity = n.gravity_profile.at(c.llh.z());
   {
-    const double a2 = wgs84::kA * wgs84::kA, g0 = n.gravity_profile.g0;
-    n.gravity_dh1 = g0 * (n.gravity_profile.k_height - 6.0 * c.llh.z() / a2);
-    n.gravity_dh2 = 3.0 * g0 / a2;
+    const NormalGravityProfile g(c.llh.x());
+    const double a2 = wgs84::kA * wgs84::kA;
+    n.gravity_dh1 = g.g0 * (g.k_height - 6.0 * c.llh.z() / a2);
+    n.gravity_dh2 = 3.0 * g.g0 / a2;
   }
   n.w_ie = earthRateEnu(c.llh.x());
   n.w_en = Eigen::Vector3d(-c.vel_enu.y() / n.rm, c.vel_enu.x() / n.rn, c.vel_enu.x() * std::tan(c.llh.x()) / n.rn);
@@ -91,7 +89,6 @@ void sinCosOfDifference(double lat, double dlat, const NominalState& n, double& 
 TrueState trueState(const Eigen::Vector3d& dv, double dlat, double dh, const ErrorModelContext& c,
                     const NominalState& n) {
   TrueState t;
-  t.lat = c.llh.x() - dlat;
   t.vel = c.vel_enu - dv;
   const double h = c.llh.z() - dh;
   t.rm = n.rm0 + h;

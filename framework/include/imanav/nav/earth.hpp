@@ -51,12 +51,11 @@ inline double normalRadiusPaper(double lat) {
 // Normal gravity magnitude: Somigliana closed formula on the ellipsoid plus
 // the second-order free-air height correction (WGS-84, NIMA TR8350.2 eq. 4-3).
 // NormalGravityProfile holds the latitude terms, for evaluating many heights
-// along one vertical (the error model does, once per sigma point).
+// along one vertical (the error model expands its height difference).
 struct NormalGravityProfile {
-  double g0 = 0.0;       // Somigliana gravity on the ellipsoid
-  double k_height = 0.0;  // 2/a (1 + f + m - 2 f sin^2 L)
+  double g0;        // Somigliana gravity on the ellipsoid
+  double k_height;  // 2/a (1 + f + m - 2 f sin^2 L)
 
-  NormalGravityProfile() = default;
   explicit NormalGravityProfile(double lat) {
     const double s2 = std::sin(lat) * std::sin(lat);
     g0 = wgs84::kGammaEquator * (1.0 + wgs84::kSomiglianaK * s2) / std::sqrt(1.0 - wgs84::kE2 * s2);

@@ -21,8 +21,6 @@
 //    C_b^n(M_A f + nabla), with M = [dK] + [dA] (first order of eq. 1).
 #include <Eigen/Core>
 
-#include "imanav/nav/earth.hpp"
-
 namespace imanav::nav {
 
 using Vector9d = Eigen::Matrix<double, 9, 1>;
@@ -47,14 +45,12 @@ struct ErrorModelNominal {
   double rm0 = 0, rn0 = 0;  // R_M(L), R_N(L)
   double rm = 0, rn = 0;    // R_M(L) + h, R_N(L) + h
   double sin_lat = 0, cos_lat = 1;
-  double gravity = 0;       // normal gravity at (L, h)
-  NormalGravityProfile gravity_profile;  // normal gravity along the vertical at L
-  double gravity_dh1 = 0, gravity_dh2 = 0;  // g(h - dh) - g(h) = dh (dh1 + dh dh2)
+  double gravity_dh1 = 0, gravity_dh2 = 0;  // normal gravity g(h - dh) - g(h) = dh (dh1 + dh dh2)
   Eigen::Vector3d w_ie = Eigen::Vector3d::Zero(), w_en = Eigen::Vector3d::Zero(), f_n = Eigen::Vector3d::Zero();
   Eigen::Vector3d w_in = Eigen::Vector3d::Zero();      // w_ie + w_en
   Eigen::Vector3d coriolis = Eigen::Vector3d::Zero();  // (2 w_ie + w_en) x V
-  Eigen::Vector3d gyro_residual_n = Eigen::Vector3d::Zero();   // C_b^n ([dK_G]+[dG]) w + eps)
-  Eigen::Vector3d accel_residual_n = Eigen::Vector3d::Zero();  // C_b^n ([dK_A]+[dA]) f + nabla)
+  Eigen::Vector3d gyro_residual_n = Eigen::Vector3d::Zero();   // C_b^n (([dK_G]+[dG]) w + eps)
+  Eigen::Vector3d accel_residual_n = Eigen::Vector3d::Zero();  // C_b^n (([dK_A]+[dA]) f + nabla)
   double lat_rate = 0, lon_rate = 0;  // V_N / (R_M+h), V_E / ((R_N+h) cos L)
 };
 
