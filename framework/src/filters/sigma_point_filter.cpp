@@ -1,7 +1,5 @@
 #include "imanav/filters/detail/sigma_point_filter.hpp"
 
-#include <array>
-
 #include "imanav/filters/detail/small_cholesky.hpp"
 
 namespace imanav::filters::detail {
@@ -29,17 +27,37 @@ struct MeasShape {
   using GainT = Eigen::Matrix<double, M, N, 0, kMax, StateShape<N>::kMax>;
 };
 
-// Eqs. (9)/(13): point 0 = x (with a centre), then x +/- gamma L_j, each in
-// the vector type the models take.
-template <class Vec, class Factor, class PointArray>
-void drawPoints(const Vec& x, const Factor& L, const SigmaLayout& layout, PointArray& X) {
-  const Eigen::Index n = x.size();
+// Eqs. (9)/(13): column 0 = x (with a centre), then x +/- gamma L_j. Plain
+// loops over the compact columns (rows known at compile time for a fixed
+// state size).
+template <class Vec, class Factor>
+void drawPoints(const Vec& x, const Factor& L, const SigmaLayout& layout, SigmaMatrix& X) {
+  constexpr int kRows = Vec::RowsAtCompileTime;
+  const Eigen::Index n = kRows == Eigen::Dynamic ? x.size() : kRows;
   const Eigen::Index c = layout.center ? 1 : 0;
-  if (c) X[0] = x;
+  const double g = layout.gamma;
+  X.resize(n, 2 * n + c);
+  double* out = X.data();  // column k at out + k * n
+  if (c)
+    for (Eigen::Index i = 0; i < n; ++i) out[i] = x(i);
   for (Eigen::Index j = 0; j < n; ++j) {
-    X[c + j] = x + layout.gamma * L.col(j);
-    X[c + n + j] = x - layout.gamma * L.col(j);
+    double* plus = out + (c + j) * n;
+    double* minus = out + (c + n + j) * n;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      plus[i] = x(i) + g * L(i, j);
+      minus[i] = x(i) - g * L(i, j);
+    }
   }
+}
+
+// Index of the first column of a with a non-finite entry, -1 if none (one
+// pass over the whole matrix first: the usual case).
+template <class A>
+int firstNonFiniteColumn(const A& a) {
+  if (allFiniteFast(a)) return -1;
+  for (Eigen::Index k = 0; k < a.cols(); ++k)
+    if (!a.col(k).allFinite()) return static_cast<int>(k);
+  return 0;
 }
 
 // out = a b^T = sum_k a_k b_k^T over the columns k of a and b. One output
@@ -72,7 +90,7 @@ void productWithTranspose(const A& a, const B& b, Out& out) {
 // vectorise.)
 template <class A, class Out>
 void weightedOuterSum(const A& a, const SigmaLayout& layout, const SigmaWeights& w, double w0, Out& out) {
-  A aw = a;
+  typename A::PlainObject aw = a;
   for (Eigen::Index k = 0; k < aw.cols(); ++k) aw.col(k) *= (layout.center && k == 0) ? w0 : w(k);
   productWithTranspose(a, aw, out);
 }
@@ -146,16 +164,14 @@ FilterStatus SigmaPointFilter::predictSized(const ProcessModel& model, const Sta
   FilterStatus s = stateSquareRoot(L);
   if (!s.ok()) return s;
   const typename Shape::Vector x = x_;
-  std::array<StateVector, Shape::kMaxPoints> X;
+  SigmaMatrix X;
   drawPoints(x, L, layout_, X);  // eq. (9)
 
-  typename Shape::Points Y(n, p);
-  StateVector xout;
-  for (int k = 0; k < p; ++k) {  // eq. (10)
-    model.propagate(X[k], dt, xout);
-    if (xout.size() != n || !allFiniteFast(xout)) return badSigmaPoint(k);
-    Y.col(k) = xout;
-  }
+  SigmaMatrix propagated;
+  model.propagatePoints(X, dt, propagated);  // eq. (10)
+  if (propagated.rows() != n || propagated.cols() != p) return badSigmaPoint(0);
+  if (const int bad = firstNonFiniteColumn(propagated); bad >= 0) return badSigmaPoint(bad);
+  Eigen::Map<typename Shape::Points> Y(propagated.data(), n, p);
 
   typename Shape::Vector mean = Shape::Vector::Zero(n);  // eq. (11)
   for (int k = 0; k < p; ++k) mean += layout_.wm(k) * Y.col(k);
@@ -196,27 +212,22 @@ FilterStatus SigmaPointFilter::updateSized(const MeasurementModel& model, const 
   FilterStatus s = stateSquareRoot(L);
   if (!s.ok()) return s;
   const typename Shape::Vector x = x_;
-  std::array<StateVector, Shape::kMaxPoints> X;
+  SigmaMatrix X;
   drawPoints(x, L, layout_, X);  // eq. (13): redrawn from the predicted covariance
 
-  std::array<MeasVector, Shape::kMaxPoints> zp;
-  for (int k = 0; k < p; ++k) {  // eq. (14)
-    model.predict(X[k], zp[k]);
-    if (zp[k].size() != m || !allFiniteFast(zp[k])) return badMeasuredPoint(k);
-  }
+  MeasSigmaMatrix zp, r;
+  model.predictPoints(X, zp);  // eq. (14)
+  if (zp.rows() != m || zp.cols() != p) return badMeasuredPoint(0);
+  if (const int bad = firstNonFiniteColumn(zp); bad >= 0) return badMeasuredPoint(bad);
 
   // Eq. (15), written as Z_0 + sum W(m)_j r(Z_j, Z_0) (equal, as sum W(m) = 1)
   // so that a wrapping residual() handles angles.
-  MeasVector zhat = zp[0], r;
-  for (int k = 1; k < p; ++k) {
-    model.residual(zp[k], zp[0], r);
-    zhat += layout_.wm(k) * r;
-  }
-  typename Meas::Points Z(m, p);  // deviations Z_k - zhat
-  for (int k = 0; k < p; ++k) {
-    model.residual(zp[k], zhat, r);
-    Z.col(k) = r;
-  }
+  const MeasVector z0 = zp.col(0);
+  model.residualPoints(zp, z0, r);
+  MeasVector zhat = z0;
+  for (int k = 1; k < p; ++k) zhat += layout_.wm(k) * r.col(k);
+  model.residualPoints(zp, zhat, r);
+  const Eigen::Map<const typename Meas::Points> Z(r.data(), m, p);  // deviations Z_k - zhat
 
   // Eq. (16): standard W(c) by default, the paper's W(m) on request.
   const SigmaWeights& ws = layout_.innovation_mean_weights ? layout_.wm : layout_.wc;

@@ -1,5 +1,6 @@
 #include "imanav/fusion/error_process_model.hpp"
 
+#include <limits>
 #include <stdexcept>
 
 namespace imanav::fusion {
@@ -19,6 +20,19 @@ void ErrorProcessModel::propagate(const filters::StateVector& x, double dt, filt
     out = nav::errorPropagateHeun(x.head<9>(), start_, end_, dt);  // eq. (6)
   } else {
     out = nav::errorPropagateHeun6(x.head<6>(), start_, end_, dt);  // eq. (25)
+  }
+}
+
+void ErrorProcessModel::propagatePoints(const filters::SigmaMatrix& X, double dt, filters::SigmaMatrix& Y) const {
+  if (X.rows() != dim_) {  // a state of the wrong size: no value
+    Y.setConstant(dim_, X.cols(), std::numeric_limits<double>::quiet_NaN());
+    return;
+  }
+  Y.resize(dim_, X.cols());
+  if (dim_ == 9) {
+    nav::errorPropagateHeunPoints(X.data(), X.cols(), start_, end_, dt, Y.data());  // eq. (6)
+  } else {
+    nav::errorPropagateHeun6Points(X.data(), X.cols(), start_, end_, dt, Y.data());  // eq. (25)
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include "imanav/nav/attitude.hpp"
 #include "imanav/nav/earth.hpp"
+#include "error_dynamics_kernel.hpp"
 
 // Linearized at X = 0, errorDynamics() gives eq. (3) with eq. (4) except for
 // three evident typos of the printed equations, corrected here:
@@ -67,25 +68,6 @@ const NominalState& nominalState(const ErrorModelContext& c, NominalState& scrat
   return scratch;
 }
 
-// sin and cos of L - dL from those of L by the angle-difference identity,
-// with sin dL and cos dL by their Taylor series: exact to rounding for
-// |dL| < 1e-3 rad (6 km), far beyond any sigma point of a navigation error;
-// larger offsets use the library functions. Saves the trigonometric calls of
-// every sigma-point evaluation (eq. 10).
-void sinCosOfDifference(double lat, double dlat, const NominalState& n, double& s, double& c) {
-  if (std::abs(dlat) < 1e-3) {
-    constexpr double k6 = 1.0 / 6.0, k20 = 1.0 / 20.0, k42 = 1.0 / 42.0, k12 = 1.0 / 12.0, k30 = 1.0 / 30.0;
-    const double d2 = dlat * dlat;
-    const double sin_d = dlat * (1.0 - d2 * k6 * (1.0 - d2 * k20 * (1.0 - d2 * k42)));
-    const double cos_d = 1.0 - d2 * 0.5 * (1.0 - d2 * k12 * (1.0 - d2 * k30));
-    s = n.sin_lat * cos_d - n.cos_lat * sin_d;
-    c = n.cos_lat * cos_d + n.sin_lat * sin_d;
-  } else {
-    s = std::sin(lat - dlat);
-    c = std::cos(lat - dlat);
-  }
-}
-
 TrueState trueState(const Eigen::Vector3d& dv, double dlat, double dh, const ErrorModelContext& c,
                     const NominalState& n) {
   TrueState t;
@@ -93,7 +75,7 @@ TrueState trueState(const Eigen::Vector3d& dv, double dlat, double dh, const Err
   const double h = c.llh.z() - dh;
   t.rm = n.rm0 + h;
   t.rn = n.rn0 + h;
-  sinCosOfDifference(c.llh.x(), dlat, n, t.sin_lat, t.cos_lat);
+  kernel::sinCosOfDifference(c.llh.x(), dlat, n, t.sin_lat, t.cos_lat);
   // Reciprocals once: this runs twice per sigma point and step (eq. 10).
   t.inv_rm = 1.0 / t.rm;
   t.inv_rn = 1.0 / t.rn;
@@ -102,24 +84,6 @@ TrueState trueState(const Eigen::Vector3d& dv, double dlat, double dh, const Err
   t.w_ie = Eigen::Vector3d(0.0, wgs84::kOmegaIe * t.cos_lat, wgs84::kOmegaIe * t.sin_lat);
   t.w_en = Eigen::Vector3d(-t.vel.y() * t.inv_rm, t.vel.x() * t.inv_rn, t.vel.x() * t.tan_lat * t.inv_rn);
   return t;
-}
-
-// Velocity/position rows (3..8) of f for a given attitude error.
-void translationalDynamics(const Eigen::Vector3d& phi, const Eigen::Vector3d& dv, double dh, const TrueState& t,
-                           const ErrorModelContext& c, const NominalState& n, double* out) {
-  const Eigen::Vector3d omega_true = 2.0 * t.w_ie + t.w_en;
-  // eq. (3), velocity: -phi x f^n + C_b^n([dK_A]+[dA]) f^b + nabla^n + Coriolis difference.
-  Eigen::Vector3d dv_dot = -phi.cross(n.f_n) + n.accel_residual_n - n.coriolis + omega_true.cross(t.vel);
-  // g(h - dh) - g(h), expanded exactly (normalGravity is quadratic in h):
-  // no cancellation of two 9.8 m/s^2 values.
-  if (c.gravity_error) dv_dot.z() += dh * (n.gravity_dh1 + dh * n.gravity_dh2);
-  out[0] = dv_dot.x();
-  out[1] = dv_dot.y();
-  out[2] = dv_dot.z();
-  // eq. (3), position.
-  out[3] = n.lat_rate - t.vel.y() * t.inv_rm;
-  out[4] = n.lon_rate - t.vel.x() * t.inv_rn * t.sec_lat;
-  out[5] = dv.z();
 }
 
 // d(omega_ie + omega_en)_true / d[dV (3), dL, dh] as a 3x5 block, and the
@@ -153,16 +117,9 @@ void prepareErrorContext(ErrorModelContext& ctx) {
 }
 
 Vector9d errorDynamics(const Vector9d& x, const ErrorModelContext& c) {
-  const Eigen::Vector3d phi = x.segment<3>(0);
-  const Eigen::Vector3d dv = x.segment<3>(3);
   NominalState scratch;
-  const NominalState& n = nominalState(c, scratch);
-  const TrueState t = trueState(dv, x(6), x(8), c, n);
-  const Eigen::Vector3d d_w_in = n.w_in - (t.w_ie + t.w_en);
   Vector9d out;
-  // eq. (3), attitude: phi x w_in^n + dw_in^n - C_b^n([dK_G]+[dG]) w_ib^b - eps^n.
-  out.segment<3>(0) = phi.cross(n.w_in) + d_w_in - n.gyro_residual_n;
-  translationalDynamics(phi, dv, x(8), t, c, n, out.data() + 3);
+  kernel::errorDynamicsLanes<double, true>(x.data(), c, nominalState(c, scratch), out.data());
   return out;
 }
 
@@ -199,9 +156,11 @@ Matrix9d errorJacobian(const Vector9d& x, const ErrorModelContext& c) {
 
 Vector9d errorPropagateHeun(const Vector9d& x, const ErrorModelContext& ctx0, const ErrorModelContext& ctx1,
                             double dt) {
-  const Vector9d k1 = errorDynamics(x, ctx0);
-  const Vector9d k2 = errorDynamics(x + dt * k1, ctx1);
-  return x + 0.5 * dt * (k1 + k2);
+  NominalState scratch0, scratch1;
+  Vector9d out;
+  kernel::errorHeunLanes<double, true>(x.data(), ctx0, nominalState(ctx0, scratch0), ctx1,
+                                       nominalState(ctx1, scratch1), dt, out.data());
+  return out;
 }
 
 Matrix9d errorTransition(const Vector9d& x, const ErrorModelContext& ctx0, const ErrorModelContext& ctx1,
@@ -213,10 +172,8 @@ Matrix9d errorTransition(const Vector9d& x, const ErrorModelContext& ctx0, const
 
 Vector6d errorDynamics6(const Vector6d& x, const ErrorModelContext& c) {
   NominalState scratch;
-  const NominalState& n = nominalState(c, scratch);
-  const TrueState t = trueState(x.head<3>(), x(3), x(5), c, n);
   Vector6d out;
-  translationalDynamics(Eigen::Vector3d::Zero(), x.head<3>(), x(5), t, c, n, out.data());
+  kernel::errorDynamicsLanes<double, false>(x.data(), c, nominalState(c, scratch), out.data());
   return out;
 }
 
@@ -228,9 +185,51 @@ Matrix6d errorJacobian6(const Vector6d& x, const ErrorModelContext& c) {
 
 Vector6d errorPropagateHeun6(const Vector6d& x, const ErrorModelContext& ctx0, const ErrorModelContext& ctx1,
                              double dt) {
-  const Vector6d k1 = errorDynamics6(x, ctx0);
-  const Vector6d k2 = errorDynamics6(x + dt * k1, ctx1);
-  return x + 0.5 * dt * (k1 + k2);
+  NominalState scratch0, scratch1;
+  Vector6d out;
+  kernel::errorHeunLanes<double, false>(x.data(), ctx0, nominalState(ctx0, scratch0), ctx1,
+                                        nominalState(ctx1, scratch1), dt, out.data());
+  return out;
+}
+
+namespace {
+
+// Eq. (6) for the columns of X (kDim x count, column-major) two at a time,
+// one per SSE2 lane; an odd last column alone.
+template <bool kAttitude>
+void heunPoints(const double* X, Eigen::Index count, const ErrorModelContext& ctx0, const ErrorModelContext& ctx1,
+                double dt, double* Y) {
+  constexpr int kDim = kAttitude ? 9 : 6;
+  NominalState scratch0, scratch1;
+  const NominalState& n0 = nominalState(ctx0, scratch0);
+  const NominalState& n1 = nominalState(ctx1, scratch1);
+  Eigen::Index k = 0;
+  for (; k + 1 < count; k += 2) {
+    const double* a = X + k * kDim;
+    const double* b = a + kDim;
+    kernel::Pair x[kDim], y[kDim];
+    for (int i = 0; i < kDim; ++i) x[i] = kernel::Pair{a[i], b[i]};
+    kernel::errorHeunLanes<kernel::Pair, kAttitude>(x, ctx0, n0, ctx1, n1, dt, y);
+    double* ya = Y + k * kDim;
+    double* yb = ya + kDim;
+    for (int i = 0; i < kDim; ++i) {
+      ya[i] = y[i][0];
+      yb[i] = y[i][1];
+    }
+  }
+  if (k < count) kernel::errorHeunLanes<double, kAttitude>(X + k * kDim, ctx0, n0, ctx1, n1, dt, Y + k * kDim);
+}
+
+}  // namespace
+
+void errorPropagateHeunPoints(const double* X, Eigen::Index count, const ErrorModelContext& ctx0,
+                              const ErrorModelContext& ctx1, double dt, double* Y) {
+  heunPoints<true>(X, count, ctx0, ctx1, dt, Y);
+}
+
+void errorPropagateHeun6Points(const double* X, Eigen::Index count, const ErrorModelContext& ctx0,
+                               const ErrorModelContext& ctx1, double dt, double* Y) {
+  heunPoints<false>(X, count, ctx0, ctx1, dt, Y);
 }
 
 Matrix6d errorTransition6(const Vector6d& x, const ErrorModelContext& ctx0, const ErrorModelContext& ctx1,

@@ -3,22 +3,32 @@
 #include <cmath>
 #include <string>
 
+#include "imanav/nav/attitude.hpp"
 #include "imanav/nav/earth.hpp"
 
 namespace imanav::nav {
 
 namespace {
 
-// bodyKinematics() with C_b^n = dcmFromEuler(k.euler) already computed.
-BodyKinematics bodyKinematicsWith(const KinematicPoint& k, const Eigen::Matrix3d& c_bn, const Eigen::Vector3d& llh) {
-  const double sp = std::sin(k.euler.pitch), cp = std::cos(k.euler.pitch);
-  const double sr = std::sin(k.euler.roll), cr = std::cos(k.euler.roll);
+// The kinematics of a point at a geodetic position, C_b^n and the Euler
+// angles' sines and cosines already computed, with the rate of the geodetic
+// position (llhRate at the same point: the RK4 step's first slope).
+struct BodyState {
+  Eigen::Vector3d vel_enu;
+  Eigen::Vector3d f_b;
+  Eigen::Vector3d w_ib_b;
+  Eigen::Vector3d llh_rate;
+};
+
+BodyState bodyState(const KinematicPoint& k, const EulerTrig& trig, const Eigen::Matrix3d& c_bn,
+                    const Eigen::Vector3d& llh) {
+  const double sp = trig.sin_pitch, cp = trig.cos_pitch;
+  const double sr = trig.sin_roll, cr = trig.cos_roll;
   // w_nb^b = Ry(g)^T (Rx(t)^T (-psi_dot e_z) + theta_dot e_x) + gamma_dot e_y.
   const Eigen::Vector3d a(k.euler_rate.pitch, -k.euler_rate.yaw * sp, -k.euler_rate.yaw * cp);  // in pitch axes
   const Eigen::Vector3d w_nb_b(cr * a.x() - sr * a.z(), a.y() + k.euler_rate.roll, sr * a.x() + cr * a.z());
   const Eigen::Vector3d v_b(0.0, k.speed, 0.0);
-  BodyKinematics out;
-  out.q_nb = Eigen::Quaterniond(c_bn).normalized();
+  BodyState out;
   out.vel_enu = c_bn * v_b;
   const Eigen::Vector3d v_dot_n = c_bn * (w_nb_b.cross(v_b) + Eigen::Vector3d(0.0, k.speed_rate, 0.0));
   const Eigen::Vector3d w_ie = earthRateEnu(llh.x());
@@ -26,10 +36,11 @@ BodyKinematics bodyKinematicsWith(const KinematicPoint& k, const Eigen::Matrix3d
   const Eigen::Vector3d f_n = v_dot_n + (2.0 * w_ie + w_en).cross(out.vel_enu) - gravityEnu(llh.x(), llh.z());
   out.f_b = c_bn.transpose() * f_n;
   out.w_ib_b = w_nb_b + c_bn.transpose() * (w_ie + w_en);
+  out.llh_rate = llhRate(llh, out.vel_enu);
   return out;
 }
 
-// BodyKinematics::vel_enu alone (same operations, same values): the RK4
+// BodyState::vel_enu alone (same operations, same values): the RK4
 // position steps need only the velocity.
 Eigen::Vector3d bodyVelocity(const KinematicPoint& k, const Eigen::Matrix3d& c_bn) {
   const Eigen::Vector3d v_b(0.0, k.speed, 0.0);
@@ -39,7 +50,10 @@ Eigen::Vector3d bodyVelocity(const KinematicPoint& k, const Eigen::Matrix3d& c_b
 }  // namespace
 
 BodyKinematics bodyKinematics(const KinematicPoint& k, const Eigen::Vector3d& llh) {
-  return bodyKinematicsWith(k, dcmFromEuler(k.euler), llh);
+  const EulerTrig trig(k.euler);
+  const Eigen::Matrix3d c_bn = dcmFromEuler(trig);
+  const BodyState b = bodyState(k, trig, c_bn, llh);
+  return {Eigen::Quaterniond(c_bn).normalized(), b.vel_enu, b.f_b, b.w_ib_b};
 }
 
 TrajectoryGenerator::TrajectoryGenerator(const MotionDefinition& def)
@@ -84,7 +98,10 @@ bool TrajectoryGenerator::next(TruthSample& out) {
   const double dt = toSeconds(period_);
   const double h = dt / substeps_;
   Eigen::Vector3d sum_w = Eigen::Vector3d::Zero(), sum_f = Eigen::Vector3d::Zero();
-  BodyKinematics b = bodyKinematics(profile_.at(t0), llh_);
+  const KinematicPoint k_start = profile_.at(t0);
+  const EulerTrig trig_start(k_start.euler);
+  Eigen::Matrix3d c_bn = dcmFromEuler(trig_start);
+  BodyState b = bodyState(k_start, trig_start, c_bn, llh_);
   for (int j = 0; j <= substeps_; ++j) {
     const double t = t0 + j * h;
     // Simpson weights 1 4 2 4 ... 4 1.
@@ -95,23 +112,24 @@ bool TrajectoryGenerator::next(TruthSample& out) {
     // RK4 step of the geodetic position over [t, t + h] (velocity is closed-form in t).
     // The end point's kinematics and attitude serve both v4 and the next b.
     const KinematicPoint k_mid = profile_.at(t + 0.5 * h), k_end = profile_.at(t + h);
-    const Eigen::Matrix3d c_end = dcmFromEuler(k_end.euler);
-    const Eigen::Vector3d v1 = b.vel_enu;
+    const EulerTrig trig_end(k_end.euler);
+    const Eigen::Matrix3d c_end = dcmFromEuler(trig_end);
     const Eigen::Vector3d v2 = bodyVelocity(k_mid, dcmFromEuler(k_mid.euler));
     const Eigen::Vector3d v4 = bodyVelocity(k_end, c_end);
-    const Eigen::Vector3d k1 = llhRate(llh_, v1);
+    const Eigen::Vector3d k1 = b.llh_rate;
     const Eigen::Vector3d k2 = llhRate(llh_ + 0.5 * h * k1, v2);
     const Eigen::Vector3d k3 = llhRate(llh_ + 0.5 * h * k2, v2);
     const Eigen::Vector3d k4 = llhRate(llh_ + h * k3, v4);
     llh_ += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-    b = bodyKinematicsWith(k_end, c_end, llh_);
+    b = bodyState(k_end, trig_end, c_end, llh_);
+    c_bn = c_end;
   }
   out.w_ib_b = sum_w * (h / 3.0) / dt;
   out.f_b = sum_f * (h / 3.0) / dt;
   out.w_ib_b_instant = b.w_ib_b;
   out.f_b_instant = b.f_b;
   out.nav.t = t_ns;
-  out.nav.q_nb = b.q_nb;
+  out.nav.q_nb = Eigen::Quaterniond(c_bn).normalized();
   out.nav.vel_enu = b.vel_enu;
   out.nav.llh = llh_;
   ++index_;

@@ -2,6 +2,8 @@
 // System models. A model is written once and runs under every filter: the
 // sigma-point filters only call propagate()/predict(); the EKF also uses the
 // optional analytic jacobian() and falls back to central differences.
+#include <limits>
+
 #include "imanav/filters/types.hpp"
 
 namespace imanav::filters {
@@ -16,6 +18,25 @@ class ProcessModel {
   virtual void propagate(const StateVector& x, double dt, StateVector& out) const = 0;
   // F = df/dx at x. Returns false if the model provides no analytic Jacobian.
   virtual bool jacobian(const StateVector& x, double dt, StateMatrix& F) const { return false; }
+  // Y.col(k) = f(X.col(k), dt) for every column of X (the sigma points of
+  // eq. 10), Y resized to dim() x X.cols(). The default calls propagate()
+  // once per column; a model overrides it to share work between points, with
+  // the same results. A column whose propagate() gave the wrong size comes
+  // back as NaN (the filter reports that point). Must not allocate.
+  virtual void propagatePoints(const SigmaMatrix& X, double dt, SigmaMatrix& Y) const {
+    const int n = dim();
+    Y.resize(n, X.cols());
+    StateVector x, out;
+    for (Eigen::Index k = 0; k < X.cols(); ++k) {
+      x = X.col(k);
+      propagate(x, dt, out);
+      if (out.size() == n) {
+        Y.col(k) = out;
+      } else {
+        Y.col(k).setConstant(std::numeric_limits<double>::quiet_NaN());
+      }
+    }
+  }
 };
 
 // Measurement z = h(x) + v, v ~ N(0, R)  (paper eq. 7).
@@ -34,6 +55,35 @@ class MeasurementModel {
   // sigma-point deviations and for numeric Jacobians.
   virtual void residual(const MeasVector& z, const MeasVector& zhat, MeasVector& out) const {
     out = z - zhat;
+  }
+  // Z.col(k) = h(X.col(k)) for every column of X (eq. 14), Z resized to
+  // dim() x X.cols(). The default calls predict() once per column; a column
+  // whose predict() gave the wrong size comes back as NaN.
+  virtual void predictPoints(const SigmaMatrix& X, MeasSigmaMatrix& Z) const {
+    const int m = dim();
+    Z.resize(m, X.cols());
+    StateVector x;
+    MeasVector z;
+    for (Eigen::Index k = 0; k < X.cols(); ++k) {
+      x = X.col(k);
+      predict(x, z);
+      if (z.size() == m) {
+        Z.col(k) = z;
+      } else {
+        Z.col(k).setConstant(std::numeric_limits<double>::quiet_NaN());
+      }
+    }
+  }
+  // out.col(k) = residual(Z.col(k), zref) for every column of Z. The default
+  // calls residual() once per column; override both together.
+  virtual void residualPoints(const MeasSigmaMatrix& Z, const MeasVector& zref, MeasSigmaMatrix& out) const {
+    out.resize(Z.rows(), Z.cols());
+    MeasVector z, r;
+    for (Eigen::Index k = 0; k < Z.cols(); ++k) {
+      z = Z.col(k);
+      residual(z, zref, r);
+      out.col(k) = r;
+    }
   }
 };
 
@@ -92,6 +142,22 @@ class DiagonalMeasurementModel : public MeasurementModel {
   bool jacobian(const StateVector&, MeasJacobian& H) const override {
     H = d_.asDiagonal();
     return true;
+  }
+  void predictPoints(const SigmaMatrix& X, MeasSigmaMatrix& Z) const override {
+    if (X.rows() != d_.size()) {  // a state of the wrong size: no value
+      Z.setConstant(d_.size(), X.cols(), std::numeric_limits<double>::quiet_NaN());
+      return;
+    }
+    const Eigen::Index m = d_.size();
+    Z.resize(m, X.cols());
+    for (Eigen::Index k = 0; k < X.cols(); ++k)
+      for (Eigen::Index i = 0; i < m; ++i) Z(i, k) = d_(i) * X(i, k);
+  }
+  void residualPoints(const MeasSigmaMatrix& Z, const MeasVector& zref, MeasSigmaMatrix& out) const override {
+    const Eigen::Index m = Z.rows();
+    out.resize(m, Z.cols());
+    for (Eigen::Index k = 0; k < Z.cols(); ++k)
+      for (Eigen::Index i = 0; i < m; ++i) out(i, k) = Z(i, k) - zref(i);
   }
 
  private:

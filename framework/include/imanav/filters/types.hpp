@@ -21,5 +21,12 @@ using MeasJacobian =
 // Kalman gain and state-measurement cross-covariance, n x m.
 using GainMatrix =
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxState, kMaxMeas>;
+// A set of sigma points, one per column: states (n x p) and their predicted
+// measurements (m x p), p <= 2 kMaxState + 1.
+inline constexpr int kMaxSigma = 2 * kMaxState + 1;
+using SigmaMatrix =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxState, kMaxSigma>;
+using MeasSigmaMatrix =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxMeas, kMaxSigma>;
 
 }  // namespace imanav::filters

@@ -18,6 +18,8 @@ class ErrorProcessModel final : public filters::ProcessModel {
 
   int dim() const override { return dim_; }
   void propagate(const filters::StateVector& x, double dt, filters::StateVector& out) const override;
+  // All sigma points in one call, two per SSE2 lane pair (same values as propagate()).
+  void propagatePoints(const filters::SigmaMatrix& X, double dt, filters::SigmaMatrix& Y) const override;
   bool jacobian(const filters::StateVector& x, double dt, filters::StateMatrix& F) const override;
 
   // Continuous Jacobian at X = 0 and the start context (for Q).

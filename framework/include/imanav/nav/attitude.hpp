@@ -35,17 +35,31 @@ inline double wrapAngle(double a) {
   return a <= -std::numbers::pi ? a + kTwoPi : a;
 }
 
+// Sines and cosines of the three Euler angles (C_b^n and the Euler-rate
+// kinematics need the same ones).
+struct EulerTrig {
+  double cos_yaw, sin_yaw, cos_pitch, sin_pitch, cos_roll, sin_roll;
+  explicit EulerTrig(const EulerAngles& e)
+      : cos_yaw(std::cos(e.yaw)),
+        sin_yaw(std::sin(e.yaw)),
+        cos_pitch(std::cos(e.pitch)),
+        sin_pitch(std::sin(e.pitch)),
+        cos_roll(std::cos(e.roll)),
+        sin_roll(std::sin(e.roll)) {}
+};
+
 // C_b^n of eq. (4).
-inline Eigen::Matrix3d dcmFromEuler(const EulerAngles& e) {
-  const double cp = std::cos(e.yaw), sp = std::sin(e.yaw);
-  const double ct = std::cos(e.pitch), st = std::sin(e.pitch);
-  const double cg = std::cos(e.roll), sg = std::sin(e.roll);
+inline Eigen::Matrix3d dcmFromEuler(const EulerTrig& t) {
+  const double cp = t.cos_yaw, sp = t.sin_yaw;
+  const double ct = t.cos_pitch, st = t.sin_pitch;
+  const double cg = t.cos_roll, sg = t.sin_roll;
   Eigen::Matrix3d c;
   c << cg * cp + sg * sp * st, sp * ct, sg * cp - cg * sp * st,  //
       -cg * sp + sg * cp * st, cp * ct, -sg * sp - cg * cp * st,  //
       -sg * ct, st, cg * ct;
   return c;
 }
+inline Eigen::Matrix3d dcmFromEuler(const EulerAngles& e) { return dcmFromEuler(EulerTrig(e)); }
 
 // Inverse of dcmFromEuler: theta = asin(C32), gamma = atan2(-C31, C33),
 // psi = atan2(C12, C22). At |theta| = pi/2 yaw and roll are not separable;

@@ -99,6 +99,15 @@ Vector6d errorPropagateHeun6(const Vector6d& x, const ErrorModelContext& ctx0, c
 Matrix6d errorTransition6(const Vector6d& x, const ErrorModelContext& ctx0, const ErrorModelContext& ctx1,
                           double dt);
 
+// The Heun steps above for many error states at once (a filter's sigma
+// points): X and Y are column-major, one state per column (9 or 6 rows,
+// count columns; Y may not alias X). Bit for bit the per-state results;
+// two states share the arithmetic (one per SSE2 lane).
+void errorPropagateHeunPoints(const double* X, Eigen::Index count, const ErrorModelContext& ctx0,
+                              const ErrorModelContext& ctx1, double dt, double* Y);
+void errorPropagateHeun6Points(const double* X, Eigen::Index count, const ErrorModelContext& ctx0,
+                               const ErrorModelContext& ctx1, double dt, double* Y);
+
 // Measurement matrix of eq. (7): diag(1,1,1,1,1,1, R_M, R_N cos L, 1). The
 // paper writes R_M, R_N; the exact metric is R_M + h, R_N + h, used when a
 // height is given (height = 0 reproduces the paper's matrix).

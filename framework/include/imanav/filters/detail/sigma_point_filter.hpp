@@ -6,11 +6,6 @@
 
 namespace imanav::filters {
 
-inline constexpr int kMaxSigma = 2 * kMaxState + 1;
-using SigmaMatrix =
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxState, kMaxSigma>;
-using MeasSigmaMatrix =
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxMeas, kMaxSigma>;
 using SigmaWeights = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxSigma, 1>;
 
 namespace detail {

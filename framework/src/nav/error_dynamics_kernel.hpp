@@ -1,0 +1,117 @@
+#pragma once
+// The nonlinear error dynamics f(X) of eq. (3)/(5) and its Heun step (eq. 6)
+// written once for a lane type T: double (one error state) or Pair (two
+// error states, one per SSE2 lane). Every lane performs exactly the
+// operations, in exactly the order, of the scalar evaluation (IEEE
+// arithmetic, no reassociation, no FMA on the baseline x86-64 target), so
+// a pair of points gives bit for bit the results of two single evaluations
+// (tests/nav/test_error_model_points.cpp). The sigma-point filters evaluate
+// the model 2(2n + 1) times per step; pairing halves the arithmetic.
+#include <cmath>
+
+#include "imanav/nav/earth.hpp"
+#include "imanav/nav/error_model.hpp"
+
+namespace imanav::nav::kernel {
+
+// Two doubles, one per SSE2 lane (GCC/Clang vector extension: arithmetic is
+// element-wise, a double operand is broadcast).
+typedef double Pair __attribute__((vector_size(16)));
+
+// sin and cos of L - dL from those of L by the angle-difference identity,
+// with sin dL and cos dL by their Taylor series: exact to rounding for
+// |dL| < 1e-3 rad (6 km), far beyond any sigma point of a navigation error.
+template <class T>
+inline void sinCosSeries(T dlat, const ErrorModelNominal& n, T& s, T& c) {
+  constexpr double k6 = 1.0 / 6.0, k20 = 1.0 / 20.0, k42 = 1.0 / 42.0, k12 = 1.0 / 12.0, k30 = 1.0 / 30.0;
+  const T d2 = dlat * dlat;
+  const T sin_d = dlat * (1.0 - d2 * k6 * (1.0 - d2 * k20 * (1.0 - d2 * k42)));
+  const T cos_d = 1.0 - d2 * 0.5 * (1.0 - d2 * k12 * (1.0 - d2 * k30));
+  s = n.sin_lat * cos_d - n.cos_lat * sin_d;
+  c = n.cos_lat * cos_d + n.sin_lat * sin_d;
+}
+
+// Larger offsets use the library functions.
+inline void sinCosOfDifference(double lat, double dlat, const ErrorModelNominal& n, double& s, double& c) {
+  if (std::abs(dlat) < 1e-3) {
+    sinCosSeries(dlat, n, s, c);
+  } else {
+    s = std::sin(lat - dlat);
+    c = std::cos(lat - dlat);
+  }
+}
+
+inline void sinCosOfDifference(double lat, Pair dlat, const ErrorModelNominal& n, Pair& s, Pair& c) {
+  if (std::abs(dlat[0]) < 1e-3 && std::abs(dlat[1]) < 1e-3) {
+    sinCosSeries(dlat, n, s, c);
+    return;
+  }
+  double s0, c0, s1, c1;
+  sinCosOfDifference(lat, dlat[0], n, s0, c0);
+  sinCosOfDifference(lat, dlat[1], n, s1, c1);
+  s = Pair{s0, s1};
+  c = Pair{c0, c1};
+}
+
+// f(X) for the 9-state model (kAttitude: X = [phi, dV, dL, dlambda, dh],
+// eq. 2) or the 6-state one (X = [dV, dL, dlambda, dh], eq. 24, phi = 0).
+// The true state implied by X has the radii frozen at the nominal latitude.
+template <class T, bool kAttitude>
+inline void errorDynamicsLanes(const T* x, const ErrorModelContext& c, const ErrorModelNominal& n, T* out) {
+  constexpr int o = kAttitude ? 3 : 0;  // offset of dV
+  const T zero = T{};                  // +0 in every lane (phi of the 6-state model)
+  const T phi0 = kAttitude ? x[0] : zero, phi1 = kAttitude ? x[1] : zero, phi2 = kAttitude ? x[2] : zero;
+  const T dv0 = x[o], dv1 = x[o + 1], dv2 = x[o + 2], dlat = x[o + 3], dh = x[o + 5];
+
+  // The true state: V - dV, L - dL, h - dh.
+  const T vel0 = c.vel_enu.x() - dv0, vel1 = c.vel_enu.y() - dv1, vel2 = c.vel_enu.z() - dv2;
+  const T h = c.llh.z() - dh;
+  const T rm = n.rm0 + h;
+  const T rn = n.rn0 + h;
+  T sin_lat, cos_lat;
+  sinCosOfDifference(c.llh.x(), dlat, n, sin_lat, cos_lat);
+  const T inv_rm = 1.0 / rm;
+  const T inv_rn = 1.0 / rn;
+  const T sec_lat = 1.0 / cos_lat;
+  const T tan_lat = sin_lat * sec_lat;
+  const T w_ie1 = wgs84::kOmegaIe * cos_lat, w_ie2 = wgs84::kOmegaIe * sin_lat;  // omega_ie^n, east = 0
+  const T w_en0 = -vel1 * inv_rm, w_en1 = vel0 * inv_rn, w_en2 = vel0 * tan_lat * inv_rn;
+
+  if constexpr (kAttitude) {
+    // eq. (3), attitude: phi x w_in^n + dw_in^n - C_b^n([dK_G]+[dG]) w_ib^b - eps^n.
+    const Eigen::Vector3d& w = n.w_in;
+    out[0] = (phi1 * w.z() - phi2 * w.y()) + (w.x() - (0.0 + w_en0)) - n.gyro_residual_n.x();
+    out[1] = (phi2 * w.x() - phi0 * w.z()) + (w.y() - (w_ie1 + w_en1)) - n.gyro_residual_n.y();
+    out[2] = (phi0 * w.y() - phi1 * w.x()) + (w.z() - (w_ie2 + w_en2)) - n.gyro_residual_n.z();
+  }
+  T* tr = out + (kAttitude ? 3 : 0);
+  // eq. (3), velocity: -phi x f^n + C_b^n([dK_A]+[dA]) f^b + nabla^n + Coriolis difference.
+  const Eigen::Vector3d& f = n.f_n;
+  const T om0 = 2.0 * 0.0 + w_en0, om1 = 2.0 * w_ie1 + w_en1, om2 = 2.0 * w_ie2 + w_en2;  // 2 w_ie + w_en, true
+  tr[0] = -(phi1 * f.z() - phi2 * f.y()) + n.accel_residual_n.x() - n.coriolis.x() + (om1 * vel2 - om2 * vel1);
+  tr[1] = -(phi2 * f.x() - phi0 * f.z()) + n.accel_residual_n.y() - n.coriolis.y() + (om2 * vel0 - om0 * vel2);
+  tr[2] = -(phi0 * f.y() - phi1 * f.x()) + n.accel_residual_n.z() - n.coriolis.z() + (om0 * vel1 - om1 * vel0);
+  // g(h - dh) - g(h), expanded exactly (normalGravity is quadratic in h):
+  // no cancellation of two 9.8 m/s^2 values.
+  if (c.gravity_error) tr[2] += dh * (n.gravity_dh1 + dh * n.gravity_dh2);
+  // eq. (3), position.
+  tr[3] = n.lat_rate - vel1 * inv_rm;
+  tr[4] = n.lon_rate - vel0 * inv_rn * sec_lat;
+  tr[5] = dv2;
+}
+
+// Heun step of eq. (6) over dt, context ctx0/n0 at the start of the interval
+// and ctx1/n1 at its end.
+template <class T, bool kAttitude>
+inline void errorHeunLanes(const T* x, const ErrorModelContext& ctx0, const ErrorModelNominal& n0,
+                           const ErrorModelContext& ctx1, const ErrorModelNominal& n1, double dt, T* out) {
+  constexpr int kDim = kAttitude ? 9 : 6;
+  T k1[kDim], x1[kDim], k2[kDim];
+  errorDynamicsLanes<T, kAttitude>(x, ctx0, n0, k1);
+  for (int i = 0; i < kDim; ++i) x1[i] = x[i] + dt * k1[i];
+  errorDynamicsLanes<T, kAttitude>(x1, ctx1, n1, k2);
+  const double half_dt = 0.5 * dt;
+  for (int i = 0; i < kDim; ++i) out[i] = x[i] + half_dt * (k1[i] + k2[i]);
+}
+
+}  // namespace imanav::nav::kernel
