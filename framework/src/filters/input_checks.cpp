@@ -17,20 +17,29 @@ const char* CheckParams::validate() const {
 namespace detail {
 namespace {
 
+// Finite, symmetric within tolerance, and positive definite: the Cholesky
+// factor into L proves the last. On fixed-size types for the common sizes
+// (one copy of A, loops the compiler unrolls). The status code says which
+// check failed: Success, NonFiniteInput, NotSymmetric (asymmetry beyond
+// tolerance) or NotPositiveDefinite (Cholesky failed, maybe still PSD).
+enum class MatrixCheck { Success, NonFinite, NotSymmetric, NotPositiveDefinite };
+
 template <int N>
-bool choleskySized(const StateMatrix& A, StateMatrix& L) {
-  Eigen::Matrix<double, N, N> f = A;
-  if (!choleskyLowerInPlace(f)) return false;
-  L = f;
-  return true;
+MatrixCheck checkAndFactorSized(const StateMatrix& A_in, double symmetry_tolerance, StateMatrix& L) {
+  constexpr int kMax = N == Eigen::Dynamic ? kMaxState : N;
+  Eigen::Matrix<double, N, N, 0, kMax, kMax> A = A_in;
+  if (!allFiniteFast(A)) return MatrixCheck::NonFinite;
+  if (relativeAsymmetry(A) > symmetry_tolerance) return MatrixCheck::NotSymmetric;
+  if (!choleskyLowerInPlace(A)) return MatrixCheck::NotPositiveDefinite;
+  L = A;
+  return MatrixCheck::Success;
 }
 
-// L L^T = A (lower L) on fixed-size types for the common sizes.
-bool choleskyFactor(const StateMatrix& A, StateMatrix& L) {
+MatrixCheck checkAndFactor(const StateMatrix& A, double symmetry_tolerance, StateMatrix& L) {
   switch (A.rows()) {
-    case 9: return choleskySized<9>(A, L);
-    case 6: return choleskySized<6>(A, L);
-    default: L = A; return choleskyLowerInPlace(L);
+    case 9: return checkAndFactorSized<9>(A, symmetry_tolerance, L);
+    case 6: return checkAndFactorSized<6>(A, symmetry_tolerance, L);
+    default: return checkAndFactorSized<Eigen::Dynamic>(A, symmetry_tolerance, L);
   }
 }
 
@@ -79,13 +88,14 @@ FilterStatus InputChecks::process(const ProcessModel& model, const StateMatrix& 
   if (Q.rows() != n || Q.cols() != n)
     return FilterStatus::error(StatusCode::DimensionMismatch, "Q is %dx%d, state has size %d",
                                static_cast<int>(Q.rows()), static_cast<int>(Q.cols()), n);
-  if (!Q.allFinite()) return FilterStatus::error(StatusCode::NonFiniteInput, "Q not finite");
-  if (relativeAsymmetry(Q) > params_.symmetry_tolerance)
-    return FilterStatus::error(StatusCode::NotPositiveDefinite, "Q not symmetric");
   // A positive definite Q (the usual case) is proven so by its Cholesky
   // factor, which is also the square root processNoiseSqrt() gives; only
   // otherwise the pivoted LDL^T decides semi-definiteness.
-  q_factor_valid_ = choleskyFactor(Q, q_factor_);
+  const MatrixCheck q = checkAndFactor(Q, params_.symmetry_tolerance, q_factor_);
+  q_factor_valid_ = q == MatrixCheck::Success;
+  if (q == MatrixCheck::NonFinite) return FilterStatus::error(StatusCode::NonFiniteInput, "Q not finite");
+  if (q == MatrixCheck::NotSymmetric)
+    return FilterStatus::error(StatusCode::NotPositiveDefinite, "Q not symmetric");
   if (q_factor_valid_) return FilterStatus::success();
   ldlt_q_.compute(Q);
   const double floor = -params_.psd_tolerance * Q.cwiseAbs().maxCoeff();

@@ -26,13 +26,24 @@ filters::StateMatrix discreteNoiseSized(const filters::StateMatrix& F_in, const 
   const Eigen::Matrix<double, N, 1, 0, kMax, 1> qc = qc_in;
   const Eigen::Index n = qc.size();
   const double h2 = 0.5 * dt * dt, h3 = dt * dt * dt / 3.0;
+  // Fq = F Qc (column k of F times qc(k)); F Qc F^T one column at a time,
+  // accumulated over k in a local array the compiler vectorises.
+  Eigen::Matrix<double, N, N, 0, kMax, kMax> Fq(n, n), FQF(n, n);
+  for (Eigen::Index k = 0; k < n; ++k)
+    for (Eigen::Index i = 0; i < n; ++i) Fq(i, k) = F(i, k) * qc(k);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    double acc[kMax] = {};
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const double f = F(j, k);
+      for (Eigen::Index i = 0; i < n; ++i) acc[i] += Fq(i, k) * f;
+    }
+    for (Eigen::Index i = 0; i < n; ++i) FQF(i, j) = acc[i];
+  }
   filters::StateMatrix Q(n, n);
-  // Entry by entry, exploiting the diagonal Qc; the lower triangle is mirrored.
+  // The lower triangle, mirrored.
   for (Eigen::Index j = 0; j < n; ++j) {
     for (Eigen::Index i = j; i < n; ++i) {
-      double fqf = 0.0;
-      for (Eigen::Index k = 0; k < n; ++k) fqf += F(i, k) * qc(k) * F(j, k);
-      double v = (F(i, j) * qc(j) + F(j, i) * qc(i)) * h2 + fqf * h3;
+      double v = (Fq(i, j) + Fq(j, i)) * h2 + FQF(i, j) * h3;
       if (i == j) v += qc(i) * dt;
       Q(i, j) = v;
       Q(j, i) = v;
