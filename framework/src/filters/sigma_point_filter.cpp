@@ -84,15 +84,48 @@ void productWithTranspose(const A& a, const B& b, Out& out) {
   }
 }
 
+// The lower triangle of a b^T (R rows, R fixed) and its mirror, for a
+// symmetric product: columns J, J + 1 together over the rows from J down, so
+// every row loop has a compile-time length from an even start and
+// vectorises (one entry above the diagonal per pair is computed and not
+// used). Each lower entry is the same sum, in the same order, as in
+// productWithTranspose().
+template <int R, int J, class Out>
+void symmetricProductColumns(const double* a, const double* b, Eigen::Index terms, Out& out) {
+  if constexpr (J < R) {
+    constexpr int kLen = R - J;
+    constexpr bool kPair = J + 1 < R;
+    double acc0[kLen] = {}, acc1[kLen] = {};
+    for (Eigen::Index k = 0; k < terms; ++k) {
+      const double* col = a + k * R + J;
+      const double c0 = b[k * R + J];
+      for (int i = 0; i < kLen; ++i) acc0[i] += c0 * col[i];
+      if constexpr (kPair) {
+        const double c1 = b[k * R + J + 1];
+        for (int i = 0; i < kLen; ++i) acc1[i] += c1 * col[i];
+      }
+    }
+    for (int i = 0; i < kLen; ++i) out(J + i, J) = out(J, J + i) = acc0[i];
+    if constexpr (kPair)
+      for (int i = 1; i < kLen; ++i) out(J + i, J + 1) = out(J + 1, J + i) = acc1[i];
+    symmetricProductColumns<R, J + 2>(a, b, terms, out);
+  }
+}
+
 // The sums of eqs. (12) and (16): sum_k w_k a_k a_k^T over the sigma points,
-// the centre weight (if the layout has one) replaced by w0. (Summing only
-// the lower triangle was measured slower: the shortened row loops no longer
-// vectorise.)
+// the centre weight (if the layout has one) replaced by w0. Symmetric by
+// construction for a fixed row count (the lower triangle mirrored).
 template <class A, class Out>
 void weightedOuterSum(const A& a, const SigmaLayout& layout, const SigmaWeights& w, double w0, Out& out) {
   typename A::PlainObject aw = a;
   for (Eigen::Index k = 0; k < aw.cols(); ++k) aw.col(k) *= (layout.center && k == 0) ? w0 : w(k);
-  productWithTranspose(a, aw, out);
+  constexpr int kRows = A::RowsAtCompileTime;
+  if constexpr (kRows != Eigen::Dynamic) {
+    out.resize(kRows, kRows);
+    symmetricProductColumns<kRows, 0>(a.data(), aw.data(), a.cols(), out);
+  } else {
+    productWithTranspose(a, aw, out);
+  }
 }
 
 // Eq. (18): K = Pxz S^-1 with S = L L^T, as Y L^T = Pxz then K L = Y, one
