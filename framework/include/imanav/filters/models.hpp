@@ -150,14 +150,22 @@ class DiagonalMeasurementModel : public MeasurementModel {
     }
     const Eigen::Index m = d_.size();
     Z.resize(m, X.cols());
-    for (Eigen::Index k = 0; k < X.cols(); ++k)
-      for (Eigen::Index i = 0; i < m; ++i) Z(i, k) = d_(i) * X(i, k);
+    const double* __restrict d = d_.data();
+    for (Eigen::Index k = 0; k < X.cols(); ++k) {
+      const double* __restrict x = X.data() + k * m;  // compact columns
+      double* __restrict z = Z.data() + k * m;
+      for (Eigen::Index i = 0; i < m; ++i) z[i] = d[i] * x[i];
+    }
   }
   void residualPoints(const MeasSigmaMatrix& Z, const MeasVector& zref, MeasSigmaMatrix& out) const override {
     const Eigen::Index m = Z.rows();
     out.resize(m, Z.cols());
-    for (Eigen::Index k = 0; k < Z.cols(); ++k)
-      for (Eigen::Index i = 0; i < m; ++i) out(i, k) = Z(i, k) - zref(i);
+    const double* __restrict r = zref.data();
+    for (Eigen::Index k = 0; k < Z.cols(); ++k) {
+      const double* __restrict z = Z.data() + k * m;  // compact columns
+      double* __restrict o = out.data() + k * m;
+      for (Eigen::Index i = 0; i < m; ++i) o[i] = z[i] - r[i];
+    }
   }
 
  private:
