@@ -1,5 +1,8 @@
 #include "imanav/filters/detail/sigma_point_filter.hpp"
 
+#include <type_traits>
+#include <utility>
+
 #include "imanav/filters/detail/small_cholesky.hpp"
 
 namespace imanav::filters::detail {
@@ -81,6 +84,37 @@ void productWithTranspose(const A& a, const B& b, Out& out) {
       for (Eigen::Index i = 0; i < rows; ++i) acc[i] += c * col[i];
     }
     for (Eigen::Index i = 0; i < rows; ++i) out(i, j) = acc[i];
+  }
+}
+
+// out = L b^T for a lower-triangular L (R x R, R fixed): term k adds
+// b(j, k) L_k only over the rows from k (rounded down to even, so that the
+// compile-time row loops vectorise); the rows above hold exact zeros of L,
+// so every entry is the same sum as in productWithTranspose().
+template <int R, class B, class Out, int... K>
+void lowerTimesTransposeTerms(const double* l, const B& b, Out& out, std::integer_sequence<int, K...>) {
+  for (Eigen::Index j = 0; j < b.rows(); ++j) {
+    double acc[R] = {};
+    auto term = [&](auto k_constant) {
+      constexpr int k = decltype(k_constant)::value;
+      constexpr int start = k & ~1;
+      const double c = b(j, k);
+      const double* col = l + k * R;
+      for (int i = start; i < R; ++i) acc[i] += c * col[i];
+    };
+    (term(std::integral_constant<int, K>{}), ...);
+    for (int i = 0; i < R; ++i) out(i, j) = acc[i];
+  }
+}
+
+template <class Factor, class B, class Out>
+void lowerTimesTranspose(const Factor& L, const B& b, Out& out) {
+  constexpr int kRows = Factor::RowsAtCompileTime;
+  if constexpr (kRows != Eigen::Dynamic) {
+    out.resize(kRows, b.rows());
+    lowerTimesTransposeTerms<kRows>(L.data(), b, out, std::make_integer_sequence<int, kRows>{});
+  } else {
+    productWithTranspose(L, b, out);
   }
 }
 
@@ -287,7 +321,7 @@ FilterStatus SigmaPointFilter::updateSized(const MeasurementModel& model, const 
   for (int j = 0; j < n; ++j)
     E.col(j) = layout_.gamma * (layout_.wc(c + j) * Z.col(c + j) - layout_.wc(c + n + j) * Z.col(c + n + j));
   typename Meas::Gain Pxz(n, m);
-  productWithTranspose(L, E, Pxz);
+  lowerTimesTranspose(L, E, Pxz);
 
   // Eq. (18).
   typename Meas::Gain K = Pxz;
@@ -299,8 +333,12 @@ FilterStatus SigmaPointFilter::updateSized(const MeasurementModel& model, const 
   x_new_ = x + K.lazyProduct(nu);
 
   // Eq. (20): P - K S K^T, computed as P - K Pxz^T (K S = Pxz by eq. 18).
-  typename Shape::Matrix KPxzT(n, n);
-  productWithTranspose(K, Pxz, KPxzT);
+  typename Shape::Matrix KPxzT(n, n);  // = Pxz S^-1 Pxz^T: symmetric
+  if constexpr (N != Eigen::Dynamic) {
+    symmetricProductColumns<N, 0>(K.data(), Pxz.data(), m, KPxzT);
+  } else {
+    productWithTranspose(K, Pxz, KPxzT);
+  }
   typename Shape::Matrix P = P_;
   P -= KPxzT;
   typename Shape::Matrix factor(n, n);
