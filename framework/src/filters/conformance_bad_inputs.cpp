@@ -31,6 +31,20 @@ class NanMeasurement : public MeasurementModel {
   }
 };
 
+// Declares 4 states but returns 3 (a model bug the filter must catch).
+class ShortProcess : public ProcessModel {
+ public:
+  int dim() const override { return 4; }
+  void propagate(const StateVector& x, double, StateVector& out) const override { out = x.head(3); }
+};
+
+// Declares 2 measurements but returns 1.
+class ShortMeasurement : public MeasurementModel {
+ public:
+  int dim() const override { return 2; }
+  void predict(const StateVector& x, MeasVector& z) const override { z = x.head(1); }
+};
+
 struct Fixture {
   ConstantVelocity2D process;
   StateMatrix Q = ConstantVelocity2D::processNoise(0.1, 0.5);
@@ -110,6 +124,8 @@ CheckResult checkBadInputs(const FilterFactory& make) {
            [&](Filter& f) { return f.update(meas5, fx.z, fx.R); });
     expect("measurement model returning NaN", StatusCode::NumericalFailure,
            [&](Filter& f) { return f.update(NanMeasurement(), fx.z, fx.R); });
+    expect("measurement model returning the wrong size", StatusCode::NumericalFailure,
+           [&](Filter& f) { return f.update(ShortMeasurement(), fx.z, fx.R); });
 
     for (double dt : {0.0, -0.1, kNaN, kInf, -kInf}) {
       expect(format("dt = %g", dt).c_str(), StatusCode::InvalidTimeStep,
@@ -131,6 +147,8 @@ CheckResult checkBadInputs(const FilterFactory& make) {
            [&](Filter& f) { return f.predict(process5, StateMatrix::Identity(5, 5), 0.5); });
     expect("process model returning NaN", StatusCode::NumericalFailure,
            [&](Filter& f) { return f.predict(NanProcess(), fx.Q, 0.5); });
+    expect("process model returning the wrong size", StatusCode::NumericalFailure,
+           [&](Filter& f) { return f.predict(ShortProcess(), fx.Q, 0.5); });
 
     StateMatrix P_indef = fx.P0;
     P_indef(0, 0) = -1.0;
