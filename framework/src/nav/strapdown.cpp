@@ -16,14 +16,14 @@ struct VelocityIncrement {
 };
 
 // Velocity increment over dt with the earth terms evaluated at (llh, vel).
-VelocityIncrement velocityIncrement(const Eigen::Matrix3d& c_bn0, const Eigen::Vector3d& dv_sf_b,
-                                    const Eigen::Vector3d& llh, const Eigen::Vector3d& vel, double dt) {
-  const Eigen::Vector3d w_ie = earthRateEnu(llh.x());
-  const Eigen::Vector3d w_en = transportRateEnu(llh, vel);
+VelocityIncrement velocityIncrement(const Eigen::Matrix3d& c_bn0, const Eigen::Vector3d& dv_sf_b, const EarthTerms& e,
+                                    const Eigen::Vector3d& vel, double dt) {
+  const Eigen::Vector3d w_ie = e.earthRate();
+  const Eigen::Vector3d w_en = e.transportRate(vel);
   const Eigen::Vector3d zeta_half = 0.5 * (w_ie + w_en) * dt;
   VelocityIncrement out;
   out.specific_force = (Eigen::Matrix3d::Identity() - skew(zeta_half)) * (c_bn0 * dv_sf_b);
-  out.gravity_coriolis = (gravityEnu(llh.x(), llh.z()) - (2.0 * w_ie + w_en).cross(vel)) * dt;
+  out.gravity_coriolis = (e.gravity() - (2.0 * w_ie + w_en).cross(vel)) * dt;
   return out;
 }
 
@@ -74,21 +74,23 @@ StrapdownStatus Strapdown::update(const ImuMeasurement& m) {
   const Eigen::Vector3d dv_sf_b =
       dvb + c1 * dth_x_dv + c2 * dth.cross(dth_x_dv) + (dth_p.cross(dvb) + dv_p.cross(dth)) / 12.0;
   // Pass 1: earth terms at the start, to extrapolate the interval mid-point.
-  const VelocityIncrement inc0 = velocityIncrement(c_bn0, dv_sf_b, llh0, v0, dt);
+  const EarthTerms earth0(llh0);
+  const VelocityIncrement inc0 = velocityIncrement(c_bn0, dv_sf_b, earth0, v0, dt);
   const Eigen::Vector3d v_mid = v0 + 0.5 * (inc0.specific_force + inc0.gravity_coriolis);
-  const Eigen::Vector3d llh_mid = llh0 + llhRate(llh0, v_mid) * (0.5 * dt);
+  const Eigen::Vector3d llh_mid = llh0 + earth0.llhRate(v_mid) * (0.5 * dt);
   // Pass 2: earth terms at the mid-point.
-  const VelocityIncrement inc = velocityIncrement(c_bn0, dv_sf_b, llh_mid, v_mid, dt);
+  const VelocityIncrement inc = velocityIncrement(c_bn0, dv_sf_b, EarthTerms(llh_mid), v_mid, dt);
   const Eigen::Vector3d v1 = v0 + inc.specific_force + inc.gravity_coriolis;
 
   // Position: trapezoidal velocity, radii at the mid-point.
   const Eigen::Vector3d v_avg = 0.5 * (v0 + v1);
-  const Eigen::Vector3d llh_half = llh0 + llhRate(llh0, v_avg) * (0.5 * dt);
-  Eigen::Vector3d llh1 = llh0 + llhRate(llh_half, v_avg) * dt;
+  const Eigen::Vector3d llh_half = llh0 + earth0.llhRate(v_avg) * (0.5 * dt);
+  const EarthTerms earth_half(llh_half);
+  Eigen::Vector3d llh1 = llh0 + earth_half.llhRate(v_avg) * dt;
   llh1.y() = wrapAngle(llh1.y());
 
   // Attitude: two-sample coning correction, n-frame rotation at the mid-point.
-  const Eigen::Vector3d zeta = (earthRateEnu(llh_half.x()) + transportRateEnu(llh_half, v_avg)) * dt;
+  const Eigen::Vector3d zeta = (earth_half.earthRate() + earth_half.transportRate(v_avg)) * dt;
   const Eigen::Vector3d phi = dth + dth_p.cross(dth) / 12.0;
   Eigen::Quaterniond q1 = quatFromRotationVector(-zeta) * state_.q_nb * quatFromRotationVector(phi);
   q1.normalize();

@@ -31,12 +31,13 @@ BodyState bodyState(const KinematicPoint& k, const EulerTrig& trig, const Eigen:
   BodyState out;
   out.vel_enu = c_bn * v_b;
   const Eigen::Vector3d v_dot_n = c_bn * (w_nb_b.cross(v_b) + Eigen::Vector3d(0.0, k.speed_rate, 0.0));
-  const Eigen::Vector3d w_ie = earthRateEnu(llh.x());
-  const Eigen::Vector3d w_en = transportRateEnu(llh, out.vel_enu);
-  const Eigen::Vector3d f_n = v_dot_n + (2.0 * w_ie + w_en).cross(out.vel_enu) - gravityEnu(llh.x(), llh.z());
+  const EarthTerms earth(llh);
+  const Eigen::Vector3d w_ie = earth.earthRate();
+  const Eigen::Vector3d w_en = earth.transportRate(out.vel_enu);
+  const Eigen::Vector3d f_n = v_dot_n + (2.0 * w_ie + w_en).cross(out.vel_enu) - earth.gravity();
   out.f_b = c_bn.transpose() * f_n;
   out.w_ib_b = w_nb_b + c_bn.transpose() * (w_ie + w_en);
-  out.llh_rate = llhRate(llh, out.vel_enu);
+  out.llh_rate = earth.llhRate(out.vel_enu);
   return out;
 }
 

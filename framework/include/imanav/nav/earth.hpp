@@ -56,8 +56,11 @@ struct NormalGravityProfile {
   double g0;        // Somigliana gravity on the ellipsoid
   double k_height;  // 2/a (1 + f + m - 2 f sin^2 L)
 
-  explicit NormalGravityProfile(double lat) {
-    const double s2 = std::sin(lat) * std::sin(lat);
+  explicit NormalGravityProfile(double lat) : NormalGravityProfile(OfSine{}, std::sin(lat)) {}
+  // From sin L, when the caller has it.
+  struct OfSine {};
+  NormalGravityProfile(OfSine, double sin_lat) {
+    const double s2 = sin_lat * sin_lat;
     g0 = wgs84::kGammaEquator * (1.0 + wgs84::kSomiglianaK * s2) / std::sqrt(1.0 - wgs84::kE2 * s2);
     k_height = 2.0 / wgs84::kA * (1.0 + wgs84::kF + wgs84::kM - 2.0 * wgs84::kF * s2);
   }
@@ -98,6 +101,32 @@ inline Eigen::Vector3d llhRate(const Eigen::Vector3d& llh, const Eigen::Vector3d
   const double rn = normalRadius(llh.x()) + llh.z();
   return {vel_enu.y() / rm, vel_enu.x() / (rn * std::cos(llh.x())), vel_enu.z()};
 }
+
+// The latitude terms the functions above share at one point [L, lambda, h]:
+// sin L, cos L and the radii plus height, computed once (the same values as
+// the single functions give; the mechanization and the error model evaluate
+// several of them at every point).
+struct EarthTerms {
+  double lat, height, sin_lat, cos_lat;
+  double rm, rn;  // R_M(L) + h, R_N(L) + h
+
+  explicit EarthTerms(const Eigen::Vector3d& llh)
+      : lat(llh.x()), height(llh.z()), sin_lat(std::sin(llh.x())), cos_lat(std::cos(llh.x())) {
+    const double w = 1.0 - wgs84::kE2 * sin_lat * sin_lat;
+    rm = wgs84::kA * (1.0 - wgs84::kE2) / (w * std::sqrt(w)) + height;
+    rn = wgs84::kA / std::sqrt(1.0 - wgs84::kE2 * sin_lat * sin_lat) + height;
+  }
+  Eigen::Vector3d earthRate() const { return {0.0, wgs84::kOmegaIe * cos_lat, wgs84::kOmegaIe * sin_lat}; }
+  Eigen::Vector3d transportRate(const Eigen::Vector3d& vel_enu) const {
+    return {-vel_enu.y() / rm, vel_enu.x() / rn, vel_enu.x() * std::tan(lat) / rn};
+  }
+  Eigen::Vector3d gravity() const {
+    return {0.0, 0.0, -NormalGravityProfile(NormalGravityProfile::OfSine{}, sin_lat).at(height)};
+  }
+  Eigen::Vector3d llhRate(const Eigen::Vector3d& vel_enu) const {
+    return {vel_enu.y() / rm, vel_enu.x() / (rn * cos_lat), vel_enu.z()};
+  }
+};
 
 // Converts a small geodetic difference [dL, dlambda, dh] at llh into ENU metres.
 inline Eigen::Vector3d llhDeltaToEnu(const Eigen::Vector3d& llh, const Eigen::Vector3d& dllh) {
