@@ -35,22 +35,21 @@ using NominalState = ErrorModelNominal;
 
 NominalState computeNominal(const ErrorModelContext& c) {
   NominalState n;
-  const double s = std::sin(c.llh.x());
-  const double w = 1.0 - wgs84::kE2 * s * s;
-  n.rm0 = wgs84::kA * (1.0 - wgs84::kE2) / (w * std::sqrt(w));  // meridianRadius, its sine shared
-  n.rn0 = wgs84::kA / std::sqrt(1.0 - wgs84::kE2 * s * s);       // normalRadius
-  n.rm = n.rm0 + c.llh.z();
-  n.rn = n.rn0 + c.llh.z();
-  n.sin_lat = s;
-  n.cos_lat = std::cos(c.llh.x());
+  const EarthTerms e(c.llh);
+  n.rm0 = e.meridian;
+  n.rn0 = e.normal;
+  n.rm = e.rm;
+  n.rn = e.rn;
+  n.sin_lat = e.sin_lat;
+  n.cos_lat = e.cos_lat;
   {
-    const NormalGravityProfile g(NormalGravityProfile::OfSine{}, s);
+    const NormalGravityProfile g(NormalGravityProfile::OfSine{}, e.sin_lat);
     const double a2 = wgs84::kA * wgs84::kA;
     n.gravity_dh1 = g.g0 * (g.k_height - 6.0 * c.llh.z() / a2);
     n.gravity_dh2 = 3.0 * g.g0 / a2;
   }
-  n.w_ie = Eigen::Vector3d(0.0, wgs84::kOmegaIe * n.cos_lat, wgs84::kOmegaIe * n.sin_lat);  // earthRateEnu
-  n.w_en = Eigen::Vector3d(-c.vel_enu.y() / n.rm, c.vel_enu.x() / n.rn, c.vel_enu.x() * std::tan(c.llh.x()) / n.rn);
+  n.w_ie = e.earthRate();
+  n.w_en = e.transportRate(c.vel_enu);
   n.f_n = c.c_bn * c.f_b;
   n.w_in = n.w_ie + n.w_en;
   n.coriolis = (2.0 * n.w_ie + n.w_en).cross(c.vel_enu);

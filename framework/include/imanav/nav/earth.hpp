@@ -108,13 +108,16 @@ inline Eigen::Vector3d llhRate(const Eigen::Vector3d& llh, const Eigen::Vector3d
 // several of them at every point).
 struct EarthTerms {
   double lat, height, sin_lat, cos_lat;
-  double rm, rn;  // R_M(L) + h, R_N(L) + h
+  double meridian, normal;  // R_M(L), R_N(L)
+  double rm, rn;            // R_M(L) + h, R_N(L) + h
 
   explicit EarthTerms(const Eigen::Vector3d& llh)
       : lat(llh.x()), height(llh.z()), sin_lat(std::sin(llh.x())), cos_lat(std::cos(llh.x())) {
     const double w = 1.0 - wgs84::kE2 * sin_lat * sin_lat;
-    rm = wgs84::kA * (1.0 - wgs84::kE2) / (w * std::sqrt(w)) + height;
-    rn = wgs84::kA / std::sqrt(1.0 - wgs84::kE2 * sin_lat * sin_lat) + height;
+    meridian = wgs84::kA * (1.0 - wgs84::kE2) / (w * std::sqrt(w));
+    normal = wgs84::kA / std::sqrt(1.0 - wgs84::kE2 * sin_lat * sin_lat);
+    rm = meridian + height;
+    rn = normal + height;
   }
   Eigen::Vector3d earthRate() const { return {0.0, wgs84::kOmegaIe * cos_lat, wgs84::kOmegaIe * sin_lat}; }
   Eigen::Vector3d transportRate(const Eigen::Vector3d& vel_enu) const {
