@@ -53,51 +53,74 @@ inline void sinCosOfDifference(double lat, Pair dlat, const ErrorModelNominal& n
   c = Pair{c0, c1};
 }
 
+// Quantities of the true state implied by X (V - dV, L - dL, h - dh), with
+// the radii frozen at the nominal latitude (the dynamics here and the
+// Jacobian in error_model.cpp share them).
+template <class T>
+struct TrueState {
+  T vel0, vel1, vel2;              // V - dV
+  T rm, rn;                        // R_M(L) + h - dh, R_N(L) + h - dh
+  T sin_lat, cos_lat;              // of L - dL
+  T inv_rm, inv_rn, sec_lat, tan_lat;
+  T w_ie1, w_ie2;                  // omega_ie^n at the true latitude (east = 0)
+  T w_en0, w_en1, w_en2;           // omega_en^n of the true state
+};
+
+template <class T>
+inline TrueState<T> trueState(T dv0, T dv1, T dv2, T dlat, T dh, const ErrorModelContext& c,
+                              const ErrorModelNominal& n) {
+  TrueState<T> t;
+  t.vel0 = c.vel_enu.x() - dv0;
+  t.vel1 = c.vel_enu.y() - dv1;
+  t.vel2 = c.vel_enu.z() - dv2;
+  const T h = c.llh.z() - dh;
+  t.rm = n.rm0 + h;
+  t.rn = n.rn0 + h;
+  sinCosOfDifference(c.llh.x(), dlat, n, t.sin_lat, t.cos_lat);
+  // Reciprocals once: this runs twice per sigma point and step (eq. 10).
+  t.inv_rm = 1.0 / t.rm;
+  t.inv_rn = 1.0 / t.rn;
+  t.sec_lat = 1.0 / t.cos_lat;
+  t.tan_lat = t.sin_lat * t.sec_lat;
+  t.w_ie1 = wgs84::kOmegaIe * t.cos_lat;
+  t.w_ie2 = wgs84::kOmegaIe * t.sin_lat;
+  t.w_en0 = -t.vel1 * t.inv_rm;
+  t.w_en1 = t.vel0 * t.inv_rn;
+  t.w_en2 = t.vel0 * t.tan_lat * t.inv_rn;
+  return t;
+}
+
 // f(X) for the 9-state model (kAttitude: X = [phi, dV, dL, dlambda, dh],
 // eq. 2) or the 6-state one (X = [dV, dL, dlambda, dh], eq. 24, phi = 0).
-// The true state implied by X has the radii frozen at the nominal latitude.
 template <class T, bool kAttitude>
 inline void errorDynamicsLanes(const T* x, const ErrorModelContext& c, const ErrorModelNominal& n, T* out) {
   constexpr int o = kAttitude ? 3 : 0;  // offset of dV
   const T zero = T{};                  // +0 in every lane (phi of the 6-state model)
   const T phi0 = kAttitude ? x[0] : zero, phi1 = kAttitude ? x[1] : zero, phi2 = kAttitude ? x[2] : zero;
-  const T dv0 = x[o], dv1 = x[o + 1], dv2 = x[o + 2], dlat = x[o + 3], dh = x[o + 5];
-
-  // The true state: V - dV, L - dL, h - dh.
-  const T vel0 = c.vel_enu.x() - dv0, vel1 = c.vel_enu.y() - dv1, vel2 = c.vel_enu.z() - dv2;
-  const T h = c.llh.z() - dh;
-  const T rm = n.rm0 + h;
-  const T rn = n.rn0 + h;
-  T sin_lat, cos_lat;
-  sinCosOfDifference(c.llh.x(), dlat, n, sin_lat, cos_lat);
-  const T inv_rm = 1.0 / rm;
-  const T inv_rn = 1.0 / rn;
-  const T sec_lat = 1.0 / cos_lat;
-  const T tan_lat = sin_lat * sec_lat;
-  const T w_ie1 = wgs84::kOmegaIe * cos_lat, w_ie2 = wgs84::kOmegaIe * sin_lat;  // omega_ie^n, east = 0
-  const T w_en0 = -vel1 * inv_rm, w_en1 = vel0 * inv_rn, w_en2 = vel0 * tan_lat * inv_rn;
+  const T dh = x[o + 5];
+  const TrueState<T> t = trueState(x[o], x[o + 1], x[o + 2], x[o + 3], dh, c, n);
 
   if constexpr (kAttitude) {
     // eq. (3), attitude: phi x w_in^n + dw_in^n - C_b^n([dK_G]+[dG]) w_ib^b - eps^n.
     const Eigen::Vector3d& w = n.w_in;
-    out[0] = (phi1 * w.z() - phi2 * w.y()) + (w.x() - (0.0 + w_en0)) - n.gyro_residual_n.x();
-    out[1] = (phi2 * w.x() - phi0 * w.z()) + (w.y() - (w_ie1 + w_en1)) - n.gyro_residual_n.y();
-    out[2] = (phi0 * w.y() - phi1 * w.x()) + (w.z() - (w_ie2 + w_en2)) - n.gyro_residual_n.z();
+    out[0] = (phi1 * w.z() - phi2 * w.y()) + (w.x() - (0.0 + t.w_en0)) - n.gyro_residual_n.x();
+    out[1] = (phi2 * w.x() - phi0 * w.z()) + (w.y() - (t.w_ie1 + t.w_en1)) - n.gyro_residual_n.y();
+    out[2] = (phi0 * w.y() - phi1 * w.x()) + (w.z() - (t.w_ie2 + t.w_en2)) - n.gyro_residual_n.z();
   }
   T* tr = out + (kAttitude ? 3 : 0);
   // eq. (3), velocity: -phi x f^n + C_b^n([dK_A]+[dA]) f^b + nabla^n + Coriolis difference.
   const Eigen::Vector3d& f = n.f_n;
-  const T om0 = 2.0 * 0.0 + w_en0, om1 = 2.0 * w_ie1 + w_en1, om2 = 2.0 * w_ie2 + w_en2;  // 2 w_ie + w_en, true
-  tr[0] = -(phi1 * f.z() - phi2 * f.y()) + n.accel_residual_n.x() - n.coriolis.x() + (om1 * vel2 - om2 * vel1);
-  tr[1] = -(phi2 * f.x() - phi0 * f.z()) + n.accel_residual_n.y() - n.coriolis.y() + (om2 * vel0 - om0 * vel2);
-  tr[2] = -(phi0 * f.y() - phi1 * f.x()) + n.accel_residual_n.z() - n.coriolis.z() + (om0 * vel1 - om1 * vel0);
+  const T om0 = 2.0 * 0.0 + t.w_en0, om1 = 2.0 * t.w_ie1 + t.w_en1, om2 = 2.0 * t.w_ie2 + t.w_en2;  // 2 w_ie + w_en, true
+  tr[0] = -(phi1 * f.z() - phi2 * f.y()) + n.accel_residual_n.x() - n.coriolis.x() + (om1 * t.vel2 - om2 * t.vel1);
+  tr[1] = -(phi2 * f.x() - phi0 * f.z()) + n.accel_residual_n.y() - n.coriolis.y() + (om2 * t.vel0 - om0 * t.vel2);
+  tr[2] = -(phi0 * f.y() - phi1 * f.x()) + n.accel_residual_n.z() - n.coriolis.z() + (om0 * t.vel1 - om1 * t.vel0);
   // g(h - dh) - g(h), expanded exactly (normalGravity is quadratic in h):
   // no cancellation of two 9.8 m/s^2 values.
   if (c.gravity_error) tr[2] += dh * (n.gravity_dh1 + dh * n.gravity_dh2);
   // eq. (3), position.
-  tr[3] = n.lat_rate - vel1 * inv_rm;
-  tr[4] = n.lon_rate - vel0 * inv_rn * sec_lat;
-  tr[5] = dv2;
+  tr[3] = n.lat_rate - t.vel1 * t.inv_rm;
+  tr[4] = n.lon_rate - t.vel0 * t.inv_rn * t.sec_lat;
+  tr[5] = x[o + 2];  // dV_U
 }
 
 // Heun step of eq. (6) over dt, context ctx0/n0 at the start of the interval

@@ -18,19 +18,7 @@
 namespace imanav::nav {
 namespace {
 
-// Quantities of the true state implied by X, with the radii frozen at the
-// nominal latitude.
-struct TrueState {
-  double sin_lat, cos_lat; // of L - dL
-  double inv_rm, inv_rn;   // 1 / rm, 1 / rn
-  double tan_lat, sec_lat; // of L - dL
-  Eigen::Vector3d vel;     // V - dV
-  double rm;               // R_M(L) + h - dh
-  double rn;               // R_N(L) + h - dh
-  Eigen::Vector3d w_ie;    // omega_ie^n at the true latitude
-  Eigen::Vector3d w_en;    // omega_en^n of the true state
-};
-
+using TrueState = kernel::TrueState<double>;
 using NominalState = ErrorModelNominal;
 
 NominalState computeNominal(const ErrorModelContext& c) {
@@ -69,24 +57,6 @@ const NominalState& nominalState(const ErrorModelContext& c, NominalState& scrat
   return scratch;
 }
 
-TrueState trueState(const Eigen::Vector3d& dv, double dlat, double dh, const ErrorModelContext& c,
-                    const NominalState& n) {
-  TrueState t;
-  t.vel = c.vel_enu - dv;
-  const double h = c.llh.z() - dh;
-  t.rm = n.rm0 + h;
-  t.rn = n.rn0 + h;
-  kernel::sinCosOfDifference(c.llh.x(), dlat, n, t.sin_lat, t.cos_lat);
-  // Reciprocals once: this runs twice per sigma point and step (eq. 10).
-  t.inv_rm = 1.0 / t.rm;
-  t.inv_rn = 1.0 / t.rn;
-  t.sec_lat = 1.0 / t.cos_lat;
-  t.tan_lat = t.sin_lat * t.sec_lat;
-  t.w_ie = Eigen::Vector3d(0.0, wgs84::kOmegaIe * t.cos_lat, wgs84::kOmegaIe * t.sin_lat);
-  t.w_en = Eigen::Vector3d(-t.vel.y() * t.inv_rm, t.vel.x() * t.inv_rn, t.vel.x() * t.tan_lat * t.inv_rn);
-  return t;
-}
-
 // d(omega_ie + omega_en)_true / d[dV (3), dL, dh] as a 3x5 block, and the
 // same for 2 omega_ie + omega_en.
 struct RateDerivatives {
@@ -104,10 +74,10 @@ RateDerivatives rateDerivatives(const TrueState& t) {
   d_en(0, 1) = 1.0 / t.rm;
   d_en(1, 0) = -1.0 / t.rn;
   d_en(2, 0) = -tl / t.rn;
-  d_en(2, 3) = -t.vel.x() / (t.rn * cl * cl);
-  d_en(0, 4) = -t.vel.y() / (t.rm * t.rm);
-  d_en(1, 4) = t.vel.x() / (t.rn * t.rn);
-  d_en(2, 4) = t.vel.x() * tl / (t.rn * t.rn);
+  d_en(2, 3) = -t.vel0 / (t.rn * cl * cl);
+  d_en(0, 4) = -t.vel1 / (t.rm * t.rm);
+  d_en(1, 4) = t.vel0 / (t.rn * t.rn);
+  d_en(2, 4) = t.vel0 * tl / (t.rn * t.rn);
   return {d_ie + d_en, 2.0 * d_ie + d_en};
 }
 
@@ -125,10 +95,10 @@ Vector9d errorDynamics(const Vector9d& x, const ErrorModelContext& c) {
 }
 
 Matrix9d errorJacobian(const Vector9d& x, const ErrorModelContext& c) {
-  const Eigen::Vector3d dv = x.segment<3>(3);
   NominalState scratch;
   const NominalState& n = nominalState(c, scratch);
-  const TrueState t = trueState(dv, x(6), x(8), c, n);
+  const TrueState t = kernel::trueState(x(3), x(4), x(5), x(6), x(8), c, n);
+  const Eigen::Vector3d vel(t.vel0, t.vel1, t.vel2);
   const RateDerivatives d = rateDerivatives(t);
   // Columns of the 3x5 blocks: dV_E dV_N dV_U dL dh -> state indices 3 4 5 6 8.
   constexpr int kCols[5] = {3, 4, 5, 6, 8};
@@ -136,8 +106,9 @@ Matrix9d errorJacobian(const Vector9d& x, const ErrorModelContext& c) {
   F.block<3, 3>(0, 0) = -skew(n.w_ie + n.w_en);
   F.block<3, 3>(3, 0) = skew(n.f_n);
   // Coriolis term Omega_t x V_t = -V_t x Omega_t.
-  const Eigen::Vector3d omega_true = 2.0 * t.w_ie + t.w_en;
-  const Eigen::Matrix<double, 3, 5> coriolis = -skew(t.vel) * d.omega;
+  const Eigen::Vector3d omega_true = 2.0 * Eigen::Vector3d(0.0, t.w_ie1, t.w_ie2) +
+                                     Eigen::Vector3d(t.w_en0, t.w_en1, t.w_en2);
+  const Eigen::Matrix<double, 3, 5> coriolis = -skew(vel) * d.omega;
   for (int k = 0; k < 5; ++k) {
     F.block<3, 1>(0, kCols[k]) = -d.w_in.col(k);
     F.block<3, 1>(3, kCols[k]) = coriolis.col(k);
@@ -147,10 +118,10 @@ Matrix9d errorJacobian(const Vector9d& x, const ErrorModelContext& c) {
   // Position rows.
   const double cl = t.cos_lat, tl = t.tan_lat;
   F(6, 4) = 1.0 / t.rm;
-  F(6, 8) = -t.vel.y() / (t.rm * t.rm);
+  F(6, 8) = -t.vel1 / (t.rm * t.rm);
   F(7, 3) = 1.0 / (t.rn * cl);
-  F(7, 6) = t.vel.x() * tl / (t.rn * cl);
-  F(7, 8) = -t.vel.x() / (t.rn * t.rn * cl);
+  F(7, 6) = t.vel0 * tl / (t.rn * cl);
+  F(7, 8) = -t.vel0 / (t.rn * t.rn * cl);
   F(8, 5) = 1.0;
   return F;
 }
