@@ -19,6 +19,8 @@ imanav::PluginDescriptor describe() {
       .help("weights of the innovation covariance, eq. (16): covariance = W(c) (standard), mean = W(m) (as printed)");
   d.params.flag("psd_fallback").def(defaults.psd_fallback)
       .help("recompute a covariance with W0(c) = 0 if a negative W0(c) makes it indefinite");
+  d.params.flag("closed_form_linear_update").def(defaults.closed_form_linear_update)
+      .help("eqs. (14)-(17) in closed form for a measurement z = d .* x (the local filters' eq. 7), equal to the sigma-point sums to rounding; false always sums the points");
   imanav::addFilterCheckParams(d.params);
   d.create_filter = [](const imanav::ParamSet& p) -> std::unique_ptr<imanav::filters::Filter> {
     imanav::filters::UkfParams u;
@@ -28,6 +30,7 @@ imanav::PluginDescriptor describe() {
     u.innovation_weights = p.text("innovation_weights") == "mean" ? imanav::filters::InnovationWeights::Mean
                                                                   : imanav::filters::InnovationWeights::Covariance;
     u.psd_fallback = p.flag("psd_fallback");
+    u.closed_form_linear_update = p.flag("closed_form_linear_update");
     u.checks = imanav::readFilterCheckParams(p);
     return std::make_unique<imanav::filters::Ukf>(u);
   };

@@ -4,6 +4,8 @@
 #include <signal.h>
 
 #include <chrono>
+#include <cstdint>
+#include <filesystem>
 #include <regex>
 #include <thread>
 
@@ -82,7 +84,17 @@ TEST_CASE("Ctrl-C on the launcher stops every process cleanly, files complete", 
   REQUIRE(std::system(cmd.c_str()) == 0);
   const int pid = std::stoi(readFile(dir / "pid"));
   for (int k = 0; k < 200 && pidOf(out, "lf_4") <= 0; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  std::this_thread::sleep_for(std::chrono::seconds(3));
+  // Mid-run: once the fused solution is flowing (200 rows of about 280
+  // bytes in the CSV), not after a fixed time, since DDS discovery on a
+  // loaded machine can take seconds.
+  const auto csv_path = out / "three_layer.csv";
+  auto csvBytes = [&] {
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(csv_path, ec);
+    return ec ? std::uintmax_t{0} : size;
+  };
+  for (int k = 0; k < 600 && csvBytes() < 200 * 280; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  REQUIRE(csvBytes() >= 200 * 280);
   REQUIRE(::kill(pid, SIGINT) == 0);
   bool ended = false;
   for (int k = 0; k < 600 && !ended; ++k) {

@@ -19,6 +19,7 @@ FilterStatus Ckf::configure(int n) {
   layout.wc = layout.wm;
   layout.innovation_mean_weights = false;
   layout.psd_fallback = false;  // all weights positive: PSD by construction
+  layout.closed_form_linear = params_.closed_form_linear_update;
   layout_ = layout;
   return FilterStatus::success();
 }

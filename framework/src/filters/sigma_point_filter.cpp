@@ -202,6 +202,10 @@ FilterStatus badSigmaPoint(int k) {
   return FilterStatus::error(StatusCode::NumericalFailure, "process model returned a bad state for sigma point %d", k);
 }
 
+FilterStatus notPositiveDefiniteS() {
+  return FilterStatus::error(StatusCode::NotPositiveDefinite, "innovation covariance S not positive definite");
+}
+
 FilterStatus badMeasuredPoint(int k) {
   return FilterStatus::error(StatusCode::NumericalFailure,
                              "measurement model returned a bad value for sigma point %d", k);
@@ -274,6 +278,56 @@ FilterStatus SigmaPointFilter::updateSized(const MeasurementModel& model, const 
                                            const MeasMatrix& R) {
   using Shape = StateShape<N>;
   using Meas = MeasShape<N, M>;
+  const int n = n_, m = model.dim();
+  const typename Shape::Vector x = x_;
+  typename Meas::Vector zhat(m);
+  typename Meas::Matrix S(m, m), s_factor(m, m);
+  typename Meas::Gain Pxz(n, m);
+  // z = d .* x needs m = n: shapes that cannot have it skip the test.
+  constexpr bool kSquare = N == M || N == Eigen::Dynamic || M == Eigen::Dynamic;
+  MeasVector d;
+  FilterStatus s;
+  if constexpr (kSquare) {
+    s = layout_.closed_form_linear && m == n && model.diagonalMap(d) && d.size() == n
+            ? diagonalMoments<N, M>(d, R, zhat, S, s_factor, Pxz)
+            : sigmaPointMoments<N, M>(model, R, zhat, S, s_factor, Pxz);
+  } else {
+    s = sigmaPointMoments<N, M>(model, R, zhat, S, s_factor, Pxz);
+  }
+  if (!s.ok()) return s;
+
+  // Eq. (18).
+  typename Meas::Gain K = Pxz;
+  gainFromFactor(s_factor, K);
+
+  // Eq. (19).
+  model.residual(z, MeasVector(zhat), nu_new_);
+  const typename Meas::Vector nu = nu_new_;
+  x_new_ = x + K.lazyProduct(nu);
+
+  // Eq. (20): P - K S K^T, computed as P - K Pxz^T (K S = Pxz by eq. 18).
+  typename Shape::Matrix KPxzT(n, n);  // = Pxz S^-1 Pxz^T: symmetric
+  if constexpr (N != Eigen::Dynamic) {
+    symmetricProductColumns<N, 0>(K.data(), Pxz.data(), m, KPxzT);
+  } else {
+    productWithTranspose(K, Pxz, KPxzT);
+  }
+  typename Shape::Matrix P = P_;
+  P -= KPxzT;
+  typename Shape::Matrix factor(n, n);
+  const bool factor_ok = symmetricFactor(P, factor);
+  P_new_ = P;
+  S_new_ = S;
+  s = commitFactored(factor_ok, factor, true);
+  if (s.ok()) s_factor_ = s_factor;
+  return s;
+}
+
+template <int N, int M, class Vec, class Mat, class Gain>
+FilterStatus SigmaPointFilter::sigmaPointMoments(const MeasurementModel& model, const MeasMatrix& R, Vec& zhat_out,
+                                                 Mat& S, Mat& s_factor, Gain& Pxz) {
+  using Shape = StateShape<N>;
+  using Meas = MeasShape<N, M>;
   const int n = n_, m = model.dim(), p = points();
   typename Shape::Matrix L(n, n);
   FilterStatus s = stateSquareRoot(L);
@@ -294,12 +348,12 @@ FilterStatus SigmaPointFilter::updateSized(const MeasurementModel& model, const 
   MeasVector zhat = z0;
   for (int k = 1; k < p; ++k) zhat += layout_.wm(k) * r.col(k);
   model.residualPoints(zp, zhat, r);
+  zhat_out = zhat;
   const Eigen::Map<const typename Meas::Points> Z(r.data(), m, p);  // deviations Z_k - zhat
 
   // Eq. (16): standard W(c) by default, the paper's W(m) on request.
   const SigmaWeights& ws = layout_.innovation_mean_weights ? layout_.wm : layout_.wc;
   const double ws0 = layout_.center ? ws(0) : 0.0;
-  typename Meas::Matrix S(m, m), s_factor(m, m);
   weightedOuterSum(Z, layout_, ws, ws0, S);
   S += R;
   bool s_ok = symmetricFactor(S, s_factor);
@@ -309,9 +363,7 @@ FilterStatus SigmaPointFilter::updateSized(const MeasurementModel& model, const 
     s_ok = symmetricFactor(S, s_factor);
     ++fallbacks_;
   }
-  if (!s_ok)
-    return FilterStatus::error(StatusCode::NotPositiveDefinite,
-                               "innovation covariance S not positive definite");
+  if (!s_ok) return notPositiveDefiniteS();
 
   // Eq. (17) with the points paired: X_{c+j} - x = gamma L_j = -(X_{c+n+j} - x)
   // and the centre deviation is zero, so
@@ -320,34 +372,33 @@ FilterStatus SigmaPointFilter::updateSized(const MeasurementModel& model, const 
   typename Meas::GainT E(m, n);
   for (int j = 0; j < n; ++j)
     E.col(j) = layout_.gamma * (layout_.wc(c + j) * Z.col(c + j) - layout_.wc(c + n + j) * Z.col(c + n + j));
-  typename Meas::Gain Pxz(n, m);
   lowerTimesTranspose(L, E, Pxz);
+  return FilterStatus::success();
+}
 
-  // Eq. (18).
-  typename Meas::Gain K = Pxz;
-  gainFromFactor(s_factor, K);
-
-  // Eq. (19).
-  model.residual(z, zhat, nu_new_);
-  const typename Meas::Vector nu = nu_new_;
-  x_new_ = x + K.lazyProduct(nu);
-
-  // Eq. (20): P - K S K^T, computed as P - K Pxz^T (K S = Pxz by eq. 18).
-  typename Shape::Matrix KPxzT(n, n);  // = Pxz S^-1 Pxz^T: symmetric
-  if constexpr (N != Eigen::Dynamic) {
-    symmetricProductColumns<N, 0>(K.data(), Pxz.data(), m, KPxzT);
-  } else {
-    productWithTranspose(K, Pxz, KPxzT);
+// Eqs. (14)-(17) for z = d .* x, in closed form. The points of eq. (13) are
+// x and x +/- gamma L_j with paired weights W_j = 1 / (2 gamma^2), so for a
+// linear h the unscented transform is exact: zhat = d .* x (the pairs
+// cancel), Pzz = D P D + R and Pxz = P D, whichever weights eq. (16) uses
+// (the centre deviation is zero). The sigma-point sums give the same to
+// rounding (tests/filters/test_closed_form_update.cpp).
+template <int N, int M, class Vec, class Mat, class Gain>
+FilterStatus SigmaPointFilter::diagonalMoments(const MeasVector& d, const MeasMatrix& R, Vec& zhat, Mat& S,
+                                               Mat& s_factor, Gain& Pxz) {
+  const int n = n_;
+  if (!allFiniteFast(d)) return badMeasuredPoint(0);
+  const typename StateShape<N>::Matrix P = P_;
+  zhat = d.cwiseProduct(x_);
+  for (int j = 0; j < n; ++j) {
+    for (int i = j; i < n; ++i) {
+      const double v = d(i) * P(i, j) * d(j) + R(i, j);
+      S(i, j) = v;
+      S(j, i) = v;
+    }
+    for (int i = 0; i < n; ++i) Pxz(i, j) = P(i, j) * d(j);
   }
-  typename Shape::Matrix P = P_;
-  P -= KPxzT;
-  typename Shape::Matrix factor(n, n);
-  const bool factor_ok = symmetricFactor(P, factor);
-  P_new_ = P;
-  S_new_ = S;
-  s = commitFactored(factor_ok, factor, true);
-  if (s.ok()) s_factor_ = s_factor;
-  return s;
+  if (!symmetricFactor(S, s_factor)) return notPositiveDefiniteS();
+  return FilterStatus::success();
 }
 
 template <int N>
@@ -377,9 +428,17 @@ FilterStatus SigmaPointFilter::update(const MeasurementModel& model, const MeasV
 
 double SigmaPointFilter::lastNis() const {
   if (nu_.size() == 0) return 0.0;
-  // S = L L^T, so nu^T S^-1 nu = |L^-1 nu|^2.
-  const MeasVector w = s_factor_.triangularView<Eigen::Lower>().solve(nu_);
-  return w.squaredNorm();
+  // S = L L^T, so nu^T S^-1 nu = |L^-1 nu|^2: forward substitution.
+  const Eigen::Index m = nu_.size();
+  double w[kMaxMeas];
+  double sum = 0.0;
+  for (Eigen::Index i = 0; i < m; ++i) {
+    double v = nu_(i);
+    for (Eigen::Index j = 0; j < i; ++j) v -= s_factor_(i, j) * w[j];
+    w[i] = v / s_factor_(i, i);
+    sum += w[i] * w[i];
+  }
+  return sum;
 }
 
 }  // namespace imanav::filters::detail

@@ -32,6 +32,7 @@ bool Ukf::layoutFor(const UkfParams& p, int n, detail::SigmaLayout& out) {
   out.wc(0) = lambda / spread + 1.0 - a2 + p.beta;
   out.innovation_mean_weights = p.innovation_weights == InnovationWeights::Mean;
   out.psd_fallback = p.psd_fallback;
+  out.closed_form_linear = p.closed_form_linear_update;
   return true;
 }
 

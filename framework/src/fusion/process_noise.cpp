@@ -31,9 +31,18 @@ filters::StateMatrix discreteNoiseSized(const filters::StateMatrix& F_in, const 
   Eigen::Matrix<double, N, N, 0, kMax, kMax> Fq(n, n), FQF(n, n);
   for (Eigen::Index k = 0; k < n; ++k)
     for (Eigen::Index i = 0; i < n; ++i) Fq(i, k) = F(i, k) * qc(k);
+  // Only the columns k with qc(k) != 0 contribute to F Qc F^T (the
+  // position states have no driving noise): a zero column adds exact zeros,
+  // which leave every sum as it is (finite F; a non-finite F still shows in
+  // the Fq terms below, so Q is rejected as before).
+  int active[kMax];
+  int active_count = 0;
+  for (Eigen::Index k = 0; k < n; ++k)
+    if (qc(k) != 0.0) active[active_count++] = static_cast<int>(k);
   for (Eigen::Index j = 0; j < n; ++j) {
     double acc[kMax] = {};
-    for (Eigen::Index k = 0; k < n; ++k) {
+    for (int a = 0; a < active_count; ++a) {
+      const Eigen::Index k = active[a];
       const double f = F(j, k);
       for (Eigen::Index i = 0; i < n; ++i) acc[i] += Fq(i, k) * f;
     }

@@ -211,12 +211,15 @@ Matrix6d errorTransition6(const Vector6d& x, const ErrorModelContext& ctx0, cons
   return Matrix6d::Identity() + 0.5 * dt * (f0 + f1 + dt * f1 * f0);
 }
 
-Matrix9d measurementMatrixLocal(double lat, double height) {
+Vector9d measurementDiagonalLocal(double lat, double height) {
+  const EarthTerms earth(Eigen::Vector3d(lat, 0.0, height));
   Vector9d d = Vector9d::Ones();
-  d(6) = meridianRadius(lat) + height;
-  d(7) = (normalRadius(lat) + height) * std::cos(lat);
-  return d.asDiagonal();
+  d(6) = earth.rm;
+  d(7) = earth.rn * earth.cos_lat;
+  return d;
 }
+
+Matrix9d measurementMatrixLocal(double lat, double height) { return measurementDiagonalLocal(lat, height).asDiagonal(); }
 
 Matrix6d measurementMatrixGlobal(double lat, double height) {
   Vector6d d = Vector6d::Ones();

@@ -1,6 +1,8 @@
 #include "imanav/nav/trajectory.hpp"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 #include "imanav/nav/attitude.hpp"
@@ -47,6 +49,35 @@ Eigen::Vector3d bodyVelocity(const KinematicPoint& k, const Eigen::Matrix3d& c_b
   const Eigen::Vector3d v_b(0.0, k.speed, 0.0);
   return c_bn * v_b;
 }
+
+// C_b^n and the Euler angles' sines and cosines of the last angles asked
+// for, recomputed only when the angles change: in the constant-attitude
+// parts of a flight (cruise, climb, straight acceleration) consecutive
+// points share them. The same values as computing them every time.
+class AttitudeMemo {
+ public:
+  struct Attitude {
+    EulerTrig trig;
+    Eigen::Matrix3d c_bn;
+  };
+  const Attitude& at(const EulerAngles& e) {
+    if (!valid_ || !same(e.yaw, euler_.yaw) || !same(e.pitch, euler_.pitch) || !same(e.roll, euler_.roll)) {
+      euler_ = e;
+      last_.trig = EulerTrig(e);
+      last_.c_bn = dcmFromEuler(last_.trig);
+      valid_ = true;
+    }
+    return last_;
+  }
+
+ private:
+  // Bit for bit (-0 and +0 have sines of different signs).
+  static bool same(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+
+  bool valid_ = false;
+  EulerAngles euler_;
+  Attitude last_{EulerTrig(EulerAngles{}), Eigen::Matrix3d::Identity()};
+};
 
 }  // namespace
 
@@ -100,9 +131,9 @@ bool TrajectoryGenerator::next(TruthSample& out) {
   const double h = dt / substeps_;
   Eigen::Vector3d sum_w = Eigen::Vector3d::Zero(), sum_f = Eigen::Vector3d::Zero();
   const KinematicPoint k_start = profile_.at(t0);
-  const EulerTrig trig_start(k_start.euler);
-  Eigen::Matrix3d c_bn = dcmFromEuler(trig_start);
-  BodyState b = bodyState(k_start, trig_start, c_bn, llh_);
+  AttitudeMemo attitude;
+  Eigen::Matrix3d c_bn = attitude.at(k_start.euler).c_bn;
+  BodyState b = bodyState(k_start, attitude.at(k_start.euler).trig, c_bn, llh_);
   for (int j = 0; j <= substeps_; ++j) {
     const double t = t0 + j * h;
     // Simpson weights 1 4 2 4 ... 4 1.
@@ -113,9 +144,10 @@ bool TrajectoryGenerator::next(TruthSample& out) {
     // RK4 step of the geodetic position over [t, t + h] (velocity is closed-form in t).
     // The end point's kinematics and attitude serve both v4 and the next b.
     const KinematicPoint k_mid = profile_.at(t + 0.5 * h), k_end = profile_.at(t + h);
-    const EulerTrig trig_end(k_end.euler);
-    const Eigen::Matrix3d c_end = dcmFromEuler(trig_end);
-    const Eigen::Vector3d v2 = bodyVelocity(k_mid, dcmFromEuler(k_mid.euler));
+    const Eigen::Vector3d v2 = bodyVelocity(k_mid, attitude.at(k_mid.euler).c_bn);
+    const AttitudeMemo::Attitude end = attitude.at(k_end.euler);
+    const EulerTrig& trig_end = end.trig;
+    const Eigen::Matrix3d& c_end = end.c_bn;
     const Eigen::Vector3d v4 = bodyVelocity(k_end, c_end);
     const Eigen::Vector3d k1 = b.llh_rate;
     const Eigen::Vector3d k2 = llhRate(llh_ + 0.5 * h * k1, v2);

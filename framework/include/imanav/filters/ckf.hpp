@@ -6,7 +6,9 @@
 namespace imanav::filters {
 
 struct CkfParams {
-  // The cubature rule has no tuning parameters; only the input checks.
+  // The cubature rule has no tuning parameters. As UkfParams: eqs. (14)-(17)
+  // in closed form for a measurement model z = d .* x.
+  bool closed_form_linear_update = true;
   CheckParams checks;
 
   const char* validate() const { return checks.validate(); }

@@ -74,6 +74,11 @@ class MeasurementModel {
       }
     }
   }
+  // True if h(x) = d .* x exactly (m = n, residual() a plain difference),
+  // with d written: the sigma-point filters then evaluate eqs. (14)-(17) in
+  // closed form, which the unscented transform of a linear map equals
+  // (zhat = d .* x, Pzz = D P D + R, Pxz = P D). Default: false.
+  virtual bool diagonalMap(MeasVector& d) const { return false; }
   // out.col(k) = residual(Z.col(k), zref) for every column of Z. The default
   // calls residual() once per column; override both together.
   virtual void residualPoints(const MeasSigmaMatrix& Z, const MeasVector& zref, MeasSigmaMatrix& out) const {
@@ -141,6 +146,11 @@ class DiagonalMeasurementModel : public MeasurementModel {
   void predict(const StateVector& x, MeasVector& z) const override { z = d_.cwiseProduct(x); }
   bool jacobian(const StateVector&, MeasJacobian& H) const override {
     H = d_.asDiagonal();
+    return true;
+  }
+  // A subclass that overrides residual() (to wrap angles) must return false.
+  bool diagonalMap(MeasVector& d) const override {
+    d = d_;
     return true;
   }
   void predictPoints(const SigmaMatrix& X, MeasSigmaMatrix& Z) const override {

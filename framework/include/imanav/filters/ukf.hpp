@@ -24,6 +24,10 @@ struct UkfParams {
   // With W0(c) < 0 a covariance may come out indefinite; if so recompute it
   // with W0(c) = 0 (positive semi-definite by construction) instead of failing.
   bool psd_fallback = true;
+  // Eqs. (14)-(17) in closed form for a measurement model z = d .* x (the
+  // local filters' eq. 7), equal to the sigma-point sums to rounding; false
+  // always sums the points.
+  bool closed_form_linear_update = true;
   CheckParams checks;
 
   // "" if valid, otherwise the reason.

@@ -28,10 +28,11 @@ inline Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
   return m;
 }
 
-// Wraps an angle into (-pi, pi].
+// Wraps an angle into (-pi, pi]. An angle already within [-pi, pi] skips
+// the remainder (which returns it unchanged there: x / 2pi rounds to 0).
 inline double wrapAngle(double a) {
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
-  a = std::remainder(a, kTwoPi);
+  if (!(std::abs(a) <= std::numbers::pi)) a = std::remainder(a, kTwoPi);
   return a <= -std::numbers::pi ? a + kTwoPi : a;
 }
 

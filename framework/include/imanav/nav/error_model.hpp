@@ -112,6 +112,8 @@ void errorPropagateHeun6Points(const double* X, Eigen::Index count, const ErrorM
 // paper writes R_M, R_N; the exact metric is R_M + h, R_N + h, used when a
 // height is given (height = 0 reproduces the paper's matrix).
 Matrix9d measurementMatrixLocal(double lat, double height = 0.0);
+// Its diagonal.
+Vector9d measurementDiagonalLocal(double lat, double height = 0.0);
 
 // Measurement matrix of eq. (26): diag(1,1,1, R_M, R_N cos L, 1).
 Matrix6d measurementMatrixGlobal(double lat, double height = 0.0);

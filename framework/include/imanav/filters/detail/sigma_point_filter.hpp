@@ -19,6 +19,10 @@ struct SigmaLayout {
   SigmaWeights wc;  // covariance weights W(c)
   // Weights of the eq.-(16) innovation covariance: wc (standard) or wm (as printed).
   bool innovation_mean_weights = false;
+  // A measurement model that declares itself z = d .* x
+  // (MeasurementModel::diagonalMap) gets eqs. (14)-(17) in closed form,
+  // which its unscented transform equals; false always sums the points.
+  bool closed_form_linear = true;
   // If a covariance with a negative centre weight is not positive definite,
   // recompute it with that weight set to 0 (PSD by construction).
   bool psd_fallback = true;
@@ -51,6 +55,14 @@ class SigmaPointFilter : public CovarianceFilter {
   FilterStatus predictSized(const ProcessModel& model, const StateMatrix& Q, double dt);
   template <int N, int M>
   FilterStatus updateSized(const MeasurementModel& model, const MeasVector& z, const MeasMatrix& R);
+  // Eqs. (14)-(17): zhat, S = Pzz + R with its lower Cholesky factor, Pxz;
+  // from the sigma points, or in closed form for z = d .* x.
+  template <int N, int M, class Vec, class Mat, class Gain>
+  FilterStatus sigmaPointMoments(const MeasurementModel& model, const MeasMatrix& R, Vec& zhat, Mat& S,
+                                 Mat& s_factor, Gain& Pxz);
+  template <int N, int M, class Vec, class Mat, class Gain>
+  FilterStatus diagonalMoments(const MeasVector& d, const MeasMatrix& R, Vec& zhat, Mat& S, Mat& s_factor,
+                               Gain& Pxz);
   template <int N>
   FilterStatus updateForState(const MeasurementModel& model, const MeasVector& z, const MeasMatrix& R);
   // Eqs. (9)/(13): the sigma points are drawn from chol(P_), which the last
