@@ -17,6 +17,7 @@ Timestamp TruthBuffer::latest() const { return item(size_ - 1).t; }
 
 std::optional<nav::NavState> TruthBuffer::at(Timestamp t) const {
   if (size_ == 0 || t < item(0).t || t > latest()) return std::nullopt;
+  if (t == latest()) return item(size_ - 1);  // the usual case: a solution of the newest epoch
   std::size_t lo = 0, hi = size_ - 1;
   while (hi - lo > 1) {
     const std::size_t mid = (lo + hi) / 2;

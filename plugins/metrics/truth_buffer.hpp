@@ -18,7 +18,10 @@ class TruthBuffer {
   Timestamp latest() const;
 
  private:
-  const nav::NavState& item(std::size_t k) const { return ring_[(head_ + k) % ring_.size()]; }
+  const nav::NavState& item(std::size_t k) const {
+    const std::size_t i = head_ + k;  // < 2 ring_.size()
+    return ring_[i < ring_.size() ? i : i - ring_.size()];
+  }
   std::vector<nav::NavState> ring_;
   std::size_t head_ = 0;
   std::size_t size_ = 0;

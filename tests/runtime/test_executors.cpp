@@ -5,6 +5,11 @@
 
 #include "runtime_fixtures.hpp"
 
+namespace imanav::detail {
+// framework/src/runtime/executor_deterministic.cpp (not a public API).
+std::unique_ptr<Executor> makeDeterministicExecutorForTest(std::uint64_t arrival_limit, const std::uint64_t** renumberings);
+}  // namespace imanav::detail
+
 using namespace imanav;
 using imanav::test::freshDir;
 using imanav::test::readFile;
@@ -75,6 +80,31 @@ TEST_CASE("the deterministic executor is bit-identical run to run", "[executor][
   CHECK(stats.dropped == 0);
   CHECK(stats.first_time == 0);
   CHECK(stats.last_time == 499LL * 10'000'000);
+}
+
+TEST_CASE("renumbering the arrival numbers keeps the delivery order", "[executor][determinism]") {
+  // The deterministic executor orders by (time, rank, input, arrival) with
+  // 40-bit arrival numbers, renumbered before they overflow; here after every
+  // few messages, on graphs with simultaneous messages on one input.
+  for (const char* text : {kDiamond, kLoop}) {
+    const auto file = writeFile(freshDir("renumber") / "g.yaml", text);
+    const std::string reference = runAndRead(file, {});
+    REQUIRE(!reference.empty());
+    for (const std::uint64_t limit : {1, 3, 64}) {
+      INFO("arrival limit " << limit);
+      PluginRegistry registry;
+      test::loadTestPlugins(registry);
+      const GraphSpec spec = loadGraphSpec(file, {});
+      const auto out = freshDir("renumbered");
+      auto graph = Graph::build(spec, registry, BuildOptions{out.string(), "warn"});
+      const std::uint64_t* renumberings = nullptr;
+      auto executor = detail::makeDeterministicExecutorForTest(limit, &renumberings);
+      executor->run(*graph);
+      graph.reset();  // nodes flush their files
+      CHECK(*renumberings > 0);
+      CHECK(readFile(out / "rec.txt") == reference);
+    }
+  }
 }
 
 TEST_CASE("the threaded executor gives the same output as the deterministic one", "[executor][determinism]") {

@@ -25,6 +25,7 @@ struct BenchArgs {
   std::vector<int> imus;
   double duration = 600;
   std::string filter = "ukf";
+  std::vector<std::string> sets;  // --set on the pipeline (after --filter)
   bool json = false;
 };
 
@@ -78,6 +79,7 @@ int runBench(const BenchArgs& a) {
     std::vector<std::string> full = common;
     full.push_back("nodes.three_layer.params.filter=" + a.filter);
     full.push_back("nodes.local_{i+1}.params.filter=" + a.filter);
+    full.insert(full.end(), a.sets.begin(), a.sets.end());
     const Timing whole = timeGraph(pipeline, full, registry);
     const Timing sim = timeGraph(sim_only, common, registry);
     const Timing layers = timeGraph(pipeline, full, registry, true);
@@ -108,6 +110,9 @@ void addBenchCommand(CLI::App& app, Action& action) {
   cmd->add_option("--imus", a->imus, "IMU counts to time (default: 5 16 32)")->check(CLI::Range(2, 64));
   cmd->add_option("--duration", a->duration, "Seconds of the paper flight (default 600)")->check(CLI::Range(1.0, 600.0));
   cmd->add_option("--filter", a->filter, "Filter plugin of every layer (default ukf)");
+  cmd->add_option("--set", a->sets,
+                  "KEY=VALUE override of configs/paper/three_layer.yaml, repeatable (e.g. "
+                  "\"nodes.local_{i+1}.params.filter_params={closed_form_linear_update: false}\")");
   cmd->add_flag("--json", a->json, "One JSON object per IMU count");
   cmd->callback([&action, a] { action = [a] { return runBench(*a); }; });
 }

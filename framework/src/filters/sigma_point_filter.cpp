@@ -202,6 +202,21 @@ FilterStatus badSigmaPoint(int k) {
   return FilterStatus::error(StatusCode::NumericalFailure, "process model returned a bad state for sigma point %d", k);
 }
 
+// |L^-1 nu|^2 (= nu^T S^-1 nu for S = L L^T, the NIS) by forward substitution.
+template <class Factor, class Vec>
+double squaredWhitened(const Factor& L, const Vec& nu) {
+  const Eigen::Index m = nu.size();
+  double w[kMaxMeas];
+  double sum = 0.0;
+  for (Eigen::Index i = 0; i < m; ++i) {
+    double v = nu(i);
+    for (Eigen::Index j = 0; j < i; ++j) v -= L(i, j) * w[j];
+    w[i] = v / L(i, i);
+    sum += w[i] * w[i];
+  }
+  return sum;
+}
+
 FilterStatus notPositiveDefiniteS() {
   return FilterStatus::error(StatusCode::NotPositiveDefinite, "innovation covariance S not positive definite");
 }
@@ -258,9 +273,7 @@ FilterStatus SigmaPointFilter::predictSized(const ProcessModel& model, const Sta
     factor_ok = symmetricFactor(P, factor);
     ++fallbacks_;
   }
-  x_new_ = mean;
-  P_new_ = P;
-  return commitFactored(factor_ok, factor, false);
+  return commitResult(factor_ok, mean, P, factor);
 }
 
 FilterStatus SigmaPointFilter::predict(const ProcessModel& model, const StateMatrix& Q, double dt) {
@@ -303,7 +316,7 @@ FilterStatus SigmaPointFilter::updateSized(const MeasurementModel& model, const 
   // Eq. (19).
   model.residual(z, MeasVector(zhat), nu_new_);
   const typename Meas::Vector nu = nu_new_;
-  x_new_ = x + K.lazyProduct(nu);
+  const typename Shape::Vector x_updated = x + K.lazyProduct(nu);
 
   // Eq. (20): P - K S K^T, computed as P - K Pxz^T (K S = Pxz by eq. 18).
   typename Shape::Matrix KPxzT(n, n);  // = Pxz S^-1 Pxz^T: symmetric
@@ -316,10 +329,8 @@ FilterStatus SigmaPointFilter::updateSized(const MeasurementModel& model, const 
   P -= KPxzT;
   typename Shape::Matrix factor(n, n);
   const bool factor_ok = symmetricFactor(P, factor);
-  P_new_ = P;
-  S_new_ = S;
-  s = commitFactored(factor_ok, factor, true);
-  if (s.ok()) s_factor_ = s_factor;
+  s = commitResult(factor_ok, x_updated, P, factor, nu, S);
+  if (s.ok()) nis_ = squaredWhitened(s_factor, nu);
   return s;
 }
 
@@ -426,19 +437,6 @@ FilterStatus SigmaPointFilter::update(const MeasurementModel& model, const MeasV
   return updateSized<Eigen::Dynamic, Eigen::Dynamic>(model, z, R);
 }
 
-double SigmaPointFilter::lastNis() const {
-  if (nu_.size() == 0) return 0.0;
-  // S = L L^T, so nu^T S^-1 nu = |L^-1 nu|^2: forward substitution.
-  const Eigen::Index m = nu_.size();
-  double w[kMaxMeas];
-  double sum = 0.0;
-  for (Eigen::Index i = 0; i < m; ++i) {
-    double v = nu_(i);
-    for (Eigen::Index j = 0; j < i; ++j) v -= s_factor_(i, j) * w[j];
-    w[i] = v / s_factor_(i, i);
-    sum += w[i] * w[i];
-  }
-  return sum;
-}
+double SigmaPointFilter::lastNis() const { return nu_.size() == 0 ? 0.0 : nis_; }
 
 }  // namespace imanav::filters::detail

@@ -12,7 +12,19 @@ namespace {
 
 constexpr int kMaxWindow = 256;
 
+// The median of v[0..n) (v reordered). A small array (an IMU array's
+// values) is sorted by insertion, cheaper than the selection below for it;
+// both give the same order statistics.
 double median(double* v, int n) {
+  if (n <= 32) {
+    for (int i = 1; i < n; ++i) {
+      const double x = v[i];
+      int j = i;
+      for (; j > 0 && v[j - 1] > x; --j) v[j] = v[j - 1];
+      v[j] = x;
+    }
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2] + v[n / 2 - 1]);
+  }
   std::nth_element(v, v + n / 2, v + n);
   const double hi = v[n / 2];
   if (n % 2) return hi;

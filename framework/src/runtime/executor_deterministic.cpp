@@ -24,6 +24,8 @@ class DeterministicExecutor final : public Executor, private Output {
     pending_deliveries_.clear();
     free_.clear();
     for (const auto& n : graph.nodes()) indices_.emplace_back(n);
+    checkKeyLimits(graph, indices_);
+    arrival_ = 0;
     std::vector<int> sources;
     for (int i : graph.topologicalOrder()) {
       if (graph.nodes()[i].node->asSource()) sources.push_back(i);
@@ -44,7 +46,7 @@ class DeterministicExecutor final : public Executor, private Output {
             src = s;
           }
         }
-        if (src >= 0 && (heap_.empty() || src_t <= heap_.front().t)) {
+        if (src >= 0 && (heap_.empty() || src_t <= keyTime(heap_.front().key))) {
           current_ = src;
           now_ = src_t;
           if (first) stats_.first_time = src_t, first = false;
@@ -69,21 +71,57 @@ class DeterministicExecutor final : public Executor, private Output {
   }
 
  private:
+  // The delivery order (time, destination rank, destination input, arrival)
+  // as one 128-bit key: the time (offset to unsigned) above rank (12 bits),
+  // flat input (12 bits) and arrival number (40 bits). One comparison, no
+  // branches; the limits are checked when a run starts, and arrival numbers
+  // are renumbered (keeping their order) before they would overflow.
+  using Key = unsigned __int128;
+  static constexpr int kRankBits = 12, kInputBits = 12, kArrivalBits = 40;
+  static constexpr std::uint64_t kArrivalLimit = std::uint64_t{1} << kArrivalBits;
+
+ public:
+  // `arrival_limit` below 2^40 only for tests of the renumbering.
+  explicit DeterministicExecutor(std::uint64_t arrival_limit = kArrivalLimit)
+      : arrival_limit_(std::min(arrival_limit, kArrivalLimit)) {}
+  const std::uint64_t* renumberCounter() const { return &stats_renumbered_; }
+
+ private:
   struct Pending {
-    Timestamp t;
-    int rank;
-    int input;  // flat input index at the destination
-    std::uint64_t arrival;
+    Key key;
     int node;
     int port;
     int channel;
     std::uint32_t slot;
   };
-  static bool later(const Pending& a, const Pending& b) {
-    if (a.t != b.t) return a.t > b.t;
-    if (a.rank != b.rank) return a.rank > b.rank;
-    if (a.input != b.input) return a.input > b.input;
-    return a.arrival > b.arrival;
+  static bool later(const Pending& a, const Pending& b) { return a.key > b.key; }
+  static Key orderKey(Timestamp t, int rank, int input, std::uint64_t arrival) {
+    const std::uint64_t time = static_cast<std::uint64_t>(t) ^ (std::uint64_t{1} << 63);  // order-preserving
+    const std::uint64_t low = (static_cast<std::uint64_t>(rank) << (kInputBits + kArrivalBits)) |
+                              (static_cast<std::uint64_t>(input) << kArrivalBits) | arrival;
+    return (static_cast<Key>(time) << 64) | low;
+  }
+  static Timestamp keyTime(Key k) {
+    return static_cast<Timestamp>(static_cast<std::uint64_t>(k >> 64) ^ (std::uint64_t{1} << 63));
+  }
+  // Arrival numbers 0.. again, in the pending order: sorted ascending, the
+  // heap stays sorted (a valid heap for `later`) and every order between
+  // pending messages, and with the ones still to come, is kept.
+  void renumberArrivals() {
+    std::sort(heap_.begin(), heap_.end(), [](const Pending& a, const Pending& b) { return a.key < b.key; });
+    const Key arrival_mask = (Key{1} << kArrivalBits) - 1;
+    std::uint64_t next = 0;
+    for (Pending& p : heap_) p.key = (p.key & ~arrival_mask) | next++;
+    arrival_ = next;
+    ++stats_renumbered_;
+  }
+  static void checkKeyLimits(const Graph& graph, const std::vector<InputIndex>& indices) {
+    for (std::size_t i = 0; i < graph.nodes().size(); ++i) {
+      if (graph.nodes()[i].rank >= (1 << kRankBits) || indices[i].total > (1 << kInputBits))
+        throw RuntimeFault("node '" + graph.nodes()[i].spec.id +
+                           "': the deterministic executor orders at most 4096 nodes with at most 4096 input "
+                           "channels each (hint: the threaded executor has no such limit)");
+    }
   }
 
   void deliverTop() {
@@ -91,7 +129,7 @@ class DeterministicExecutor final : public Executor, private Output {
     const Pending p = heap_.back();
     heap_.pop_back();
     current_ = p.node;
-    now_ = p.t;
+    now_ = keyTime(p.key);
     Input in{p.port, p.channel, slab_[p.slot]};
     NodeInstance& n = graph_->nodes()[p.node];
     handling_feedback_ = n.input_feedback[static_cast<std::size_t>(p.port)];
@@ -143,7 +181,8 @@ class DeterministicExecutor final : public Executor, private Output {
   }
 
   void enqueue(const Route& r, Timestamp t, std::uint32_t slot) {
-    heap_.push_back(Pending{t, graph_->nodes()[r.node].rank, indices_[r.node].flat(r.port, r.channel), arrival_++,
+    if (arrival_ >= arrival_limit_) renumberArrivals();
+    heap_.push_back(Pending{orderKey(t, graph_->nodes()[r.node].rank, indices_[r.node].flat(r.port, r.channel), arrival_++),
                             r.node, r.port, r.channel, slot});
     std::push_heap(heap_.begin(), heap_.end(), later);
   }
@@ -160,6 +199,8 @@ class DeterministicExecutor final : public Executor, private Output {
   std::vector<std::uint32_t> pending_deliveries_;  // per slot
   std::vector<std::uint32_t> free_;
   std::uint64_t arrival_ = 0;
+  std::uint64_t arrival_limit_;
+  std::uint64_t stats_renumbered_ = 0;
   std::uint64_t ticks_ = 0;
   int current_ = -1;
   bool handling_feedback_ = false;
@@ -168,5 +209,13 @@ class DeterministicExecutor final : public Executor, private Output {
 };
 
 std::unique_ptr<Executor> makeDeterministicExecutor() { return std::make_unique<DeterministicExecutor>(); }
+
+// For tests (declared there): renumbering once `arrival_limit` arrival
+// numbers are used; *renumberings counts the renumberings of the runs.
+std::unique_ptr<Executor> makeDeterministicExecutorForTest(std::uint64_t arrival_limit, const std::uint64_t** renumberings) {
+  auto e = std::make_unique<DeterministicExecutor>(arrival_limit);
+  if (renumberings) *renumberings = e->renumberCounter();
+  return e;
+}
 
 }  // namespace imanav::detail

@@ -38,6 +38,15 @@ class CovarianceFilter : public Filter {
   template <class Factor>
   FilterStatus commitFactored(bool factor_ok, const Factor& L, bool with_innovation);
 
+  // As commitFactored(), for a result held in the caller's own (fixed-size)
+  // storage: x, P and L go straight into x_, P_ and the kept factor (one
+  // copy each instead of two); with an innovation nu and S, as commitUpdate().
+  template <class Vec, class Mat, class Factor>
+  FilterStatus commitResult(bool factor_ok, const Vec& x, const Mat& P, const Factor& L);
+  template <class Vec, class Mat, class Factor, class MeasVec, class MeasMat>
+  FilterStatus commitResult(bool factor_ok, const Vec& x, const Mat& P, const Factor& L, const MeasVec& nu,
+                            const MeasMat& S);
+
   // The lower Cholesky factor of P_, valid while stateFactorCurrent(): set by
   // every commit, cleared by reset() and setState(x, P).
   bool stateFactorCurrent() const { return state_factor_current_; }
@@ -80,6 +89,34 @@ FilterStatus CovarianceFilter::commitFactored(bool factor_ok, const Factor& L, b
     S_ = S_new_;
   }
   return FilterStatus::success();
+}
+
+template <class Vec, class Mat, class Factor>
+FilterStatus CovarianceFilter::commitResult(bool factor_ok, const Vec& x, const Mat& P, const Factor& L) {
+  state_factor_current_ = false;
+  if (!x.allFinite())
+    return FilterStatus::error(StatusCode::NumericalFailure, "%.*s: state not finite",
+                               static_cast<int>(name().size()), name().data());
+  if (!factor_ok)
+    return FilterStatus::error(StatusCode::NumericalFailure,
+                               "%.*s: covariance lost positive definiteness",
+                               static_cast<int>(name().size()), name().data());
+  x_ = x;
+  P_ = P;
+  state_factor_ = L;
+  state_factor_current_ = true;
+  return FilterStatus::success();
+}
+
+template <class Vec, class Mat, class Factor, class MeasVec, class MeasMat>
+FilterStatus CovarianceFilter::commitResult(bool factor_ok, const Vec& x, const Mat& P, const Factor& L,
+                                            const MeasVec& nu, const MeasMat& S) {
+  FilterStatus s = commitResult(factor_ok, x, P, L);
+  if (s.ok()) {
+    nu_ = nu;
+    S_ = S;
+  }
+  return s;
 }
 
 }  // namespace imanav::filters::detail

@@ -33,7 +33,7 @@ class SigmaPointFilter : public CovarianceFilter {
   FilterStatus predict(const ProcessModel& model, const StateMatrix& Q, double dt) override;
   FilterStatus update(const MeasurementModel& model, const MeasVector& z,
                       const MeasMatrix& R) override;
-  // From the Cholesky factor of S kept from the last update.
+  // Computed by the last update from its Cholesky factor of S.
   double lastNis() const override;
 
   // Number of covariances that needed the PSD fallback since construction.
@@ -75,7 +75,7 @@ class SigmaPointFilter : public CovarianceFilter {
 
   long fallbacks_ = 0;
   bool fixed_size_steps_ = true;
-  MeasMatrix s_factor_;  // lower Cholesky factor of S_ (for lastNis)
+  double nis_ = 0.0;  // of the last update, from the Cholesky factor of S
 };
 
 }  // namespace detail
