@@ -26,6 +26,30 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 # our shared libraries may be inlined (no symbol interposition), and the math
 # functions need not set errno (nothing reads it), so sqrt is one instruction.
 add_compile_options(-fno-semantic-interposition -fno-math-errno)
+# Wider vectors, same results (docs/performance.md): with AVX2 the compiler's
+# loops run over 4 doubles instead of SSE2's 2. Without FMA (a fused
+# multiply-add rounds once instead of twice), so every operation rounds as
+# in the baseline x86-64 build. AUTO enables it when the build machine has
+# AVX2; OFF builds binaries for any x86-64 CPU.
+set(IMANAV_AVX2 AUTO CACHE STRING "AVX2 code (no FMA): AUTO (if this machine has AVX2), ON or OFF")
+set_property(CACHE IMANAV_AVX2 PROPERTY STRINGS AUTO ON OFF)
+set(imanav_use_avx2 OFF)
+if(IMANAV_AVX2 STREQUAL "ON")
+  set(imanav_use_avx2 ON)
+elseif(IMANAV_AVX2 STREQUAL "AUTO" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  try_run(imanav_avx2_run imanav_avx2_compiled ${CMAKE_BINARY_DIR}/avx2-check
+          ${PROJECT_SOURCE_DIR}/framework/cmake/avx2_check.cpp)
+  if(imanav_avx2_compiled AND imanav_avx2_run EQUAL 0)
+    set(imanav_use_avx2 ON)
+  endif()
+elseif(NOT IMANAV_AVX2 STREQUAL "OFF" AND NOT IMANAV_AVX2 STREQUAL "AUTO")
+  message(FATAL_ERROR "IMANAV_AVX2 must be AUTO, ON or OFF (is '${IMANAV_AVX2}')")
+endif()
+if(imanav_use_avx2)
+  add_compile_options(-mavx2 -mno-fma -ffp-contract=off)
+  add_compile_definitions(IMANAV_BUILT_WITH_AVX2=1)
+endif()
+message(STATUS "imanav: AVX2 code ${imanav_use_avx2} (IMANAV_AVX2=${IMANAV_AVX2})")
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

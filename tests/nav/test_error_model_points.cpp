@@ -1,5 +1,6 @@
-// errorPropagateHeunPoints / errorPropagateHeun6Points (two error states per
-// SSE2 lane pair) against the one-state Heun steps: equal bit for bit.
+// errorPropagateHeunPoints / errorPropagateHeun6Points (four error states per
+// vector of lanes, then a pair, then a single one) against the one-state
+// Heun steps: equal bit for bit.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
@@ -57,7 +58,7 @@ TEST_CASE("Heun steps of many error states equal the one-state steps bit for bit
   const double dt = 0.01;
   for (const bool prepared : {true, false}) {
     const ErrorModelContext c0 = context(31.0, 40.0, prepared), c1 = context(31.0001, 40.5, prepared);
-    for (const int count : {1, 2, 5, 18, 19}) {
+    for (const int count : {1, 2, 3, 4, 5, 7, 18, 19}) {
       CAPTURE(prepared, count);
       const std::vector<double> x9 = randomStates(9, count, 7 + count);
       std::vector<double> y9(x9.size());
@@ -79,12 +80,17 @@ TEST_CASE("Heun steps of many error states equal the one-state steps bit for bit
 
 TEST_CASE("A non-finite error state stays in its own lane", "[error_model]") {
   const ErrorModelContext c = context(31.0, 40.0, true);
-  std::vector<double> x = randomStates(9, 2, 3);
-  x[4] = std::numeric_limits<double>::quiet_NaN();  // point 0, dV_N
-  std::vector<double> y(x.size());
-  errorPropagateHeunPoints(x.data(), 2, c, c, 0.01, y.data());
-  CHECK(std::isnan(y[4]));
-  const Vector9d second = errorPropagateHeun(Eigen::Map<const Vector9d>(x.data() + 9), c, c, 0.01);
-  CHECK(second.allFinite());
-  CHECK(sameBits(second.data(), y.data() + 9, 9));
+  for (const int count : {2, 4}) {  // a lane pair, a lane quad
+    CAPTURE(count);
+    std::vector<double> x = randomStates(9, count, 3);
+    x[4] = std::numeric_limits<double>::quiet_NaN();  // point 0, dV_N
+    std::vector<double> y(x.size());
+    errorPropagateHeunPoints(x.data(), count, c, c, 0.01, y.data());
+    CHECK(std::isnan(y[4]));
+    for (int k = 1; k < count; ++k) {
+      const Vector9d other = errorPropagateHeun(Eigen::Map<const Vector9d>(x.data() + 9 * k), c, c, 0.01);
+      CHECK(other.allFinite());
+      CHECK(sameBits(other.data(), y.data() + 9 * k, 9));
+    }
+  }
 }

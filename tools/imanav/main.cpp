@@ -5,6 +5,14 @@
 #include "imanav/runtime/config_error.hpp"
 
 int main(int argc, char** argv) {
+#ifdef IMANAV_BUILT_WITH_AVX2
+  __builtin_cpu_init();
+  if (!__builtin_cpu_supports("avx2")) {
+    std::cerr << "imanav: error: this build uses AVX2 instructions (IMANAV_AVX2), which this CPU lacks; "
+                 "rebuild with cmake -DIMANAV_AVX2=OFF\n";
+    return imanav::cli::kExitFailure;
+  }
+#endif
   CLI::App app{"imanav: GPS-aided IMU-array navigation framework"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "imanav 0.1.0");

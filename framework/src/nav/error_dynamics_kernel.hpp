@@ -1,7 +1,7 @@
 #pragma once
 // The nonlinear error dynamics f(X) of eq. (3)/(5) and its Heun step (eq. 6)
-// written once for a lane type T: double (one error state) or Pair (two
-// error states, one per SSE2 lane). Every lane performs exactly the
+// written once for a lane type T: double (one error state), Pair or Quad
+// (two or four error states, one per vector lane). Every lane performs exactly the
 // operations, in exactly the order, of the scalar evaluation (IEEE
 // arithmetic, no reassociation, no FMA on the baseline x86-64 target), so
 // a pair of points gives bit for bit the results of two single evaluations
@@ -14,9 +14,14 @@
 
 namespace imanav::nav::kernel {
 
-// Two doubles, one per SSE2 lane (GCC/Clang vector extension: arithmetic is
-// element-wise, a double operand is broadcast).
+// Two doubles, one per SSE2 lane, and four, one per AVX lane (GCC/Clang
+// vector extension: arithmetic is element-wise, a double operand is
+// broadcast; without AVX a Quad is computed as two SSE2 halves, with the
+// same results).
 typedef double Pair __attribute__((vector_size(16)));
+typedef double Quad __attribute__((vector_size(32)));
+template <class V>
+inline constexpr int kLanes = sizeof(V) / sizeof(double);
 
 // sin and cos of L - dL from those of L by the angle-difference identity,
 // with sin dL and cos dL by their Taylor series: exact to rounding for
@@ -41,16 +46,22 @@ inline void sinCosOfDifference(double lat, double dlat, const ErrorModelNominal&
   }
 }
 
-inline void sinCosOfDifference(double lat, Pair dlat, const ErrorModelNominal& n, Pair& s, Pair& c) {
-  if (std::abs(dlat[0]) < 1e-3 && std::abs(dlat[1]) < 1e-3) {
+// For lane vectors (Pair, Quad): the series for all lanes if all are small
+// enough, otherwise lane by lane as above.
+template <class V>
+inline void sinCosOfDifference(double lat, V dlat, const ErrorModelNominal& n, V& s, V& c) {
+  bool small = true;
+  for (int i = 0; i < kLanes<V>; ++i) small = small && std::abs(dlat[i]) < 1e-3;
+  if (small) {
     sinCosSeries(dlat, n, s, c);
     return;
   }
-  double s0, c0, s1, c1;
-  sinCosOfDifference(lat, dlat[0], n, s0, c0);
-  sinCosOfDifference(lat, dlat[1], n, s1, c1);
-  s = Pair{s0, s1};
-  c = Pair{c0, c1};
+  for (int i = 0; i < kLanes<V>; ++i) {
+    double si, ci;
+    sinCosOfDifference(lat, double{dlat[i]}, n, si, ci);
+    s[i] = si;
+    c[i] = ci;
+  }
 }
 
 // Quantities of the true state implied by X (V - dV, L - dL, h - dh), with

@@ -1,6 +1,7 @@
 #include "imanav/nav/error_model.hpp"
 
 #include <cmath>
+#include <cstring>
 
 #include "imanav/nav/attitude.hpp"
 #include "imanav/nav/earth.hpp"
@@ -175,19 +176,25 @@ void heunPoints(const double* X, Eigen::Index count, const ErrorModelContext& ct
   NominalState scratch0, scratch1;
   const NominalState& n0 = nominalState(ctx0, scratch0);
   const NominalState& n1 = nominalState(ctx1, scratch1);
-  Eigen::Index k = 0;
-  for (; k + 1 < count; k += 2) {
-    const double* a = X + k * kDim;
-    const double* b = a + kDim;
-    kernel::Pair x[kDim], y[kDim];
-    for (int i = 0; i < kDim; ++i) x[i] = kernel::Pair{a[i], b[i]};
-    kernel::errorHeunLanes<kernel::Pair, kAttitude>(x, ctx0, n0, ctx1, n1, dt, y);
-    double* ya = Y + k * kDim;
-    double* yb = ya + kDim;
+  // Points k .. k + lanes - 1 in the lanes of V (column j of X in lane j).
+  auto lanes = [&](auto lane_type, Eigen::Index k) {
+    using V = decltype(lane_type);
+    constexpr int kL = kernel::kLanes<V>;
+    V x[kDim], y[kDim];
     for (int i = 0; i < kDim; ++i) {
-      ya[i] = y[i][0];
-      yb[i] = y[i][1];
+      double in[kL];
+      for (int j = 0; j < kL; ++j) in[j] = X[(k + j) * kDim + i];
+      std::memcpy(&x[i], in, sizeof(V));
     }
+    kernel::errorHeunLanes<V, kAttitude>(x, ctx0, n0, ctx1, n1, dt, y);
+    for (int i = 0; i < kDim; ++i)
+      for (int j = 0; j < kL; ++j) Y[(k + j) * kDim + i] = y[i][j];
+  };
+  Eigen::Index k = 0;
+  for (; k + 3 < count; k += 4) lanes(kernel::Quad{}, k);
+  if (k + 1 < count) {
+    lanes(kernel::Pair{}, k);
+    k += 2;
   }
   if (k < count) kernel::errorHeunLanes<double, kAttitude>(X + k * kDim, ctx0, n0, ctx1, n1, dt, Y + k * kDim);
 }

@@ -65,6 +65,8 @@ class ImuSimulator {
 
  private:
   ImuDeterministicErrors errors_;
+  // Eq. (1)'s error matrices of errors_ (triadMatrix), built once.
+  Eigen::Matrix3d accel_matrix_, gyro_matrix_;
   TriadNoiseProcess gyro_;
   TriadNoiseProcess accel_;
   GaussianRng rng_;
