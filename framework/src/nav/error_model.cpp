@@ -167,8 +167,8 @@ Vector6d errorPropagateHeun6(const Vector6d& x, const ErrorModelContext& ctx0, c
 
 namespace {
 
-// Eq. (6) for the columns of X (kDim x count, column-major) two at a time,
-// one per SSE2 lane; an odd last column alone.
+// Eq. (6) for the columns of X (kDim x count, column-major) four at a time,
+// one per lane of a Quad, then two in a Pair, then a last one alone.
 template <bool kAttitude>
 void heunPoints(const double* X, Eigen::Index count, const ErrorModelContext& ctx0, const ErrorModelContext& ctx1,
                 double dt, double* Y) {

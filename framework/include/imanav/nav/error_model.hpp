@@ -102,7 +102,7 @@ Matrix6d errorTransition6(const Vector6d& x, const ErrorModelContext& ctx0, cons
 // The Heun steps above for many error states at once (a filter's sigma
 // points): X and Y are column-major, one state per column (9 or 6 rows,
 // count columns; Y may not alias X). Bit for bit the per-state results;
-// two states share the arithmetic (one per SSE2 lane).
+// four (or two) states share the arithmetic, one per vector lane.
 void errorPropagateHeunPoints(const double* X, Eigen::Index count, const ErrorModelContext& ctx0,
                               const ErrorModelContext& ctx1, double dt, double* Y);
 void errorPropagateHeun6Points(const double* X, Eigen::Index count, const ErrorModelContext& ctx0,

@@ -72,23 +72,8 @@ class CovarianceFilter : public Filter {
 
 template <class Factor>
 FilterStatus CovarianceFilter::commitFactored(bool factor_ok, const Factor& L, bool with_innovation) {
-  state_factor_current_ = false;
-  if (!x_new_.allFinite())
-    return FilterStatus::error(StatusCode::NumericalFailure, "%.*s: state not finite",
-                               static_cast<int>(name().size()), name().data());
-  if (!factor_ok)
-    return FilterStatus::error(StatusCode::NumericalFailure,
-                               "%.*s: covariance lost positive definiteness",
-                               static_cast<int>(name().size()), name().data());
-  x_ = x_new_;
-  P_ = P_new_;
-  state_factor_ = L;
-  state_factor_current_ = true;
-  if (with_innovation) {
-    nu_ = nu_new_;
-    S_ = S_new_;
-  }
-  return FilterStatus::success();
+  return with_innovation ? commitResult(factor_ok, x_new_, P_new_, L, nu_new_, S_new_)
+                         : commitResult(factor_ok, x_new_, P_new_, L);
 }
 
 template <class Vec, class Mat, class Factor>
