@@ -30,7 +30,7 @@ nav::NavState correctNav6(const nav::NavState& est, const Vector6d& x) {
 }
 
 Vector9d metricError(const Vector9d& x, const Eigen::Vector3d& llh) {
-  return nav::measurementMatrixLocal(llh.x(), llh.z()) * x;
+  return nav::measurementDiagonalLocal(llh.x(), llh.z()).cwiseProduct(x);
 }
 
 nav::NavState meanState(const nav::NavState* states, const bool* use, int n) {
