@@ -28,13 +28,12 @@ constexpr std::uint64_t kGnssStream = 0x6E55;
 
 // One IMU of the array: eq. (1) errors and, when enabled, noise.
 struct ImuChannel {
-  nav::ImuDeterministicErrors errors;
+  std::optional<nav::ImuErrorApplier> errors;  // unset: apply_errors off
   std::optional<nav::ImuSimulator> noisy;
-  bool apply_errors = true;
 
   nav::ImuMeasurement measure(const nav::ImuMeasurement& truth, double dt) {
     if (noisy) return noisy->apply(truth, dt);
-    if (apply_errors) return nav::applyDeterministicErrors(truth, errors);
+    if (errors) return errors->apply(truth);
     return truth;
   }
 };
@@ -190,8 +189,7 @@ class SimIma final : public imanav::SourceNode {
     const auto seed = static_cast<std::uint64_t>(p.integer("seed"));
     for (int j = 0; j < count_; ++j) {
       ImuChannel c;
-      c.errors = table[j];
-      c.apply_errors = errors;
+      if (errors) c.errors.emplace(table[j]);
       if (noise) {
         c.noisy.emplace(errors ? table[j] : nav::ImuDeterministicErrors{}, model,
                         src::deriveSeed(seed, static_cast<std::uint64_t>(j)));

@@ -20,11 +20,21 @@ Eigen::Matrix3d triadMatrix(const SensorTriadErrors& e, const Eigen::Matrix3d& r
          rotation_from_reference;
 }
 
-ImuMeasurement applyDeterministicErrors(const ImuMeasurement& truth, const ImuDeterministicErrors& e) {
+ImuErrorApplier::ImuErrorApplier(const ImuDeterministicErrors& e)
+    : accel_matrix_(triadMatrix(e.accel, e.rotation_from_reference)),
+      gyro_matrix_(triadMatrix(e.gyro, e.rotation_from_reference)),
+      accel_bias_(e.accel.bias),
+      gyro_bias_(e.gyro.bias) {}
+
+ImuMeasurement ImuErrorApplier::apply(const ImuMeasurement& truth) const {
   ImuMeasurement raw = truth;
-  raw.accel = triadMatrix(e.accel, e.rotation_from_reference) * truth.accel + e.accel.bias;
-  raw.gyro = triadMatrix(e.gyro, e.rotation_from_reference) * truth.gyro + e.gyro.bias;
+  raw.accel = accel_matrix_ * truth.accel + accel_bias_;
+  raw.gyro = gyro_matrix_ * truth.gyro + gyro_bias_;
   return raw;
+}
+
+ImuMeasurement applyDeterministicErrors(const ImuMeasurement& truth, const ImuDeterministicErrors& e) {
+  return ImuErrorApplier(e).apply(truth);
 }
 
 ImuCalibrator::ImuCalibrator(const ImuDeterministicErrors& c)

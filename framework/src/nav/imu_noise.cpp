@@ -55,17 +55,12 @@ Eigen::Vector3d TriadNoiseProcess::apply(const Eigen::Vector3d& u, double dt, Ga
 
 ImuSimulator::ImuSimulator(const ImuDeterministicErrors& errors, const ImuNoiseModel& noise, std::uint64_t seed)
     : errors_(errors),
-      accel_matrix_(triadMatrix(errors.accel, errors.rotation_from_reference)),
-      gyro_matrix_(triadMatrix(errors.gyro, errors.rotation_from_reference)),
       gyro_(noise.gyro),
       accel_(noise.accel),
       rng_(seed) {}
 
 ImuMeasurement ImuSimulator::apply(const ImuMeasurement& truth, double dt) {
-  // applyDeterministicErrors() with the matrices built once.
-  ImuMeasurement raw = truth;
-  raw.accel = accel_matrix_ * truth.accel + errors_.accel.bias;
-  raw.gyro = gyro_matrix_ * truth.gyro + errors_.gyro.bias;
+  ImuMeasurement raw = errors_.apply(truth);
   raw.gyro = gyro_.apply(raw.gyro, dt, rng_);
   raw.accel = accel_.apply(raw.accel, dt, rng_);
   return raw;

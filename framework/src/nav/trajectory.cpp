@@ -132,8 +132,9 @@ bool TrajectoryGenerator::next(TruthSample& out) {
   Eigen::Vector3d sum_w = Eigen::Vector3d::Zero(), sum_f = Eigen::Vector3d::Zero();
   const KinematicPoint k_start = profile_.at(t0);
   AttitudeMemo attitude;
-  Eigen::Matrix3d c_bn = attitude.at(k_start.euler).c_bn;
-  BodyState b = bodyState(k_start, attitude.at(k_start.euler).trig, c_bn, llh_);
+  const AttitudeMemo::Attitude& start = attitude.at(k_start.euler);
+  Eigen::Matrix3d c_bn = start.c_bn;
+  BodyState b = bodyState(k_start, start.trig, c_bn, llh_);
   for (int j = 0; j <= substeps_; ++j) {
     const double t = t0 + j * h;
     // Simpson weights 1 4 2 4 ... 4 1.

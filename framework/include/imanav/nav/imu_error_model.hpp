@@ -45,7 +45,21 @@ Eigen::Matrix3d nonOrthogonalityMatrix(const Eigen::Vector3d& d);
 // Full deterministic matrix M = K (I + [dA]) (I - [xi x]) R of one triad.
 Eigen::Matrix3d triadMatrix(const SensorTriadErrors& e, const Eigen::Matrix3d& rotation_from_reference);
 
-// Forward model (eq. 1 without noise): true reference-frame sample -> raw.
+// Forward model (eq. 1 without noise): true reference-frame sample -> raw,
+// raw = M u + b, with the matrices built once.
+class ImuErrorApplier {
+ public:
+  explicit ImuErrorApplier(const ImuDeterministicErrors& e);
+  ImuMeasurement apply(const ImuMeasurement& truth) const;
+
+ private:
+  Eigen::Matrix3d accel_matrix_;
+  Eigen::Matrix3d gyro_matrix_;
+  Eigen::Vector3d accel_bias_;
+  Eigen::Vector3d gyro_bias_;
+};
+
+// The same for a single sample.
 ImuMeasurement applyDeterministicErrors(const ImuMeasurement& truth, const ImuDeterministicErrors& e);
 
 // Calibration: exact inverse of the deterministic model, u = M^-1 (raw - b),

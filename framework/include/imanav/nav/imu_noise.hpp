@@ -64,9 +64,7 @@ class ImuSimulator {
   ImuMeasurement apply(const ImuMeasurement& truth, double dt);
 
  private:
-  ImuDeterministicErrors errors_;
-  // Eq. (1)'s error matrices of errors_ (triadMatrix), built once.
-  Eigen::Matrix3d accel_matrix_, gyro_matrix_;
+  ImuErrorApplier errors_;
   TriadNoiseProcess gyro_;
   TriadNoiseProcess accel_;
   GaussianRng rng_;
