@@ -34,6 +34,10 @@ target_compile_definitions(imanav_core PUBLIC BOOST_DLL_USE_STD_FS
   PRIVATE IMANAV_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 # Three-layer IMA-GPS fusion engine: plain C++ on the navigation maths and the estimators.
 imanav_library(fusion fusion PUBLIC imanav_nav imanav_filters Eigen3::Eigen)
+# Node SDK (docs/architecture.md): what node plugins share, in tree and out
+# of tree: message conversions, parameter files, the array calibration rule,
+# estimator parameters, decision reporting, epoch joining.
+imanav_library(nodes nodes PUBLIC imanav_core imanav_fusion imanav_nav)
 # Plugin conformance kit (docs/conformance.md): checks any plugin library.
 imanav_library(conformance conformance PUBLIC imanav_core imanav_filters)
 # Off-line IMU-array calibration (docs/calibration.md): plain C++ on the navigation maths.

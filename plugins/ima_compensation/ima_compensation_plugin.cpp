@@ -9,18 +9,21 @@
 #include <array>
 #include <bitset>
 #include <cmath>
+#include <cstdio>
 #include <optional>
-#include <vector>
 
-#include "fusion_node_common.hpp"
-#include "imanav/fusion/compensation.hpp"
-#include "imanav/fusion/fault_detector.hpp"
+#include "imanav/fusion/compensation_layer.hpp"
+#include "imanav/nodes/conversions.hpp"
+#include "imanav/nodes/decision_reporter.hpp"
+#include "imanav/nodes/epoch_joiner.hpp"
+#include "imanav/nodes/estimator_params.hpp"
+#include "imanav/runtime/plugin.hpp"
 
 namespace {
 
 namespace nav = imanav::nav;
 namespace fusion = imanav::fusion;
-namespace fn = imanav::fusion_nodes;
+namespace fn = imanav::nodes;
 using imanav::ConfigError;
 
 class ImaCompensationNode final : public imanav::Node {
@@ -37,77 +40,61 @@ class ImaCompensationNode final : public imanav::Node {
     reset_port_ = ctx.inputPort("reset");
     ima_port_ = ctx.outputPort("ima");
     compensated_port_ = ctx.outputPort("compensated");
-    n_ = static_cast<int>(p.integer("imu_count"));
+    fusion::CompensationLayerConfig c;
+    c.imu_count = n_ = static_cast<int>(p.integer("imu_count"));
     reporter_.configure(producer_, log_, ctx.outputPort("health"), n_);
-    ref_ = static_cast<int>(p.integer("reference_imu"));
-    if (ref_ >= n_) {
+    c.reference_imu = static_cast<int>(p.integer("reference_imu"));
+    if (c.reference_imu >= n_) {
       throw ConfigError(p.where("reference_imu"), "node '" + id_ + "': reference_imu beyond imu_count",
                         "reference_imu is an IMU index 0..imu_count-1");
     }
-    fusion::CompensationConfig c;
-    c.eq22 = p.text("eq22") == "literal" ? fusion::Eq22Mode::kLiteral : fusion::Eq22Mode::kCentroid;
-    c.offset = p.text("offset") == "hold" ? fusion::OffsetMode::kHoldRaw : fusion::OffsetMode::kFeedback;
-    compensation_.emplace(n_, ref_, c);
-    faults_.emplace(n_, fn::faultConfig(p));
-    nav_.assign(static_cast<std::size_t>(n_), nav::NavState{});
-    xhat_.assign(static_cast<std::size_t>(n_), fusion::Vector9d::Zero());
-    metric_.assign(static_cast<std::size_t>(n_), fusion::Vector9d::Zero());
-    nis_.assign(static_cast<std::size_t>(n_), 0.0);
-    health_.assign(static_cast<std::size_t>(n_), fusion::ImuHealth{});
-    log_->info("{} IMUs, reference {}, eq. (22) {}, offset {}", n_, ref_, p.text("eq22"), p.text("offset"));
+    c.compensation.eq22 = p.text("eq22") == "literal" ? fusion::Eq22Mode::kLiteral : fusion::Eq22Mode::kCentroid;
+    c.compensation.offset = p.text("offset") == "hold" ? fusion::OffsetMode::kHoldRaw : fusion::OffsetMode::kFeedback;
+    c.fault = fn::faultConfig(p);
+    layer_.emplace(c);
+    log_->info("{} IMUs, reference {}, eq. (22) {}, offset {}", n_, c.reference_imu, p.text("eq22"), p.text("offset"));
   }
 
   void start() override {
-    std::fill(health_.begin(), health_.end(), fusion::ImuHealth{});
-    faults_->clearWindows();
-    compensation_->clearOffset();
-    for (int i = 0; i < n_; ++i) included_[static_cast<std::size_t>(i)] = true;
-    navs_.reset();
-    locals_.reset();
+    layer_->reset();
     reporter_.reset();
     lost_nav_.reset();
     lost_local_.reset();
     channel_imu_.fill(-1);
-    has_pending_ = primed_ = false;
-    seq_ = incomplete_ = fixes_ = 0;
+    joiner_.clear();
+    updateNeeds();
+    primed_ = false;
+    seq_ = fixes_ = 0;
     warned_ = false;
   }
 
   void process(const imanav::Input& in, imanav::Output& out) override {
     if (in.port == reset_port_) {
-      compensation_->clearOffset();  // the closed-loop feedback removed dY
+      layer_->recentre(fn::toState(in.as<imanav::NavSolution>()));  // the closed-loop feedback removed dY
       return;
     }
     if (in.port == gnss_port_) {
       // Declared first: a fix stamped t is held until the epoch t is complete;
-      // before the priming epoch the array is not ready (ThreeLayerEngine).
-      if (!primed_) return;
-      pending_ = fn::toMeasurement(in.as<imanav::GnssFix>());
-      has_pending_ = true;
+      // before the priming epoch the array is not ready.
+      if (primed_) layer_->holdFix(fn::toMeasurement(in.as<imanav::GnssFix>()));
       return;
     }
-    const imanav::Timestamp t = in.time();
-    if ((navs_.any() || locals_.any()) && t != epoch_t_) closeIncomplete();
-    epoch_t_ = t;
+    joiner_.at(in.time());
     primed_ = true;
+    int part = -1;
     if (in.port == nav_in_) {
       if (!accept(in.channel, "nav channel")) return;
-      nav_[static_cast<std::size_t>(in.channel)] = fn::toState(in.as<imanav::NavSolution>());
-      navs_.set(static_cast<std::size_t>(in.channel));
+      layer_->setSolution(in.channel, fn::toState(in.as<imanav::NavSolution>()));
+      part = navPart(in.channel);
     } else if (in.port == local_in_) {
       const auto& e = in.as<imanav::ErrorStateEstimate>();
       const int i = static_cast<int>(e.imu_index);
-      if (!accept(i, "local estimate of IMU") || i == ref_) return;
+      if (!accept(i, "local estimate of IMU") || i == layer_->reference()) return;
       if (in.channel < fusion::kMaxImus) channel_imu_[static_cast<std::size_t>(in.channel)] = i;
-      local_ok_[static_cast<std::size_t>(i)] = e.valid && e.dim == 9 && std::isfinite(e.nis);
-      if (local_ok_[static_cast<std::size_t>(i)]) xhat_[static_cast<std::size_t>(i)] = e.x.head<9>();
-      nis_[static_cast<std::size_t>(i)] = e.nis;
-      locals_.set(static_cast<std::size_t>(i));
+      layer_->setLocal(i, e.valid && e.dim == 9 && std::isfinite(e.nis), e.x.head<9>(), e.nis);
+      part = localPart(i);
     }
-    if (!epochComplete()) return;
-    navs_.reset();
-    locals_.reset();
-    runEpoch(out);
+    if (part >= 0 && joiner_.add(part)) runEpoch(out);
   }
 
   // A producer in another process was lost (docs/distributed.md): its IMU
@@ -117,16 +104,31 @@ class ImaCompensationNode final : public imanav::Node {
   void inputResumed(int port, int channel) override { setLost(port, channel, false); }
 
   void finish() override {
-    if (incomplete_ > 1) log_->warn("{} incomplete epochs skipped (the first, priming epoch not counted)", incomplete_ - 1);
+    if (joiner_.incomplete() > 1)
+      log_->warn("{} incomplete epochs skipped (the first, priming epoch not counted)", joiner_.incomplete() - 1);
     log_->info("{} epochs fused, {} GNSS fixes entered eq. (21)", seq_, fixes_);
+    if (layer_->pendingFix().replaced() > 0)
+      log_->warn("{} GNSS fixes replaced by a newer one before their epoch", layer_->pendingFix().replaced());
   }
 
  private:
+  static int navPart(int imu) { return imu; }
+  static int localPart(int imu) { return fusion::kMaxImus + imu; }
+
   bool accept(int i, const char* what) {
     if (i >= 0 && i < n_) return true;
     if (!warned_) log_->warn("{} {} ignored (imu_count {})", what, i, n_);
     warned_ = true;
     return false;
+  }
+
+  // Every solution and every layer-1 estimate of the epoch, the lost ones excepted.
+  void updateNeeds() {
+    for (int i = 0; i < n_; ++i) {
+      const std::size_t k = static_cast<std::size_t>(i);
+      joiner_.need(navPart(i), !lost_nav_.test(k));
+      joiner_.need(localPart(i), i != layer_->reference() && !lost_local_.test(k));
+    }
   }
 
   void setLost(int port, int channel, bool lost) {
@@ -141,76 +143,39 @@ class ImaCompensationNode final : public imanav::Node {
     const std::size_t k = static_cast<std::size_t>(imu);
     std::bitset<fusion::kMaxImus>& set = port == nav_in_ ? lost_nav_ : lost_local_;
     set.set(k, lost);
-    fusion::ImuHealth& h = health_[k];
+    updateNeeds();
+    const imanav::Timestamp t = joiner_.time();
     if (lost) {
-      h.included = false;
-      h.reason = fusion::ExclusionReason::kFilterFailure;
-      h.excluded_at = epoch_t_;
-      std::snprintf(h.detail.data(), h.detail.size(), "its %s producer was lost (process gone)",
+      std::array<char, fusion::kReasonSize> detail{};
+      std::snprintf(detail.data(), detail.size(), "its %s producer was lost (process gone)",
                     port == nav_in_ ? "mechanization" : "local filter");
-      log_->warn("{:.3f} s: IMU {} leaves the array: {}", epoch_t_ * 1e-9, imu, h.detail.data());
+      layer_->markLost(imu, t, detail.data());
+      log_->warn("{:.3f} s: IMU {} leaves the array: {}", t * 1e-9, imu, detail.data());
     } else if (!lost_nav_.test(k) && !lost_local_.test(k)) {
-      h = fusion::ImuHealth{};
+      layer_->readmit(imu);
       reporter_.forget(imu);
-      log_->warn("{:.3f} s: IMU {} rejoins the array", epoch_t_ * 1e-9, imu);
+      log_->warn("{:.3f} s: IMU {} rejoins the array", t * 1e-9, imu);
     }
-  }
-
-  // All solutions and layer-1 estimates of the epoch are in, the lost ones excepted.
-  bool epochComplete() const {
-    std::bitset<fusion::kMaxImus> need_local;
-    for (int i = 0; i < n_; ++i)
-      if (i != ref_ && !lost_local_.test(static_cast<std::size_t>(i))) need_local.set(static_cast<std::size_t>(i));
-    std::bitset<fusion::kMaxImus> need_nav;
-    for (int i = 0; i < n_; ++i)
-      if (!lost_nav_.test(static_cast<std::size_t>(i))) need_nav.set(static_cast<std::size_t>(i));
-    return (navs_ & need_nav) == need_nav && (locals_ & need_local) == need_local;
-  }
-
-  // The first epoch of the mechanizations only primes them (no layer-1
-  // estimates); later gaps are counted.
-  void closeIncomplete() {
-    ++incomplete_;
-    navs_.reset();
-    locals_.reset();
   }
 
   void runEpoch(imanav::Output& out) {
-    // Layer-1 outcome -> faulty-IMU decisions (as ThreeLayerEngine::runLocalLayer).
-    const nav::NavState& ref = nav_[static_cast<std::size_t>(ref_)];
-    for (int i = 0; i < n_; ++i) {
-      const std::size_t k = static_cast<std::size_t>(i);
-      if (i == ref_ || !health_[k].included || !local_ok_[k]) continue;
-      metric_[k] = fusion::metricError(xhat_[k], ref.llh);
-    }
-    if (faults_->assessLocalUpdates(ref_, local_ok_.data(), nis_.data(), epoch_t_, health_))
+    const imanav::Timestamp t = joiner_.time();
+    if (layer_->assessLocalUpdates(t))
       log_->warn("{:.3f} s: the reference IMU {} is excluded; the others stay fused through their relative errors "
-                 "(the layered graph cannot rewire the local filters to a new reference)", epoch_t_ * 1e-9, ref_);
-    metric_[static_cast<std::size_t>(ref_)].setZero();
-    faults_->checkArray(metric_.data(), epoch_t_, health_);
-    int used = 0;
-    for (int i = 0; i < n_; ++i) {
-      included_[static_cast<std::size_t>(i)] = health_[static_cast<std::size_t>(i)].included;
-      used += included_[static_cast<std::size_t>(i)] ? 1 : 0;
-    }
-    reporter_.exclusions(epoch_t_, used, [&](int i) -> const fusion::ImuHealth& { return health_[static_cast<std::size_t>(i)]; },
-                         out);
+                 "(the layered graph cannot rewire the local filters to a new reference)", t * 1e-9, layer_->reference());
+    layer_->checkArray(t);
+    const int used = layer_->includedCount();
+    reporter_.exclusions(t, used, [&](int i) -> const fusion::ImuHealth& { return layer_->health(i); }, out);
 
-    const nav::NavState& y_hat = compensation_->fuse(nav_.data(), xhat_.data(), included_.data());  // eq. (22)
     std::uint32_t flags = imanav::kNavHasAttitude | (used < n_ ? imanav::kNavDegraded : 0u);
-    if (has_pending_ && pending_.t <= epoch_t_) {
-      has_pending_ = false;
-      nav::NavState gps = y_hat;
-      gps.llh = pending_.llh;
-      gps.vel_enu = pending_.vel_enu;
-      compensation_->updateOffset(nav_.data(), included_.data(), gps);  // eq. (21)
+    if (layer_->fuseEpoch(t)) {  // eqs. (22), (21)
       flags |= imanav::kNavOffsetUpdated;
       ++fixes_;
     }
-    const std::uint64_t mask = fn::imuMask(included_.data(), n_);
+    const std::uint64_t mask = fn::imuMask(layer_->included(), n_);
     imanav::NavSolution ima;
-    fn::fillSolution(ima, y_hat);
-    ima.header = {epoch_t_, seq_};
+    fn::fillSolution(ima, layer_->fused());
+    ima.header = {t, seq_};
     ima.producer = producer_;
     ima.flags = flags & ~static_cast<std::uint32_t>(imanav::kNavOffsetUpdated);
     ima.imus_used = static_cast<std::uint32_t>(used);
@@ -218,8 +183,8 @@ class ImaCompensationNode final : public imanav::Node {
     out.emit(ima_port_, imanav::Message(ima));
 
     imanav::NavSolution comp = ima;
-    fn::fillSolution(comp, compensation_->compensated());  // eq. (23)
-    comp.header = {epoch_t_, seq_++};
+    fn::fillSolution(comp, layer_->compensated());  // eq. (23)
+    comp.header = {t, seq_++};
     comp.producer = compensated_producer_;
     comp.flags = flags;
     out.emit(compensated_port_, imanav::Message(comp));
@@ -231,20 +196,13 @@ class ImaCompensationNode final : public imanav::Node {
   int gnss_port_ = 0, nav_in_ = 1, local_in_ = 2, reset_port_ = 3;
   int ima_port_ = 0, compensated_port_ = 1;
   fn::DecisionReporter reporter_;
-  int n_ = 5, ref_ = 0;
-  std::optional<fusion::ImaCompensation> compensation_;
-  std::optional<fusion::FaultDetector> faults_;
-  std::vector<nav::NavState> nav_;
-  std::vector<fusion::Vector9d> xhat_, metric_;
-  std::vector<double> nis_;
-  std::vector<fusion::ImuHealth> health_;
-  std::array<bool, fusion::kMaxImus> included_{}, local_ok_{};
-  std::bitset<fusion::kMaxImus> navs_, locals_, lost_nav_, lost_local_;
+  int n_ = 5;
+  std::optional<fusion::CompensationLayer> layer_;
+  fn::EpochJoiner joiner_;
+  std::bitset<fusion::kMaxImus> lost_nav_, lost_local_;
   std::array<int, fusion::kMaxImus> channel_imu_{};
-  nav::GnssMeasurement pending_;
-  imanav::Timestamp epoch_t_ = 0;
-  bool has_pending_ = false, primed_ = false, warned_ = false;
-  std::uint64_t seq_ = 0, incomplete_ = 0, fixes_ = 0;
+  bool primed_ = false, warned_ = false;
+  std::uint64_t seq_ = 0, fixes_ = 0;
 };
 
 imanav::PluginDescriptor describe() {

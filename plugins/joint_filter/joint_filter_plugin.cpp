@@ -8,18 +8,20 @@
 #include <array>
 #include <bitset>
 #include <optional>
-#include <vector>
 
-#include "fusion_node_common.hpp"
-#include "imanav/fusion/joint_filter.hpp"
-#include "imanav/fusion/process_noise.hpp"
+#include "imanav/fusion/joint_layer.hpp"
 #include "imanav/fusion/three_layer_config.hpp"
+#include "imanav/nodes/conversions.hpp"
+#include "imanav/nodes/decision_reporter.hpp"
+#include "imanav/nodes/estimator_params.hpp"
+#include "imanav/nodes/param_files.hpp"
+#include "imanav/runtime/plugin.hpp"
 
 namespace {
 
 namespace nav = imanav::nav;
 namespace fusion = imanav::fusion;
-namespace fn = imanav::fusion_nodes;
+namespace fn = imanav::nodes;
 
 class JointFilterNode final : public imanav::Node {
  public:
@@ -37,40 +39,41 @@ class JointFilterNode final : public imanav::Node {
     feedback_out_ = ctx.outputPort("feedback");
     n_ = static_cast<int>(p.integer("imu_count"));
     reporter_.configure(producer_, log_, ctx.outputPort("health"), n_);
-    closed_loop_ = p.text("mode") == "closed_loop";
-    // The presets of ThreeLayerEngine (three_layer_config.cpp).
+    // The presets of the three-layer configuration (three_layer_config.cpp).
     const nav::ImuNoiseModel noise = fn::loadNoise(ctx);
-    fusion::ThreeLayerConfig preset = closed_loop_ ? fusion::closedLoopConfig(noise, n_) : fusion::faithfulConfig(noise, n_);
-    fusion::GnssInsConfig g = preset.joint;
-    fn::applyGnssParams(p, g);
-    g.noise = fusion::processNoiseFrom(noise, p.has("joint_bias_window") ? p.real("joint_bias_window") : preset.joint_bias_window,
-                                       1.0 / n_);  // Q of the mean of S + 1 IMUs
-    recentre_period_ = p.has("recentre_period") ? p.real("recentre_period") : preset.recentre_period;
+    fusion::ThreeLayerConfig preset =
+        p.text("mode") == "closed_loop" ? fusion::closedLoopConfig(noise, n_) : fusion::faithfulConfig(noise, n_);
+    if (p.has("joint_bias_window")) preset.joint_bias_window = p.real("joint_bias_window");
+    if (p.has("recentre_period")) preset.recentre_period = p.real("recentre_period");
+    fn::applyGnssParams(p, preset.joint);
     calibrators_.clear();
-    for (const auto& e : fn::loadCalibration(ctx, n_)) calibrators_.emplace_back(e);
-    joint_.emplace(g, fn::filterFactory(ctx)());
-    log_->info("{} IMUs, {} ({} states), filter {}", n_, p.text("mode"), joint_->core().dim(), p.text("filter"));
+    for (const auto& e : fn::loadArrayCalibration(ctx, n_)) calibrators_.emplace_back(e);
+    layer_.emplace(preset.jointLayer(), fn::filterFactory(ctx)());
+    log_->info("{} IMUs, {} ({} states), filter {}", n_, p.text("mode"), layer_->filter().core().dim(), p.text("filter"));
   }
 
   void start() override {
     initialized_ = false;
     seen_.reset();
-    has_ima_ = has_pending_ = false;
+    has_ima_ = false;
     imu_t_ = prev_imu_t_ = -1;
-    seq_ = accepted_ = rejected_ = feedbacks_ = 0;
+    seq_ = 0;
     reporter_.reset();
   }
 
   void process(const imanav::Input& in, imanav::Output& out) override {
     if (in.port == init_port_) {
-      if (!initialized_) initialize(fn::toState(in.as<imanav::NavSolution>()));
+      if (!initialized_) {
+        layer_->initialize(fn::toState(in.as<imanav::NavSolution>()));
+        initialized_ = true;
+      }
       return;
     }
     if (!initialized_) return;
     if (in.port == gnss_port_) {
-      if (imu_t_ < 0) return;  // before the priming epoch, as ThreeLayerEngine (not ready)
-      pending_ = fn::toMeasurement(in.as<imanav::GnssFix>());
-      has_pending_ = true;  // processed at the first epoch with t >= fix.t
+      // Before the priming epoch the array is not ready; later a fix is
+      // processed at the first epoch with t >= fix.t.
+      if (imu_t_ >= 0) layer_->holdFix(fn::toMeasurement(in.as<imanav::GnssFix>()));
     } else if (in.port == imu_port_) {
       collect(in.as<imanav::ImuSample>());
     } else if (in.port == ima_port_) {
@@ -92,17 +95,13 @@ class JointFilterNode final : public imanav::Node {
   void finish() override {
     fn::requireInitialized(initialized_, "joint_filter", id_);
     if (unmatched_ > 0) log_->warn("{} epochs skipped (inputs did not match)", unmatched_);
-    log_->info("{} solutions, GNSS accepted {} rejected {}, {} feedbacks", seq_, accepted_, rejected_, feedbacks_);
+    if (layer_->pendingFix().replaced() > 0)
+      log_->warn("{} GNSS fixes replaced by a newer one before their epoch", layer_->pendingFix().replaced());
+    log_->info("{} solutions, GNSS accepted {} rejected {}, {} feedbacks", seq_, layer_->accepted(), layer_->rejected(),
+               layer_->recentres());
   }
 
  private:
-  void initialize(const nav::NavState& initial) {
-    joint_->reset(initial.llh);
-    prev_nominal_ = initial;
-    last_recentre_ = initial.t;
-    initialized_ = true;
-  }
-
   void collect(const imanav::ImuSample& s) {
     const int i = static_cast<int>(s.imu_index);
     if (i < 0 || i >= n_) return;
@@ -116,64 +115,34 @@ class JointFilterNode final : public imanav::Node {
     seen_.set(static_cast<std::size_t>(i));
   }
 
-  // Mean calibrated sample of the IMUs in the array (ThreeLayerEngine::computeFusedSample).
-  nav::ImuMeasurement fusedSample() const {
-    Eigen::Vector3d w = Eigen::Vector3d::Zero(), f = Eigen::Vector3d::Zero();
-    int count = 0;
-    for (int i = 0; i < n_; ++i) {
-      const bool in_array = mask_ == 0 || (mask_ >> i) & 1u;
-      if (!in_array || !seen_.test(static_cast<std::size_t>(i))) continue;
-      w += sample_[static_cast<std::size_t>(i)].gyro;
-      f += sample_[static_cast<std::size_t>(i)].accel;
-      ++count;
-    }
-    nav::ImuMeasurement m = sample_[0];
+  // Mean calibrated sample of the IMUs in the array (imus_mask of Y_IMA hat).
+  nav::ImuMeasurement meanSample() const {
+    std::array<bool, fusion::kMaxImus> use{};
+    for (int i = 0; i < n_; ++i)
+      use[static_cast<std::size_t>(i)] = (mask_ == 0 || (mask_ >> i) & 1u) && seen_.test(static_cast<std::size_t>(i));
+    nav::ImuMeasurement m = fusion::meanSample(sample_.data(), use.data(), n_, 0);
     m.t = imu_t_;
-    if (count > 0) {
-      m.gyro = w / count;
-      m.accel = f / count;
-    }
     return m;
   }
 
   void runEpoch(const nav::NavState& y_star_ima, imanav::Output& out) {
     const imanav::Timestamp t = y_star_ima.t;
-    const nav::ImuMeasurement fused = fusedSample();
-    const double dt = imanav::toSeconds(imu_t_ - prev_imu_t_);
-    joint_->predict(fusion::errorContext(prev_nominal_, fused), fusion::errorContext(y_star_ima, fused), dt);  // eq. (25)
-    prev_nominal_ = y_star_ima;
-    nav::NavState solution = joint_->output(y_star_ima, y_hat_);  // eqs. (27)-(28)
-    fusion::GnssDecision d;
-    bool recentre = false;
-    if (has_pending_ && pending_.t <= t) {
-      has_pending_ = false;
-      d = joint_->update(y_star_ima, pending_);  // eq. (26)
-      if (d.verdict == fusion::GnssVerdict::kAccepted) ++accepted_;
-      else ++rejected_;
-      reporter_.gnss(d, t, static_cast<int>(used_), out);
-      solution = joint_->output(y_star_ima, y_hat_);
-      recentre = closed_loop_;
-    } else if (closed_loop_ && imanav::toSeconds(t - last_recentre_) >= recentre_period_ - 1e-9) {
-      recentre = true;
-    }
-    solution.t = t;
+    const fusion::JointStep step =
+        layer_->step(y_star_ima, y_hat_, meanSample(), imanav::toSeconds(imu_t_ - prev_imu_t_));  // eqs. (25)-(28)
+    if (step.fix_used) reporter_.gnss(step.decision, t, static_cast<int>(used_), out);
     imanav::NavSolution sol;
-    fn::fillSolution(sol, solution);
+    fn::fillSolution(sol, step.solution);
     sol.header.seq = seq_++;
     sol.producer = producer_;
-    sol.covariance = joint_->core().covariance9();
-    sol.flags = imanav::kNavHasAttitude | imanav::kNavHasCovariance | fn::gnssFlags(d, t);
+    sol.covariance = layer_->filter().core().covariance9();
+    sol.flags = imanav::kNavHasAttitude | imanav::kNavHasCovariance | fn::gnssFlags(step.decision, t);
     if (used_ < static_cast<std::uint32_t>(n_)) sol.flags |= imanav::kNavDegraded;
     sol.imus_used = used_;
     sol.imus_mask = mask_;
     out.emit(nav_out_, imanav::Message(sol));
-    if (recentre) {
-      // Closed loop: every IMU restarts from Y*, the joint error is zero again
-      // (ThreeLayerEngine::feedback).
-      joint_->clearError();
-      prev_nominal_ = solution;
-      last_recentre_ = t;
-      ++feedbacks_;
+    if (step.recentre) {
+      // Closed loop: every IMU restarts from Y*, the joint error is zero again.
+      layer_->recentred(step.solution);
       out.emit(feedback_out_, imanav::Message(sol));
     }
   }
@@ -185,19 +154,16 @@ class JointFilterNode final : public imanav::Node {
   int nav_out_ = 0, feedback_out_ = 1;
   fn::DecisionReporter reporter_;
   int n_ = 5;
-  bool closed_loop_ = true;
-  double recentre_period_ = 1.0;
   std::vector<nav::ImuCalibrator> calibrators_;
-  std::optional<fusion::JointFilter> joint_;
+  std::optional<fusion::JointLayer> layer_;
   std::array<nav::ImuMeasurement, fusion::kMaxImus> sample_{};
   std::bitset<fusion::kMaxImus> seen_;
-  nav::NavState y_hat_, prev_nominal_;
-  nav::GnssMeasurement pending_;
+  nav::NavState y_hat_;
   std::uint64_t mask_ = 0;
   std::uint32_t used_ = 0;
-  imanav::Timestamp imu_t_ = -1, prev_imu_t_ = -1, last_recentre_ = 0;
-  bool initialized_ = false, has_ima_ = false, has_pending_ = false;
-  std::uint64_t seq_ = 0, accepted_ = 0, rejected_ = 0, feedbacks_ = 0, unmatched_ = 0;
+  imanav::Timestamp imu_t_ = -1, prev_imu_t_ = -1;
+  bool initialized_ = false, has_ima_ = false;
+  std::uint64_t seq_ = 0, unmatched_ = 0;
 };
 
 imanav::PluginDescriptor describe() {

@@ -1,6 +1,6 @@
 // Fusion plugin `local_filter`: layer 1 of Wang et al. 2020 (sec. II.B) as
 // its own node, one per IMU s other than the reference. It runs
-// fusion::LocalFilter: state eq. (2) (IMU s relative to the reference),
+// fusion::LocalLayer: state eq. (2) (IMU s relative to the reference),
 // process model eq. (3) about IMU s's solution, measurement eq. (7) with
 // H_s = diag(1,1,1,1,1,1,R_M,R_N cos L,1), filter eqs. (8)-(20) through the
 // `filter` plugin. Per epoch it needs IMU s's raw sample (for the specific
@@ -8,18 +8,21 @@
 // solution; it emits X_s hat with its covariance and NIS. The `reset`
 // feedback (closed loop) restarts it from X_s = 0 when the mechanizations
 // were re-centred on the fused solution.
-#include <cmath>
 #include <optional>
 
-#include "fusion_node_common.hpp"
-#include "imanav/fusion/local_filter.hpp"
-#include "imanav/fusion/process_noise.hpp"
+#include "imanav/fusion/local_layer.hpp"
+#include "imanav/nodes/conversions.hpp"
+#include "imanav/nodes/decision_reporter.hpp"
+#include "imanav/nodes/epoch_joiner.hpp"
+#include "imanav/nodes/estimator_params.hpp"
+#include "imanav/nodes/param_files.hpp"
+#include "imanav/runtime/plugin.hpp"
 
 namespace {
 
 namespace nav = imanav::nav;
 namespace fusion = imanav::fusion;
-namespace fn = imanav::fusion_nodes;
+namespace fn = imanav::nodes;
 
 class LocalFilterNode final : public imanav::Node {
  public:
@@ -35,101 +38,77 @@ class LocalFilterNode final : public imanav::Node {
     reset_port_ = ctx.inputPort("reset");
     out_port_ = ctx.outputPort("local");
     imu_ = static_cast<int>(p.integer("imu_index"));
-    fusion::LocalFilterConfig c;
-    // Q of the difference of two IMUs (docs/fusion.md), as ThreeLayerEngine.
-    c.noise = fusion::processNoiseFrom(fn::loadNoise(ctx), p.real("local_bias_window"), 2.0);
-    const auto calibration = fn::loadCalibration(ctx, imu_ + 1);
+    fusion::LocalLayerConfig c;
+    c.imu_noise = fn::loadNoise(ctx);
+    c.bias_window = p.real("local_bias_window");
+    const auto calibration = fn::loadArrayCalibration(ctx, imu_ + 1);
     if (!calibration.empty()) calibrator_.emplace(calibration[static_cast<std::size_t>(imu_)]);
-    filter_.emplace(imu_, c, fn::filterFactory(ctx)());
+    layer_.emplace(imu_, c, fn::filterFactory(ctx)());
     log_->info("IMU {} against the reference, filter {}", imu_, p.text("filter"));
   }
 
   void start() override {
-    initialized_ = primed_ = false;
-    have_ = 0;
-    seq_ = steps_ = failures_ = incomplete_ = resets_ = 0;
+    initialized_ = false;
+    joiner_.clear();
+    for (int part : {kImu, kNav, kRef}) joiner_.need(part);
+    seq_ = steps_ = failures_ = resets_ = 0;
   }
 
   void process(const imanav::Input& in, imanav::Output& out) override {
     if (in.port == init_port_) {
       if (!initialized_) {
-        filter_->reset(in.as<imanav::NavSolution>().llh);  // eq. (8)
+        layer_->initialize(in.as<imanav::NavSolution>().llh);  // eq. (8)
         initialized_ = true;
       }
       return;
     }
     if (!initialized_) return;
     if (in.port == reset_port_) {
-      reset(fn::toState(in.as<imanav::NavSolution>()));
+      layer_->recentre(fn::toState(in.as<imanav::NavSolution>()));
+      ++resets_;
       return;
     }
-    const imanav::Timestamp t = in.time();
-    if (have_ != 0 && t != epoch_t_) {
-      ++incomplete_;
-      have_ = 0;
-    }
-    epoch_t_ = t;
+    joiner_.at(in.time());
+    int part = kRef;
     if (in.port == imu_port_) {
       sample_ = fn::toMeasurement(in.as<imanav::ImuSample>());
       if (calibrator_) sample_ = calibrator_->apply(sample_);
-      have_ |= kImu;
+      part = kImu;
     } else if (in.port == nav_port_) {
       nav_ = fn::toState(in.as<imanav::NavSolution>());
-      have_ |= kNav;
-    } else if (in.port == ref_port_) {
+      part = kNav;
+    } else {
       ref_ = fn::toState(in.as<imanav::NavSolution>());
-      have_ |= kRef;
     }
-    if (have_ != (kImu | kNav | kRef)) return;
-    have_ = 0;
-    step(out);
+    if (joiner_.add(part)) step(out);
   }
 
   void finish() override {
     fn::requireInitialized(initialized_, "local_filter", id_);
-    if (incomplete_ > 0) log_->warn("{} incomplete epochs (sample, solution or reference missing) skipped", incomplete_);
+    if (joiner_.incomplete() > 0)
+      log_->warn("{} incomplete epochs (sample, solution or reference missing) skipped", joiner_.incomplete());
     if (failures_ > 0) log_->warn("{} filter steps failed (estimate sent as invalid)", failures_);
     log_->info("{} estimates, {} resets", steps_, resets_);
   }
 
  private:
-  static constexpr unsigned kImu = 1, kNav = 2, kRef = 4;
+  static constexpr int kImu = 0, kNav = 1, kRef = 2;
 
   void step(imanav::Output& out) {
-    if (!primed_) {  // the first epoch only primes, as the mechanizations do
-      primed_ = true;
-      prev_nav_ = nav_;
-      return;
-    }
-    const double dt = imanav::toSeconds(nav_.t - prev_nav_.t);
-    const imanav::filters::FilterStatus ps = filter_->predict(fusion::errorContext(prev_nav_, sample_),
-                                                              fusion::errorContext(nav_, sample_), dt);  // eqs. (9)-(12)
-    fusion::LocalUpdate u;
-    if (ps.ok()) u = filter_->update(nav_, ref_);  // eqs. (13)-(20) with eq. (7)
-    prev_nav_ = nav_;
+    const fusion::LocalStep s = layer_->step(sample_, nav_, ref_);  // eqs. (9)-(20) with eq. (7)
+    if (s.primed_only) return;
     imanav::ErrorStateEstimate e;
     e.header = {nav_.t, seq_++};
     e.producer = producer_;
     e.imu_index = static_cast<std::uint32_t>(imu_);
     e.dim = 9;
-    e.valid = ps.ok() && u.status.ok() && std::isfinite(u.nis);
-    e.nis = u.nis;
-    e.x.head<9>() = filter_->estimate();
-    e.covariance.topLeftCorner<9, 9>() = filter_->covariance().topLeftCorner(9, 9);
-    if (!e.valid && failures_++ < 10)
-      log_->warn("{:.3f} s: local filter step failed: {}", nav_.t * 1e-9, ps.ok() ? u.status.message() : ps.message());
+    e.valid = s.valid;
+    e.nis = s.nis;
+    e.x.head<9>() = layer_->estimate();
+    e.covariance.topLeftCorner<9, 9>() = layer_->covariance().topLeftCorner(9, 9);
+    if (!e.valid && failures_++ < 10) log_->warn("{:.3f} s: local filter step failed: {}", nav_.t * 1e-9, s.status.message());
     ++steps_;
     out.emit(out_port_, imanav::Message(e));
-  }
-
-  void reset(const nav::NavState& fused) {
-    // Closed loop: IMU s and the reference restart from the same solution,
-    // so the relative error is zero again (ThreeLayerEngine::feedback).
-    prev_nav_.q_nb = fused.q_nb;
-    prev_nav_.vel_enu = fused.vel_enu;
-    prev_nav_.llh = fused.llh;
-    filter_->reset(fused.llh);
-    ++resets_;
   }
 
   std::string id_;
@@ -138,13 +117,12 @@ class LocalFilterNode final : public imanav::Node {
   int init_port_ = 0, imu_port_ = 1, nav_port_ = 2, ref_port_ = 3, reset_port_ = 4, out_port_ = 0;
   int imu_ = 1;
   std::optional<nav::ImuCalibrator> calibrator_;
-  std::optional<fusion::LocalFilter> filter_;
+  std::optional<fusion::LocalLayer> layer_;
+  fn::EpochJoiner joiner_;
   nav::ImuMeasurement sample_;
-  nav::NavState nav_, ref_, prev_nav_;
-  imanav::Timestamp epoch_t_ = 0;
-  unsigned have_ = 0;
-  bool initialized_ = false, primed_ = false;
-  std::uint64_t seq_ = 0, steps_ = 0, failures_ = 0, incomplete_ = 0, resets_ = 0;
+  nav::NavState nav_, ref_;
+  bool initialized_ = false;
+  std::uint64_t seq_ = 0, steps_ = 0, failures_ = 0, resets_ = 0;
 };
 
 imanav::PluginDescriptor describe() {
@@ -158,8 +136,8 @@ imanav::PluginDescriptor describe() {
       .help("the IMU s of this filter (its calibration entry and the estimate's imu_index)");
   fn::declareEstimatorParams(s);
   s.real("local_bias_window").si("s").def(1.0).atLeast(0).help("bias window of the layer-1 Q (docs/fusion.md)");
-  // Input order matters at equal timestamps: the sample, IMU s's solution,
-  // then the reference's; the feedback of an epoch comes after all three.
+  // The epoch joins the sample, IMU s's solution and the reference's in any
+  // order; the feedback of an epoch comes after all three (epoch_joiner.hpp).
   d.ports = {
       imanav::PortSpec::input("init", imanav::MessageType::Nav, "first message sets P_s(0) (eq. 8) at its position"),
       imanav::PortSpec::input("imu", imanav::MessageType::Imu, "raw samples of IMU s (calibrated here with `calibration`)"),

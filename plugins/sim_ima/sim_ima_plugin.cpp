@@ -8,21 +8,21 @@
 #include <stdexcept>
 #include <vector>
 
-#include "array_calibration.hpp"
+#include "imanav/nodes/array_calibration.hpp"
 #include "imanav/nav/gnss_sim.hpp"
 #include "imanav/nav/imu_config.hpp"
 #include "imanav/nav/imu_noise.hpp"
 #include "imanav/nav/motion.hpp"
 #include "imanav/nav/trajectory.hpp"
 #include "imanav/runtime/plugin.hpp"
-#include "param_files.hpp"
+#include "imanav/nodes/param_files.hpp"
 
 namespace {
 
 using imanav::ConfigError;
 using imanav::Timestamp;
 namespace nav = imanav::nav;
-namespace src = imanav::sources;
+namespace src = imanav::nodes;
 
 constexpr std::uint64_t kGnssStream = 0x6E55;
 
@@ -64,6 +64,7 @@ class SimIma final : public imanav::SourceNode {
 
     configureGnss(ctx);
     configureImus(ctx);
+    configureFault(ctx);
   }
 
   void start() override {
@@ -97,7 +98,8 @@ class SimIma final : public imanav::SourceNode {
     reference.gyro = s.w_ib_b;
     reference.accel = s.f_b;
     for (int j = 0; j < count_; ++j) {
-      const nav::ImuMeasurement raw = imus_[j].measure(reference, dt);
+      nav::ImuMeasurement raw = imus_[j].measure(reference, dt);
+      if (j == fault_imu_ && t >= fault_time_) raw.gyro += fault_gyro_bias_;
       imanav::ImuSample m;
       m.header = {t, seq};
       m.imu_index = static_cast<std::uint32_t>(j);
@@ -167,6 +169,26 @@ class SimIma final : public imanav::SourceNode {
     }
   }
 
+  void configureFault(const imanav::NodeContext& ctx) {
+    const auto& p = ctx.params;
+    fault_imu_ = static_cast<int>(p.integer("fault_imu"));
+    if (fault_imu_ >= count_) {
+      throw ConfigError(p.where("fault_imu"), "node '" + ctx.id + "': fault_imu beyond imu_count",
+                        "fault_imu is an IMU index 0..imu_count-1, or -1 for no fault");
+    }
+    fault_time_ = imanav::fromSeconds(p.real("fault_time"));
+    const auto& b = p.reals("fault_gyro_bias");
+    if (b.size() != 3) {
+      throw ConfigError(p.where("fault_gyro_bias"), "node '" + ctx.id + "': fault_gyro_bias needs 3 values (x, y, z)",
+                        "e.g. fault_gyro_bias: [0.5 deg/s, 0, 0]");
+    }
+    fault_gyro_bias_ = {b[0], b[1], b[2]};
+    if (fault_imu_ >= 0) {
+      ctx.log->info("fault injected: gyro bias step of [{}, {}, {}] rad/s on IMU {} from {:.3f} s", b[0], b[1], b[2],
+                    fault_imu_, imanav::toSeconds(fault_time_));
+    }
+  }
+
   void configureImus(const imanav::NodeContext& ctx) {
     const auto& p = ctx.params;
     const bool errors = p.flag("apply_errors");
@@ -217,6 +239,9 @@ class SimIma final : public imanav::SourceNode {
   std::size_t k_ = 0, next_fix_ = 0;
   Timestamp period_ = 0, end_ = 0;
   int count_ = 5, imu_port_ = 0, gnss_port_ = 1, truth_port_ = 2, truth_imu_port_ = 3;
+  int fault_imu_ = -1;
+  Timestamp fault_time_ = 0;
+  Eigen::Vector3d fault_gyro_bias_ = Eigen::Vector3d::Zero();
 };
 
 imanav::PluginDescriptor describe() {
@@ -245,6 +270,10 @@ imanav::PluginDescriptor describe() {
   s.reals("gnss_outages").si("s").def(std::vector<double>{}).atLeast(0)
       .help("outages as flat start, end pairs: [100, 130, 300, 320] = no fix in [100, 130) and [300, 320)");
   s.real("duration").si("s").atLeast(0).help("stop after this time; unset: the whole motion definition");
+  s.integer("fault_imu").def(std::int64_t{-1}).in(-1, 63)
+      .help("fault injection (tests of faulty-IMU isolation): this IMU's gyro gets a bias step; -1: none");
+  s.reals("fault_gyro_bias").si("rad/s").def(std::vector<double>{0.0, 0.0, 0.0}).help("the bias step, body x y z");
+  s.real("fault_time").si("s").def(0.0).atLeast(0).help("time of the bias step");
   d.ports = {
       imanav::PortSpec::outputs("imu", imanav::MessageType::Imu, "raw samples, channel k = IMU k (imu_index k)"),
       imanav::PortSpec::output("gnss", imanav::MessageType::Gnss, "GNSS fixes on IMU epochs"),

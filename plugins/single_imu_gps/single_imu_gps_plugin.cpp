@@ -3,14 +3,18 @@
 // eqs. 2-3 and 26 with attitude columns) as a node.
 #include <optional>
 
-#include "fusion_node_common.hpp"
+#include "imanav/nodes/conversions.hpp"
+#include "imanav/nodes/decision_reporter.hpp"
+#include "imanav/nodes/estimator_params.hpp"
+#include "imanav/nodes/param_files.hpp"
+#include "imanav/runtime/plugin.hpp"
 #include "imanav/fusion/single_imu_engine.hpp"
 
 namespace {
 
 namespace nav = imanav::nav;
 namespace fusion = imanav::fusion;
-namespace fn = imanav::fusion_nodes;
+namespace fn = imanav::nodes;
 
 class SingleImuGpsNode final : public imanav::Node {
  public:
@@ -29,7 +33,7 @@ class SingleImuGpsNode final : public imanav::Node {
     if (p.has("bias_window")) c.bias_window = p.real("bias_window");
     fn::applyGnssParams(p, c.filter);
     c.filter_factory = fn::filterFactory(ctx);
-    const auto cal = fn::loadCalibration(ctx, index + 1);
+    const auto cal = fn::loadArrayCalibration(ctx, index + 1);
     if (!cal.empty()) c.calibration = cal[static_cast<std::size_t>(index)];
     engine_.emplace(std::move(c));
     log_->info("IMU {}, noise variance x {}, filter {}", index, p.real("noise_scale"), p.text("filter"));

@@ -6,12 +6,12 @@
 #include <numbers>
 #include <optional>
 
-#include "array_calibration.hpp"
+#include "imanav/nodes/array_calibration.hpp"
 #include "imanav/nav/attitude.hpp"
 #include "imanav/nav/imu_config.hpp"
 #include "imanav/nav/strapdown.hpp"
 #include "imanav/runtime/plugin.hpp"
-#include "param_files.hpp"
+#include "imanav/nodes/param_files.hpp"
 
 namespace {
 
@@ -33,9 +33,9 @@ class StrapdownNode final : public imanav::Node {
     nav_port_ = ctx.outputPort("nav");
     imu_index_ = static_cast<std::uint32_t>(p.integer("imu_index"));
     if (!p.text("calibration").empty()) {
-      const auto table = imanav::sources::loadParamFile(
+      const auto table = imanav::nodes::loadParamFile(
           ctx, "calibration", "calibration", [](const std::string& f) { return nav::loadImuArrayCalibration(f); });
-      calibrator_.emplace(imanav::sources::arrayImuErrors(table, static_cast<int>(imu_index_)));
+      calibrator_.emplace(imanav::nodes::arrayImuErrors(table, static_cast<int>(imu_index_)));
     }
     configureInitialState(ctx);
   }

@@ -4,17 +4,21 @@
 // the final solution Y* (eqs. 27-28), the layer-2 output Y_IMA hat (eq. 22)
 // and a health message for every IMU exclusion and gated fix.
 #include <array>
-#include <bitset>
 #include <span>
 
-#include "fusion_node_common.hpp"
 #include "imanav/fusion/three_layer_engine.hpp"
+#include "imanav/nodes/conversions.hpp"
+#include "imanav/nodes/decision_reporter.hpp"
+#include "imanav/nodes/epoch_joiner.hpp"
+#include "imanav/nodes/estimator_params.hpp"
+#include "imanav/nodes/param_files.hpp"
+#include "imanav/runtime/plugin.hpp"
 
 namespace {
 
 namespace nav = imanav::nav;
 namespace fusion = imanav::fusion;
-namespace fn = imanav::fusion_nodes;
+namespace fn = imanav::nodes;
 using imanav::ConfigError;
 
 class ThreeLayerNode final : public imanav::Node {
@@ -47,7 +51,7 @@ class ThreeLayerNode final : public imanav::Node {
     c.fault = fn::faultConfig(p);
     c.local_filter = fn::filterFactory(ctx);
     c.joint_filter = fn::filterFactory(ctx);
-    c.calibration = fn::loadCalibration(ctx, n_);
+    c.calibration = fn::loadArrayCalibration(ctx, n_);
     if (const char* why = c.validate(); why[0] != '\0') {
       throw ConfigError(ctx.location, "node '" + id_ + "': engine configuration rejected: " + why,
                         "check imu_count, reference_imu and the fault parameters");
@@ -58,9 +62,9 @@ class ThreeLayerNode final : public imanav::Node {
 
   void start() override {
     initialized_ = false;
-    seen_.reset();
-    count_ = 0;
-    seq_ = incomplete_ = before_init_ = bad_ = 0;
+    joiner_.clear();
+    for (int i = 0; i < n_; ++i) joiner_.need(i);
+    seq_ = before_init_ = bad_ = 0;
     last_decision_t_ = -1;
     warned_index_ = false;
     reporter_.reset();
@@ -91,7 +95,7 @@ class ThreeLayerNode final : public imanav::Node {
 
   void finish() override {
     fn::requireInitialized(initialized_, "three_layer", id_);
-    if (incomplete_ > 0) log_->warn("{} incomplete IMU epochs dropped", incomplete_);
+    if (joiner_.incomplete() > 0) log_->warn("{} incomplete IMU epochs dropped", joiner_.incomplete());
     if (bad_ > 0) log_->warn("{} epochs rejected by the engine", bad_);
     log_->info("{} solutions, GNSS accepted {} rejected {}, reference IMU {}", seq_, engine_->gnssAccepted(),
                engine_->gnssRejected(), engine_->referenceImu());
@@ -105,19 +109,10 @@ class ThreeLayerNode final : public imanav::Node {
       warned_index_ = true;
       return;
     }
-    if (count_ > 0 && s.header.t != epoch_t_) {
-      ++incomplete_;
-      seen_.reset();
-      count_ = 0;
-    }
+    joiner_.at(s.header.t);
     epoch_t_ = s.header.t;
-    if (!seen_.test(static_cast<std::size_t>(i))) ++count_;
-    seen_.set(static_cast<std::size_t>(i));
     epoch_[static_cast<std::size_t>(i)] = fn::toMeasurement(s);
-    if (count_ < n_) return;
-    seen_.reset();
-    count_ = 0;
-    runEpoch(out);
+    if (joiner_.add(i)) runEpoch(out);
   }
 
   void runEpoch(imanav::Output& out) {
@@ -140,11 +135,11 @@ class ThreeLayerNode final : public imanav::Node {
     fn::fillSolution(sol, engine_->solution());
     sol.header.seq = seq_;
     sol.producer = producer_;
-    sol.covariance = engine_->jointFilter().core().covariance9();
+    sol.covariance = engine_->jointLayer().filter().core().covariance9();
     sol.flags = imanav::kNavHasAttitude | imanav::kNavHasCovariance | fn::gnssFlags(d, epoch_t_);
     if (used < static_cast<std::uint32_t>(n_)) sol.flags |= imanav::kNavDegraded;
     sol.imus_used = used;
-    sol.imus_mask = mask();
+    sol.imus_mask = fn::imuMask(engine_->compensationLayer().included(), n_);
     out.emit(nav_port_, imanav::Message(sol));
 
     imanav::NavSolution ima;
@@ -162,13 +157,6 @@ class ThreeLayerNode final : public imanav::Node {
     reporter_.gnss(d, d.t, engine_->layers().included_imus, out);
   }
 
-  std::uint64_t mask() const {
-    std::uint64_t m = 0;
-    for (int i = 0; i < n_; ++i)
-      if (engine_->health(i).included) m |= std::uint64_t{1} << i;
-    return m;
-  }
-
   std::string id_;
   imanav::ProducerName producer_, ima_producer_;
   std::shared_ptr<spdlog::logger> log_;
@@ -177,11 +165,10 @@ class ThreeLayerNode final : public imanav::Node {
   int n_ = 5;
   std::unique_ptr<fusion::ThreeLayerEngine> engine_;
   std::array<nav::ImuMeasurement, fusion::kMaxImus> epoch_{};
-  std::bitset<fusion::kMaxImus> seen_;
-  int count_ = 0;
+  fn::EpochJoiner joiner_;
   imanav::Timestamp epoch_t_ = 0, last_decision_t_ = -1;
   bool initialized_ = false, warned_index_ = false;
-  std::uint64_t seq_ = 0, incomplete_ = 0, before_init_ = 0, bad_ = 0;
+  std::uint64_t seq_ = 0, before_init_ = 0, bad_ = 0;
 };
 
 imanav::PluginDescriptor describe() {

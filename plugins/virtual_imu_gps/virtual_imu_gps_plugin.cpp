@@ -3,11 +3,15 @@
 // virtual IMU by weighted least squares, then the single GNSS/INS filter with
 // the noise variance of a mean of N IMUs) as a node.
 #include <array>
-#include <bitset>
 #include <optional>
 #include <span>
 
-#include "fusion_node_common.hpp"
+#include "imanav/nodes/conversions.hpp"
+#include "imanav/nodes/decision_reporter.hpp"
+#include "imanav/nodes/epoch_joiner.hpp"
+#include "imanav/nodes/estimator_params.hpp"
+#include "imanav/nodes/param_files.hpp"
+#include "imanav/runtime/plugin.hpp"
 #include "imanav/fusion/three_layer_config.hpp"
 #include "imanav/fusion/virtual_imu_engine.hpp"
 #include "imanav/nav/imu_error_model.hpp"
@@ -16,7 +20,7 @@ namespace {
 
 namespace nav = imanav::nav;
 namespace fusion = imanav::fusion;
-namespace fn = imanav::fusion_nodes;
+namespace fn = imanav::nodes;
 
 class VirtualImuGpsNode final : public imanav::Node {
  public:
@@ -32,7 +36,7 @@ class VirtualImuGpsNode final : public imanav::Node {
     // The array is calibrated here, per IMU, before the sensor-level fusion
     // (the single engine below then gets calibrated data).
     calibrators_.clear();
-    for (const auto& e : fn::loadCalibration(ctx, n_)) calibrators_.emplace_back(e);
+    for (const auto& e : fn::loadArrayCalibration(ctx, n_)) calibrators_.emplace_back(e);
     fusion::VirtualImuConfig array;
     array.imu_count = n_;
     fusion::SingleImuConfig single;
@@ -46,9 +50,9 @@ class VirtualImuGpsNode final : public imanav::Node {
 
   void start() override {
     initialized_ = false;
-    seen_.reset();
-    count_ = 0;
-    seq_ = before_init_ = bad_ = incomplete_ = 0;
+    joiner_.clear();
+    for (int i = 0; i < n_; ++i) joiner_.need(i);
+    seq_ = before_init_ = bad_ = 0;
   }
 
   void process(const imanav::Input& in, imanav::Output& out) override {
@@ -71,20 +75,12 @@ class VirtualImuGpsNode final : public imanav::Node {
     const auto& s = in.as<imanav::ImuSample>();
     const int i = static_cast<int>(s.imu_index);
     if (i >= n_) return;
-    if (count_ > 0 && s.header.t != epoch_t_) {
-      ++incomplete_;
-      seen_.reset();
-      count_ = 0;
-    }
+    joiner_.at(s.header.t);
     epoch_t_ = s.header.t;
-    if (!seen_.test(static_cast<std::size_t>(i))) ++count_;
-    seen_.set(static_cast<std::size_t>(i));
     nav::ImuMeasurement m = fn::toMeasurement(s);
     if (!calibrators_.empty()) m = calibrators_[static_cast<std::size_t>(i)].apply(m);
     epoch_[static_cast<std::size_t>(i)] = m;
-    if (count_ < n_) return;
-    seen_.reset();
-    count_ = 0;
+    if (!joiner_.add(i)) return;
     const nav::StrapdownStatus st =
         engine_->addImu(std::span<const nav::ImuMeasurement>(epoch_.data(), static_cast<std::size_t>(n_)));
     if (st == nav::StrapdownStatus::kPrimed) return;
@@ -108,7 +104,7 @@ class VirtualImuGpsNode final : public imanav::Node {
 
   void finish() override {
     fn::requireInitialized(initialized_, "virtual_imu_gps", id_);
-    if (incomplete_ > 0) log_->warn("{} incomplete IMU epochs dropped", incomplete_);
+    if (joiner_.incomplete() > 0) log_->warn("{} incomplete IMU epochs dropped", joiner_.incomplete());
     log_->info("{} solutions", seq_);
   }
 
@@ -121,11 +117,10 @@ class VirtualImuGpsNode final : public imanav::Node {
   std::vector<nav::ImuCalibrator> calibrators_;
   std::optional<fusion::VirtualImuEngine> engine_;
   std::array<nav::ImuMeasurement, fusion::kMaxImus> epoch_{};
-  std::bitset<fusion::kMaxImus> seen_;
-  int count_ = 0;
+  fn::EpochJoiner joiner_;
   imanav::Timestamp epoch_t_ = 0;
   bool initialized_ = false;
-  std::uint64_t seq_ = 0, before_init_ = 0, bad_ = 0, incomplete_ = 0;
+  std::uint64_t seq_ = 0, before_init_ = 0, bad_ = 0;
 };
 
 imanav::PluginDescriptor describe() {

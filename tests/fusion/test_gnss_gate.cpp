@@ -75,7 +75,7 @@ TEST_CASE("fusion: after gate_reset_after gated fixes the gate re-opens and the 
         }
       }
       if (toSeconds((*s.truth)[k].nav.t) <= 119.0)
-        east_error_end = fusion::navError(engine.solution(), (*s.truth)[k].nav)(7) *
+        east_error_end = fusion::errorState(engine.solution(), (*s.truth)[k].nav)(7) *
                          (nav::normalRadius((*s.truth)[k].nav.llh.x()) + (*s.truth)[k].nav.llh.z()) *
                          std::cos((*s.truth)[k].nav.llh.x());
     }

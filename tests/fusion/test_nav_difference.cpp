@@ -20,13 +20,13 @@ nav::NavState someState() {
 
 }  // namespace
 
-TEST_CASE("fusion: navError and correctNav are inverse (estimate minus reference)", "[fusion][algebra]") {
+TEST_CASE("fusion: errorState and correctNav are inverse (estimate minus reference)", "[fusion][algebra]") {
   const nav::NavState ref = someState();
   Vector9d x;
   x << 1e-3, -2e-3, 5e-3, 0.3, -0.1, 0.05, 2e-7, -3e-7, 4.0;
   // est = ref "plus" x: correcting est by x must give ref back.
   nav::NavState est = correctNav(ref, -x);
-  const Vector9d back = navError(est, ref);
+  const Vector9d back = errorState(est, ref);
   CHECK((back - x).norm() < 1e-9);
   const nav::NavState again = correctNav(est, back);
   CHECK(nav::attitudeError(again.q_nb, ref.q_nb).norm() < 1e-12);
@@ -35,7 +35,7 @@ TEST_CASE("fusion: navError and correctNav are inverse (estimate minus reference
   // Velocity error sign: estimate minus reference.
   est = ref;
   est.vel_enu.x() += 1.0;
-  CHECK(navError(est, ref)(3) == Approx(1.0));
+  CHECK(errorState(est, ref)(3) == Approx(1.0));
 }
 
 TEST_CASE("fusion: metricError rows are north, east, up metres (eq. 7)", "[fusion][algebra]") {
@@ -43,7 +43,7 @@ TEST_CASE("fusion: metricError rows are north, east, up metres (eq. 7)", "[fusio
   nav::NavState est = ref;
   est.llh.x() += 1e-6;  // north
   est.llh.y() += 2e-6;  // east
-  const Vector9d m = metricError(navError(est, ref), ref.llh);
+  const Vector9d m = metricError(errorState(est, ref), ref.llh);
   CHECK(m(6) == Approx(1e-6 * (nav::meridianRadius(ref.llh.x()) + ref.llh.z())));
   CHECK(m(7) == Approx(2e-6 * (nav::normalRadius(ref.llh.x()) + ref.llh.z()) * std::cos(ref.llh.x())));
   CHECK(m(8) == Approx(0.0).margin(1e-12));
@@ -56,7 +56,7 @@ TEST_CASE("fusion: meanState averages velocity, position and attitude", "[fusion
   const nav::NavState states[3] = {correctNav(a, -d), correctNav(a, d), correctNav(a, -3 * d)};
   const bool use[3] = {true, true, false};
   const nav::NavState m = meanState(states, use, 3);
-  CHECK(navError(m, a).norm() < 1e-9);
+  CHECK(errorState(m, a).norm() < 1e-9);
   const bool only_last[3] = {false, false, true};
-  CHECK((navError(meanState(states, only_last, 3), a) - 3 * d).norm() < 1e-8);
+  CHECK((errorState(meanState(states, only_last, 3), a) - 3 * d).norm() < 1e-8);
 }

@@ -42,7 +42,7 @@ TEST_CASE("fusion: single-IMU GNSS/INS NEES is sane over 30 Monte-Carlo runs", "
       while (gi < s.gnss.size() && s.gnss[gi].t <= (*s.truth)[k].nav.t) {
         engine.addGnss(s.gnss[gi++]);
         if (toSeconds(s.gnss[gi - 1].t) < 10.0) continue;  // after the initial transient
-        const Vector9d e = navError(engine.solution(), (*s.truth)[k].nav);
+        const Vector9d e = errorState(engine.solution(), (*s.truth)[k].nav);
         const Matrix9d P = engine.filter().covariance9();
         nees9 += e.dot(P.ldlt().solve(e));
         nees6 += e.tail<6>().dot(P.bottomRightCorner<6, 6>().ldlt().solve(e.tail<6>()));

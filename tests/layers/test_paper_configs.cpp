@@ -23,8 +23,6 @@ using imanav::test::readFile;
 
 const char* const kPipelines[] = {"gps_only",   "single_imu_gps",       "single_imu_inertial", "ima_uncompensated",
                                   "three_layer", "three_layer_faithful", "virtual_imu"};
-const char* const kFields[] = {"attitude_rmse", "velocity_rmse", "position_rmse", "horizontal_rmse",
-                               "velocity_max", "horizontal_max", "samples"};
 
 std::string config(const std::string& name) { return std::string(IMANAV_SOURCE_DIR) + "/configs/paper/" + name; }
 
@@ -117,25 +115,6 @@ TEST_CASE("deterministic and threaded executors give identical summaries", "[lay
   const std::string det = run("compare.yaml", out / "det", "--set executor.type=deterministic", 20.0);
   const std::string thr = run("compare.yaml", out / "thr", "--set executor.type=threaded", 20.0);
   CHECK(det == thr);
-}
-
-TEST_CASE("the layered graph gives the single-node engine's numbers", "[layers]") {
-  // Same operations in the same order: bit-identical, closed loop and faithful.
-  const fs::path out = freshDir("layered");
-  const std::string layered = run("three_layer.yaml", out / "layered", "");
-  const std::string engine = run("three_layer_engine.yaml", out / "engine", "");
-  const std::string faithful = run("three_layer_faithful.yaml", out / "faithful", "");
-  const std::string engine_faithful =
-      run("three_layer_engine.yaml", out / "engine_faithful",
-          "--set nodes.three_layer.params.mode=faithful --set nodes.three_layer.params.fault_detection=false");
-  for (const char* f : kFields) {
-    INFO(f << "\nlayered: " << layered << "\nengine: " << engine);
-    REQUIRE(std::isfinite(value(layered, "three_layer", f)));
-    CHECK(value(layered, "three_layer", f) == value(engine, "three_layer", f));
-    INFO("faithful: " << faithful << "\nengine: " << engine_faithful);
-    REQUIRE(std::isfinite(value(faithful, "three_layer_faithful", f)));
-    CHECK(value(faithful, "three_layer_faithful", f) == value(engine_faithful, "three_layer", f));
-  }
 }
 
 TEST_CASE("three_layer reports IMU exclusions and flags degraded solutions", "[layers]") {

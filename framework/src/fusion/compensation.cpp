@@ -45,7 +45,7 @@ const Vector6d& ImaCompensation::updateOffset(const nav::NavState* nav, const bo
   int count = 0;
   for (int i = 0; i < n_; ++i) {
     if (!included[i]) continue;
-    sum += translational(navError(nav[i], gps));
+    sum += translational(errorState(nav[i], gps));
     ++count;
   }
   raw_ = count > 0 ? Vector6d(sum / count) : Vector6d::Zero();

@@ -81,7 +81,7 @@ GnssDecision GnssInsFilter::update(const nav::NavState& nominal, const nav::Gnss
   nav::NavState gps = nominal;
   gps.llh = fix.llh;
   gps.vel_enu = vel ? fix.vel_enu : nominal.vel_enu;
-  const Vector6d e = h6 * translational(navError(nominal, gps));
+  const Vector6d e = h6 * translational(errorState(nominal, gps));
   filters::MeasJacobian H = filters::MeasJacobian::Zero(m, dim_);
   filters::MeasVector z(m);
   filters::MeasVector r(m);

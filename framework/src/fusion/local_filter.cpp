@@ -50,7 +50,7 @@ filters::FilterStatus LocalFilter::predict(const nav::ErrorModelContext& start, 
 LocalUpdate LocalFilter::update(const nav::NavState& nav_s, const nav::NavState& nav_ref) {
   // eq. (7): Z_s = H_s X_s with X_s = nav_s minus nav_ref.
   const Vector9d h = nav::measurementDiagonalLocal(nav_ref.llh.x(), nav_ref.llh.z());
-  z_ = h.cwiseProduct(navError(nav_s, nav_ref));
+  z_ = h.cwiseProduct(errorState(nav_s, nav_ref));
   measurement_.setDiagonal(h);
   LocalUpdate out;
   out.status = filter_->update(measurement_, z_, r_);  // eqs. (13)-(20)

@@ -5,7 +5,7 @@
 
 namespace imanav::fusion {
 
-Vector9d navError(const nav::NavState& est, const nav::NavState& ref) {
+Vector9d errorState(const nav::NavState& est, const nav::NavState& ref) {
   Vector9d x;
   x.head<3>() = nav::attitudeError(est.q_nb, ref.q_nb);
   x.segment<3>(3) = est.vel_enu - ref.vel_enu;
@@ -43,7 +43,7 @@ nav::NavState meanState(const nav::NavState* states, const bool* use, int n) {
   int count = 0;
   for (int i = 0; i < n; ++i) {
     if (!use[i]) continue;
-    sum += navError(states[i], base);
+    sum += errorState(states[i], base);
     ++count;
   }
   // mean error of the states relative to base: the mean state is base "plus" it.

@@ -17,6 +17,18 @@ const char* ThreeLayerConfig::validate() const {
   return "";
 }
 
+LocalLayerConfig ThreeLayerConfig::localLayer() const {
+  return {imu_noise, local_bias_window, local};
+}
+
+CompensationLayerConfig ThreeLayerConfig::compensationLayer() const {
+  return {imu_count, reference_imu, compensation, fault};
+}
+
+JointLayerConfig ThreeLayerConfig::jointLayer() const {
+  return {imu_count, imu_noise, joint_bias_window, joint, interpretation == Interpretation::kClosedLoop, recentre_period};
+}
+
 ThreeLayerConfig faithfulConfig(const nav::ImuNoiseModel& noise, int imu_count) {
   ThreeLayerConfig c;
   c.interpretation = Interpretation::kFaithful;

@@ -5,4 +5,4 @@ project(example_speed_monitor LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 find_package(imanav 0.1 REQUIRED)
 imanav_add_plugin(example_speed_monitor SOURCES speed_monitor.cpp
-  OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/plugins NO_INSTALL)
+  LIBS imanav::nodes OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/plugins NO_INSTALL)

@@ -1,5 +1,8 @@
 // Example out-of-tree plugin: watches navigation solutions and reports,
-// through a health message, when the ground speed exceeds a limit.
+// through a health message, when the ground speed exceeds a limit. Built
+// with the node SDK (imanav/nodes/) of the installed framework.
+#include <imanav/nodes/conversions.hpp>
+#include <imanav/nodes/decision_reporter.hpp>
 #include <imanav/runtime/plugin.hpp>
 
 namespace {
@@ -12,23 +15,20 @@ class SpeedMonitor final : public imanav::Node {
     out_ = ctx.outputPort("health");
   }
   void process(const imanav::Input& in, imanav::Output& out) override {
-    const auto& nav = in.as<imanav::NavSolution>();
+    const imanav::nav::NavState nav = imanav::nodes::toState(in.as<imanav::NavSolution>());
     const bool over = nav.vel_enu.head<2>().norm() > limit_;
     if (over == over_) return;
     over_ = over;
-    imanav::HealthStatus h;
-    h.header = {in.time(), seq_++};
-    h.node.assign(id_);
-    h.level = over ? imanav::HealthLevel::Degraded : imanav::HealthLevel::Ok;
-    h.text.assign(over ? "ground speed above limit" : "ground speed back below limit");
-    out.emit(out_, h);
+    out.emit(out_, imanav::nodes::healthMessage(id_, in.time(), seq_++,
+                                                over ? imanav::HealthLevel::Degraded : imanav::HealthLevel::Ok, 0, 0,
+                                                over ? "ground speed above limit" : "ground speed back below limit"));
   }
 
  private:
   double limit_ = 0;
   bool over_ = false;
   std::uint64_t seq_ = 0;
-  std::string id_;
+  imanav::ProducerName id_;
   int out_ = 0;
 };
 

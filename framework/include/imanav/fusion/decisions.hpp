@@ -7,6 +7,9 @@
 
 namespace imanav::fusion {
 
+// Largest IMU array any layer is sized for (bit masks of 64 IMUs).
+inline constexpr int kMaxImus = 64;
+
 inline constexpr std::size_t kReasonSize = 112;
 using Reason = std::array<char, kReasonSize>;
 

@@ -17,7 +17,7 @@ using nav::Vector9d;
 
 // est minus ref: phi = attitudeError(est, ref), dV = V_est - V_ref,
 // [dL, dlambda, dh] = llh_est - llh_ref (longitude difference wrapped).
-Vector9d navError(const nav::NavState& est, const nav::NavState& ref);
+Vector9d errorState(const nav::NavState& est, const nav::NavState& ref);
 
 // Removes an error estimate x from est (Strapdown::applyCorrection rule):
 // q <- exp(phi) q, V <- V - dV, llh <- llh - dpos. Time is kept.

@@ -11,17 +11,14 @@
 //      is reset to the fused solution and the local filters restart.
 #include <vector>
 
-#include "imanav/fusion/compensation.hpp"
-#include "imanav/fusion/fault_detector.hpp"
+#include "imanav/fusion/compensation_layer.hpp"
 #include "imanav/fusion/filter_factory.hpp"
-#include "imanav/fusion/gnss_ins_filter.hpp"
-#include "imanav/fusion/local_filter.hpp"
+#include "imanav/fusion/joint_layer.hpp"
+#include "imanav/fusion/local_layer.hpp"
 #include "imanav/nav/imu_error_model.hpp"
 #include "imanav/nav/imu_noise.hpp"
 
 namespace imanav::fusion {
-
-inline constexpr int kMaxImus = 64;
 
 enum class Interpretation { kFaithful, kClosedLoop };
 
@@ -35,9 +32,9 @@ struct ThreeLayerConfig {
   nav::ImuNoiseModel imu_noise;
   double local_bias_window = 1.0;  // s, Q of layer 1 (process_noise.hpp)
   double joint_bias_window = 10.0; // s, Q of layer 3
-  LocalFilterConfig local;         // noise filled in by the engine
+  LocalFilterConfig local;         // noise derived by LocalLayer
   CompensationConfig compensation;
-  GnssInsConfig joint;             // noise filled in by the engine
+  GnssInsConfig joint;             // noise derived by JointLayer
   FaultConfig fault;
   // Closed loop: the IMU solutions are re-centred on the fused solution at
   // every GNSS epoch and at least every recentre_period seconds.
@@ -50,6 +47,11 @@ struct ThreeLayerConfig {
 
   // "" if usable, else the reason.
   const char* validate() const;
+
+  // The configuration of each layer.
+  LocalLayerConfig localLayer() const;
+  CompensationLayerConfig compensationLayer() const;
+  JointLayerConfig jointLayer() const;
 };
 
 ThreeLayerConfig faithfulConfig(const nav::ImuNoiseModel& noise, int imu_count = 5);

@@ -1,22 +1,25 @@
 #pragma once
-// The whole positioning system of Fig. 2 (KF-GINS style driver):
+// The whole positioning system of Fig. 2 in one object (KF-GINS style
+// driver), composed of the same layer classes the layer node plugins run:
 //   addImu(samples of all IMUs at epoch k) -> mechanization of every IMU,
-//     layer 1 (LocalFilter per s != reference), fault checks, layer 2
-//     (ImaCompensation::fuse, eq. 22; at the epoch of a fix also eq. 21),
-//     joint-filter prediction about Y*_IMA (eq. 23), at the epoch of a fix
-//     the eq. (26) update, eqs. (27)-(28), and in the closed-loop
-//     interpretation the feedback;
-//   addGnss(fix) -> held until the IMU epoch with t >= fix.t.
-// Everything is sized at construction; addImu/addGnss do not allocate.
+//     LocalLayer per s != reference (layer 1), CompensationLayer (layer 2:
+//     fault decisions, eq. 22, at the epoch of a fix eq. 21, eq. 23),
+//     JointLayer (layer 3: eq. 25 about Y*_IMA, at the epoch of a fix the
+//     eq. 26 update, eqs. 27-28, and in the closed-loop interpretation the
+//     feedback that re-centres every mechanization and local filter);
+//   addGnss(fix) -> held until the IMU epoch with t >= fix.t, or processed
+//     at once if that epoch was the last one added.
+// Unlike the layered graph, it can switch to another reference IMU when the
+// reference is isolated. Everything is sized at construction; addImu/addGnss
+// do not allocate.
 #include <memory>
-#include <string>
 #include <span>
+#include <string>
 #include <vector>
 
-#include "imanav/fusion/compensation.hpp"
-#include "imanav/fusion/fault_detector.hpp"
-#include "imanav/fusion/joint_filter.hpp"
-#include "imanav/fusion/local_filter.hpp"
+#include "imanav/fusion/compensation_layer.hpp"
+#include "imanav/fusion/joint_layer.hpp"
+#include "imanav/fusion/local_layer.hpp"
 #include "imanav/fusion/three_layer_config.hpp"
 #include "imanav/nav/strapdown.hpp"
 
@@ -58,60 +61,41 @@ class ThreeLayerEngine {
   const nav::NavState& solution() const { return out_.solution; }
   const LayerOutputs& layers() const { return out_; }
   const GnssDecision& lastGnssDecision() const { return last_gnss_; }
-  int gnssAccepted() const { return gnss_accepted_; }
-  int gnssRejected() const { return gnss_rejected_; }
+  int gnssAccepted() const { return static_cast<int>(joint_.accepted()); }
+  int gnssRejected() const { return static_cast<int>(joint_.rejected()); }
 
   int imuCount() const { return n_; }
-  const ImuHealth& health(int i) const { return health_[static_cast<std::size_t>(i)]; }
+  const ImuHealth& health(int i) const { return array_.health(i); }
   const nav::NavState& imuSolution(int i) const { return strapdown_[static_cast<std::size_t>(i)].state(); }
   // The current reference IMU (switched if the configured one is isolated).
-  int referenceImu() const { return ref_; }
-  // Layer-1 filter of IMU i (unused while i is the reference).
-  const LocalFilter* localFilter(int i) const { return local_[static_cast<std::size_t>(i)].get(); }
-  Vector9d localEstimate(int i) const { return xhat_[static_cast<std::size_t>(i)]; }
-  const ImaCompensation& compensation() const { return compensation_; }
-  const JointFilter& jointFilter() const { return *joint_; }
+  int referenceImu() const { return array_.reference(); }
+  // Layer 1 of IMU i (not stepped while i is the reference).
+  const LocalLayer& localLayer(int i) const { return local_[static_cast<std::size_t>(i)]; }
+  const CompensationLayer& compensationLayer() const { return array_; }
+  const JointLayer& jointLayer() const { return joint_; }
 
  private:
-  void runLocalLayer(double dt);
-  void fuseAndPredict(double dt, const nav::GnssMeasurement* fix);
-  void updateOffset(const nav::GnssMeasurement& fix);
-  void processGnss(const nav::GnssMeasurement& fix);
-  void jointUpdate(const nav::GnssMeasurement& fix);
-  void feedback();
-  void switchReference();
-  void computeFusedSample();
+  void runLocalLayer();
+  void switchReference(const std::vector<nav::NavState>& last_stepped);
+  void fuseAndPredict(double dt);
+  void finishUpdate(const nav::NavState& y_star_ima, const GnssDecision& d);
+  void feedback(const nav::NavState& fused);
 
   ThreeLayerConfig config_;
   int n_;
-  int ref_;
   std::vector<nav::Strapdown> strapdown_;
   std::vector<nav::ImuCalibrator> calibrators_;
-  std::vector<std::unique_ptr<LocalFilter>> local_;
-  std::vector<nav::ImuMeasurement> sample_;      // calibrated samples of the epoch
-  std::vector<nav::NavState> prev_nav_;          // solutions at the previous epoch
-  std::vector<nav::NavState> nav_;               // solutions at this epoch
-  std::vector<Vector9d> xhat_;                   // layer-1 estimates (0 for the reference)
-  std::vector<Vector9d> metric_;                 // H X hat for the fault test
-  std::unique_ptr<bool[]> included_;
-  std::unique_ptr<bool[]> local_ok_;             // layer-1 outcome of the epoch
-  std::vector<double> local_nis_;
-  std::vector<ImuHealth> health_;
-  FaultDetector faults_;
-  ImaCompensation compensation_;
-  std::unique_ptr<JointFilter> joint_;
-  nav::ImuMeasurement fused_sample_;
-  nav::NavState joint_prev_nominal_;
+  std::vector<LocalLayer> local_;
+  CompensationLayer array_;
+  JointLayer joint_;
+  std::vector<nav::ImuMeasurement> sample_;  // calibrated samples of the epoch
+  std::vector<nav::NavState> prev_nav_;      // solutions at the previous epoch
+  std::vector<nav::NavState> nav_;           // solutions at this epoch
   LayerOutputs out_;
   GnssDecision last_gnss_;
-  nav::GnssMeasurement pending_;
-  bool has_pending_ = false;
   bool initialized_ = false;
   bool primed_ = false;
   Timestamp t_ = 0;
-  Timestamp last_recentre_ = 0;
-  int gnss_accepted_ = 0;
-  int gnss_rejected_ = 0;
 };
 
 }  // namespace imanav::fusion

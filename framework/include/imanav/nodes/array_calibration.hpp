@@ -19,7 +19,7 @@
 
 #include "imanav/nav/imu_config.hpp"
 
-namespace imanav::sources {
+namespace imanav::nodes {
 
 inline constexpr std::uint64_t kCalibrationStream = 0xCA11B8A7E5ull;
 
@@ -31,4 +31,4 @@ nav::ImuDeterministicErrors arrayImuErrors(const nav::ImuArrayCalibration& table
 
 std::vector<nav::ImuDeterministicErrors> arrayErrors(const nav::ImuArrayCalibration& table, int count);
 
-}  // namespace imanav::sources
+}  // namespace imanav::nodes

@@ -1,10 +1,10 @@
-#include "array_calibration.hpp"
+#include "imanav/nodes/array_calibration.hpp"
 
 #include <cmath>
 
 #include "imanav/nav/gaussian.hpp"
 
-namespace imanav::sources {
+namespace imanav::nodes {
 
 namespace {
 
@@ -74,4 +74,4 @@ std::vector<nav::ImuDeterministicErrors> arrayErrors(const nav::ImuArrayCalibrat
   return out;
 }
 
-}  // namespace imanav::sources
+}  // namespace imanav::nodes

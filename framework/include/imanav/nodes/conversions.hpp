@@ -1,0 +1,69 @@
+#pragma once
+// Node SDK: runtime messages <-> navigation types, and the NavSolution flags
+// that report a GNSS decision or the IMUs in use.
+#include <cstdint>
+
+#include "imanav/fusion/decisions.hpp"
+#include "imanav/nav/types.hpp"
+#include "imanav/runtime/messages.hpp"
+
+namespace imanav::nodes {
+
+inline nav::ImuMeasurement toMeasurement(const ImuSample& s) {
+  nav::ImuMeasurement m;
+  m.t = s.header.t;
+  m.imu_index = static_cast<int>(s.imu_index);
+  m.gyro = s.angular_rate;
+  m.accel = s.specific_force;
+  return m;
+}
+
+inline nav::GnssMeasurement toMeasurement(const GnssFix& f) {
+  nav::GnssMeasurement g;
+  g.t = f.header.t;
+  g.llh = f.llh;
+  g.vel_enu = f.vel_enu;
+  g.pos_std_enu = f.pos_std_enu;
+  g.vel_std_enu = f.vel_std_enu;
+  g.valid = f.valid;
+  g.has_velocity = f.has_velocity;
+  return g;
+}
+
+inline nav::NavState toState(const NavSolution& n) {
+  nav::NavState s;
+  s.t = n.header.t;
+  s.q_nb = n.q_nb;
+  s.vel_enu = n.vel_enu;
+  s.llh = n.llh;
+  return s;
+}
+
+// Time, attitude, velocity and position of `x` into `out` (header.seq,
+// producer, flags and covariance untouched).
+inline void fillSolution(NavSolution& out, const nav::NavState& x) {
+  out.header.t = x.t;
+  out.q_nb = x.q_nb;
+  out.vel_enu = x.vel_enu;
+  out.llh = x.llh;
+}
+
+// NavSolution flags for the GNSS decision of the epoch stamped t.
+inline std::uint32_t gnssFlags(const fusion::GnssDecision& d, Timestamp t) {
+  if (d.t != t) return 0;
+  if (d.verdict == fusion::GnssVerdict::kAccepted) return kNavGnssAided;
+  if (d.verdict == fusion::GnssVerdict::kGated || d.verdict == fusion::GnssVerdict::kInvalid ||
+      d.verdict == fusion::GnssVerdict::kFilterError)
+    return kNavGnssRejected;
+  return 0;
+}
+
+// Bits 0..n-1 of `included` (NavSolution::imus_mask).
+inline std::uint64_t imuMask(const bool* included, int n) {
+  std::uint64_t m = 0;
+  for (int i = 0; i < n; ++i)
+    if (included[i]) m |= std::uint64_t{1} << i;
+  return m;
+}
+
+}  // namespace imanav::nodes

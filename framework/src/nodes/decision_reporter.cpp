@@ -1,0 +1,61 @@
+#include "imanav/nodes/decision_reporter.hpp"
+
+#include <array>
+#include <cstdio>
+#include <stdexcept>
+
+namespace imanav::nodes {
+
+void requireInitialized(bool initialized, const char* plugin, const std::string& id) {
+  if (!initialized) {
+    throw std::runtime_error(std::string(plugin) + " '" + id + "' was never initialised: connect its `init` input (e.g. sim.truth -> " +
+                             id + ".init)");
+  }
+}
+
+HealthStatus healthMessage(const ProducerName& node, Timestamp t, std::uint64_t seq, HealthLevel level, int used,
+                           int configured, const char* text) {
+  HealthStatus h;
+  h.header = {t, seq};
+  h.node = node;
+  h.level = level;
+  h.imus_used = static_cast<std::uint32_t>(used);
+  h.imus_configured = static_cast<std::uint32_t>(configured);
+  h.text = text;
+  return h;
+}
+
+void DecisionReporter::configure(const ProducerName& producer, std::shared_ptr<spdlog::logger> log, int health_port,
+                                 int imus) {
+  producer_ = producer;
+  log_ = std::move(log);
+  port_ = health_port;
+  imus_ = imus;
+}
+
+void DecisionReporter::reset() {
+  reported_.reset();
+  seq_ = 0;
+}
+
+void DecisionReporter::gnss(const fusion::GnssDecision& d, Timestamp t, int used, Output& out) {
+  if (d.verdict != fusion::GnssVerdict::kGated && d.verdict != fusion::GnssVerdict::kInvalid &&
+      d.verdict != fusion::GnssVerdict::kFilterError && !d.recovered)
+    return;
+  std::array<char, 160> text{};
+  std::snprintf(text.data(), text.size(), "GNSS fix %s: %s", fusion::toString(d.verdict), d.reason.data());
+  emit(t, used, text.data(), out);
+}
+
+void DecisionReporter::exclusion(Timestamp t, int used, int imu, const fusion::ImuHealth& h, Output& out) {
+  std::array<char, 160> text{};
+  std::snprintf(text.data(), text.size(), "IMU %d excluded (%s): %s", imu, fusion::toString(h.reason), h.detail.data());
+  emit(t, used, text.data(), out);
+}
+
+void DecisionReporter::emit(Timestamp t, int used, const char* text, Output& out) {
+  log_->warn("{:.3f} s: {}", t * 1e-9, text);
+  out.emit(port_, Message(healthMessage(producer_, t, seq_++, HealthLevel::Degraded, used, imus_, text)));
+}
+
+}  // namespace imanav::nodes
