@@ -28,9 +28,12 @@ nodes:
     plugin: local_filter
     count: "${imus - 1}"
     params: {imu_index: "{i+1}"}
+  reference:
+    plugin: reference_selector
+    params: {imu_count: "${imus}"}
   ima:
     plugin: ima_compensation
-    params: {imu_count: "${imus}"}
+    params: {imu_count: "${imus}", switch_reference: true}
   three_layer:
     plugin: joint_filter
     params: {imu_count: "${imus}", mode: closed_loop}
@@ -71,7 +74,9 @@ connections:
   - sim.truth -> local_{i+1}.init
   - sim.imu[{i+1}] -> local_{i+1}.imu
   - ins_{i+1}.nav -> local_{i+1}.nav
-  - ins_0.nav -> local_{i+1}.reference
+  - ins_{i}.nav -> reference.nav[{i}]
+  - reference.reference -> local_{i+1}.reference
+  - ima.reference -> reference.select
   - three_layer.feedback -> local_{i+1}.reset
   - local_{i+1}.local -> ima.local
   - sim.gnss -> ima.gnss

@@ -1,7 +1,9 @@
 # GPS + IMA (Table 2, "IMA/GPS"): the three layers of Fig. 2 as separate
 # nodes, closed-loop interpretation (docs/paper-mapping.md):
 #   ins_{i}      strapdown of IMU i (calibrated, eq. 1 inverted)
-#   local_{s}    layer 1, local filter of IMU s against the reference IMU 0
+#   reference    the reference IMU's solution for layer 1 (IMU 0 until layer 2
+#                isolates it and switches to another)
+#   local_{s}    layer 1, local filter of IMU s against the reference IMU
 #   ima          layer 2, eqs. (21)-(23)
 #   three_layer  layer 3, joint filter, eqs. (24)-(28); its `feedback`
 #                re-centres every mechanization and local filter.
@@ -18,9 +20,12 @@ nodes:
     plugin: local_filter
     count: "${imus - 1}"
     params: {imu_index: "{i+1}"}
+  reference:
+    plugin: reference_selector
+    params: {imu_count: "${imus}"}
   ima:
     plugin: ima_compensation
-    params: {imu_count: "${imus}"}
+    params: {imu_count: "${imus}", switch_reference: true}
   three_layer:
     plugin: joint_filter
     params: {imu_count: "${imus}", mode: closed_loop}
@@ -32,7 +37,9 @@ connections:
   - sim.truth -> local_{i+1}.init
   - sim.imu[{i+1}] -> local_{i+1}.imu
   - ins_{i+1}.nav -> local_{i+1}.nav
-  - ins_0.nav -> local_{i+1}.reference
+  - ins_{i}.nav -> reference.nav[{i}]
+  - reference.reference -> local_{i+1}.reference
+  - ima.reference -> reference.select
   - three_layer.feedback -> local_{i+1}.reset
   - local_{i+1}.local -> ima.local
   - sim.gnss -> ima.gnss

@@ -33,6 +33,7 @@ class ImaCompensationNode final : public imanav::Node {
     id_ = ctx.id;
     producer_ = ctx.id;
     compensated_producer_ = ctx.id + ".compensated";
+    reference_producer_ = ctx.id + ".reference";
     log_ = ctx.log;
     gnss_port_ = ctx.inputPort("gnss");
     nav_in_ = ctx.inputPort("nav");
@@ -40,6 +41,7 @@ class ImaCompensationNode final : public imanav::Node {
     reset_port_ = ctx.inputPort("reset");
     ima_port_ = ctx.outputPort("ima");
     compensated_port_ = ctx.outputPort("compensated");
+    reference_port_ = ctx.outputPort("reference");
     fusion::CompensationLayerConfig c;
     c.imu_count = n_ = static_cast<int>(p.integer("imu_count"));
     reporter_.configure(producer_, log_, ctx.outputPort("health"), n_);
@@ -51,6 +53,8 @@ class ImaCompensationNode final : public imanav::Node {
     c.compensation.eq22 = p.text("eq22") == "literal" ? fusion::Eq22Mode::kLiteral : fusion::Eq22Mode::kCentroid;
     c.compensation.offset = p.text("offset") == "hold" ? fusion::OffsetMode::kHoldRaw : fusion::OffsetMode::kFeedback;
     c.fault = fn::faultConfig(p);
+    c.switch_reference = p.flag("switch_reference");
+    configured_reference_ = c.reference_imu;
     layer_.emplace(c);
     log_->info("{} IMUs, reference {}, eq. (22) {}, offset {}", n_, c.reference_imu, p.text("eq22"), p.text("offset"));
   }
@@ -64,7 +68,7 @@ class ImaCompensationNode final : public imanav::Node {
     joiner_.clear();
     updateNeeds();
     primed_ = false;
-    seq_ = fixes_ = 0;
+    seq_ = fixes_ = reference_seq_ = 0;
     warned_ = false;
   }
 
@@ -122,13 +126,41 @@ class ImaCompensationNode final : public imanav::Node {
     return false;
   }
 
-  // Every solution and every layer-1 estimate of the epoch, the lost ones excepted.
+  // Every solution and every layer-1 estimate of the epoch, the lost ones
+  // excepted; no estimate of the reference nor of the configured reference
+  // (no local filter runs for it; after a switch it is excluded).
   void updateNeeds() {
     for (int i = 0; i < n_; ++i) {
       const std::size_t k = static_cast<std::size_t>(i);
       joiner_.need(navPart(i), !lost_nav_.test(k));
-      joiner_.need(localPart(i), i != layer_->reference() && !lost_local_.test(k));
+      joiner_.need(localPart(i), i != layer_->reference() && i != configured_reference_ && !lost_local_.test(k));
     }
+  }
+
+  // The reference IMU was found at fault: switch (and tell the
+  // reference_selector on `reference`), or say why the others stay fused
+  // against it.
+  void referenceFault(imanav::Timestamp t, imanav::Output& out) {
+    const int old = layer_->reference();
+    const int now = layer_->switchReference();
+    if (now < 0) {
+      log_->warn("{:.3f} s: the reference IMU {} is excluded; the others stay fused through their relative errors "
+                 "({})", t * 1e-9, old,
+                 layer_->switchesReference() ? "no other IMU qualifies as reference"
+                                             : "switch_reference is off: route the local filters' reference through a "
+                                               "reference_selector node to allow it");
+      return;
+    }
+    updateNeeds();
+    log_->warn("{:.3f} s: reference IMU {} isolated, IMU {} is the reference now", t * 1e-9, old, now);
+    imanav::NavSolution r;
+    fn::fillSolution(r, layer_->solution(now));
+    r.header = {t, reference_seq_++};
+    r.producer = reference_producer_;
+    r.flags = imanav::kNavHasAttitude | imanav::kNavReferenceSwitched;
+    r.imus_used = 1;
+    r.imus_mask = std::uint64_t{1} << now;
+    out.emit(reference_port_, imanav::Message(r));
   }
 
   void setLost(int port, int channel, bool lost) {
@@ -160,10 +192,8 @@ class ImaCompensationNode final : public imanav::Node {
 
   void runEpoch(imanav::Output& out) {
     const imanav::Timestamp t = joiner_.time();
-    if (layer_->assessLocalUpdates(t))
-      log_->warn("{:.3f} s: the reference IMU {} is excluded; the others stay fused through their relative errors "
-                 "(the layered graph cannot rewire the local filters to a new reference)", t * 1e-9, layer_->reference());
-    layer_->checkArray(t);
+    if (layer_->assessLocalUpdates(t)) referenceFault(t, out);
+    if (layer_->checkArray(t) == layer_->reference()) referenceFault(t, out);
     const int used = layer_->includedCount();
     reporter_.exclusions(t, used, [&](int i) -> const fusion::ImuHealth& { return layer_->health(i); }, out);
 
@@ -191,10 +221,11 @@ class ImaCompensationNode final : public imanav::Node {
   }
 
   std::string id_;
-  imanav::ProducerName producer_, compensated_producer_;
+  imanav::ProducerName producer_, compensated_producer_, reference_producer_;
   std::shared_ptr<spdlog::logger> log_;
   int gnss_port_ = 0, nav_in_ = 1, local_in_ = 2, reset_port_ = 3;
-  int ima_port_ = 0, compensated_port_ = 1;
+  int ima_port_ = 0, compensated_port_ = 1, reference_port_ = 3;
+  int configured_reference_ = 0;
   fn::DecisionReporter reporter_;
   int n_ = 5;
   std::optional<fusion::CompensationLayer> layer_;
@@ -202,7 +233,7 @@ class ImaCompensationNode final : public imanav::Node {
   std::bitset<fusion::kMaxImus> lost_nav_, lost_local_;
   std::array<int, fusion::kMaxImus> channel_imu_{};
   bool primed_ = false, warned_ = false;
-  std::uint64_t seq_ = 0, fixes_ = 0;
+  std::uint64_t seq_ = 0, fixes_ = 0, reference_seq_ = 0;
 };
 
 imanav::PluginDescriptor describe() {
@@ -219,6 +250,9 @@ imanav::PluginDescriptor describe() {
   s.text("offset").def(std::string("feedback")).oneOf({"feedback", "hold"})
       .help("feedback: dY only reported (the joint layer's feedback compensates); hold: eq. (23) with dY held between fixes");
   fn::declareFaultParams(s);
+  s.flag("switch_reference").def(false)
+      .help("switch to another reference IMU when the reference is isolated; needs the local filters' reference "
+            "through a reference_selector fed by `reference` (configs/paper/three_layer.yaml)");
   // `gnss` first: a fix stamped t arrives before the solutions of epoch t.
   d.ports = {
       imanav::PortSpec::input("gnss", imanav::MessageType::Gnss, "GNSS fixes for eq. (21); unconnected: no compensation", false),
@@ -229,6 +263,8 @@ imanav::PluginDescriptor describe() {
       imanav::PortSpec::output("compensated", imanav::MessageType::Nav,
                                "Y*_IMA (eq. 23), producer <id>.compensated; flag offset_updated when a fix entered eq. (21)"),
       imanav::PortSpec::output("health", imanav::MessageType::Health, "one message per IMU exclusion"),
+      imanav::PortSpec::output("reference", imanav::MessageType::Nav,
+                               "switch_reference: the new reference IMU's solution (imus_mask) when the reference is switched"),
   };
   d.create_node = [] { return std::make_unique<ImaCompensationNode>(); };
   return d;

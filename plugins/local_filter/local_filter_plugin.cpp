@@ -79,6 +79,7 @@ class LocalFilterNode final : public imanav::Node {
       part = kNav;
     } else {
       ref_ = fn::toState(in.as<imanav::NavSolution>());
+      ref_switched_ = (in.as<imanav::NavSolution>().flags & imanav::kNavReferenceSwitched) != 0;
     }
     if (joiner_.add(part)) step(out);
   }
@@ -95,7 +96,8 @@ class LocalFilterNode final : public imanav::Node {
   static constexpr int kImu = 0, kNav = 1, kRef = 2;
 
   void step(imanav::Output& out) {
-    const fusion::LocalStep s = layer_->step(sample_, nav_, ref_);  // eqs. (9)-(20) with eq. (7)
+    const fusion::LocalStep s = layer_->step(sample_, nav_, ref_, ref_switched_);  // eqs. (9)-(20) with eq. (7)
+    if (s.restarted) log_->info("{:.3f} s: restarted against a new reference IMU", nav_.t * 1e-9);
     if (s.primed_only) return;
     imanav::ErrorStateEstimate e;
     e.header = {nav_.t, seq_++};
@@ -121,7 +123,7 @@ class LocalFilterNode final : public imanav::Node {
   fn::EpochJoiner joiner_;
   nav::ImuMeasurement sample_;
   nav::NavState nav_, ref_;
-  bool initialized_ = false;
+  bool initialized_ = false, ref_switched_ = false;
   std::uint64_t seq_ = 0, steps_ = 0, failures_ = 0, resets_ = 0;
 };
 
@@ -142,7 +144,8 @@ imanav::PluginDescriptor describe() {
       imanav::PortSpec::input("init", imanav::MessageType::Nav, "first message sets P_s(0) (eq. 8) at its position"),
       imanav::PortSpec::input("imu", imanav::MessageType::Imu, "raw samples of IMU s (calibrated here with `calibration`)"),
       imanav::PortSpec::input("nav", imanav::MessageType::Nav, "strapdown solution of IMU s"),
-      imanav::PortSpec::input("reference", imanav::MessageType::Nav, "strapdown solution of the reference IMU"),
+      imanav::PortSpec::input("reference", imanav::MessageType::Nav,
+                              "strapdown solution of the reference IMU (flag reference_switched: restart against it)"),
       imanav::PortSpec::feedbackInput("reset", imanav::MessageType::Nav,
                                       "feedback: the mechanizations were re-centred on this solution (closed loop)"),
       imanav::PortSpec::output("local", imanav::MessageType::ErrorState, "X_s hat (9 states, eq. 2) with P_s and NIS"),

@@ -23,7 +23,8 @@ namespace fs = std::filesystem;
 using imanav::test::freshDir;
 using imanav::test::readFile;
 
-// Runs configs/paper/<cfg> in this process over `seconds` of flight into out.
+// Runs configs/paper/<cfg> (or the graph file cfg, if absolute) in this
+// process over `seconds` of flight into out.
 void runPaperGraph(const std::string& cfg, const fs::path& out, std::vector<std::string> sets, double seconds) {
   static imanav::PluginRegistry registry;
   static const bool loaded = [] {
@@ -32,9 +33,11 @@ void runPaperGraph(const std::string& cfg, const fs::path& out, std::vector<std:
     return errors.empty();
   }();
   REQUIRE(loaded);
+  fs::create_directories(out);
   sets.push_back("vars.duration=" + std::to_string(seconds));
   sets.push_back("nodes.metrics.params.series=false");
-  const imanav::GraphSpec spec = imanav::loadGraphSpec(std::string(IMANAV_SOURCE_DIR) + "/configs/paper/" + cfg, sets);
+  const std::string file = fs::path(cfg).is_absolute() ? cfg : std::string(IMANAV_SOURCE_DIR) + "/configs/paper/" + cfg;
+  const imanav::GraphSpec spec = imanav::loadGraphSpec(file, sets);
   auto graph = imanav::Graph::build(spec, registry, imanav::BuildOptions{out.string(), "warn"});
   const imanav::RunStats stats = imanav::makeExecutor(spec.executor)->run(*graph);
   CHECK(stats.dropped == 0);
@@ -42,6 +45,7 @@ void runPaperGraph(const std::string& cfg, const fs::path& out, std::vector<std:
 
 struct Row {
   double t = 0.0;
+  unsigned flags = 0;
   int imus_used = 0;
 };
 
@@ -54,7 +58,10 @@ std::vector<Row> rows(const fs::path& csv) {
   while (std::getline(in, line)) {
     Row row;
     row.t = std::stod(line.substr(0, line.find(',')));
-    row.imus_used = std::stoi(line.substr(line.rfind(',') + 1));
+    const std::size_t last = line.rfind(',');
+    row.imus_used = std::stoi(line.substr(last + 1));
+    const std::size_t before = line.rfind(',', last - 1);
+    row.flags = static_cast<unsigned>(std::stoul(line.substr(before + 1, last - before - 1)));
     r.push_back(row);
   }
   return r;
@@ -115,4 +122,52 @@ TEST_CASE("the layered graph isolates a faulty IMU and keeps its accuracy", "[la
   WARN("velocity RMSE: fault-free " << v_clean << ", isolated " << v_fault << ", without isolation " << v_off << " m/s");
   CHECK(v_fault < 1.2 * v_clean);
   CHECK(v_off > v_fault);
+}
+
+TEST_CASE("on a faulty reference IMU the layered graph switches the reference as the engine does", "[layers][fault]") {
+  // A 0.5 deg/s yaw-rate bias step on the reference IMU 0 at 20 s: every
+  // local filter's innovations go out of gate together, so layer 2 isolates
+  // the reference and switches to another IMU; the reference_selector hands
+  // the local filters the new reference's solution and they restart from the
+  // measured difference. The single-node engine runs the same classes.
+  const fs::path out = freshDir("layered-reference-fault");
+  const std::vector<std::string> fault = {"nodes.sim.params.fault_imu=0", "nodes.sim.params.fault_time=20",
+                                          "nodes.sim.params.fault_gyro_bias=[0, 0, 0.00872665]"};
+  // three_layer.yaml with the reference selector's output written too.
+  const fs::path graph = imanav::test::writeFile(
+      out / "with_reference.yaml", "include: " + std::string(IMANAV_SOURCE_DIR) +
+                                       "/configs/paper/three_layer.yaml\nconnections:\n  - reference.reference -> writer.nav\n");
+  runPaperGraph(graph.string(), out / "layered", fault, 60.0);
+  runPaperGraph("three_layer_engine.yaml", out / "engine", fault, 60.0);
+  runPaperGraph("three_layer.yaml", out / "clean", {}, 60.0);
+  std::vector<std::string> no_switch = fault;
+  no_switch.push_back("nodes.ima.params.switch_reference=false");
+  runPaperGraph(graph.string(), out / "no_switch", no_switch, 60.0);
+  CHECK(readFile(out / "layered" / "three_layer.csv") == readFile(out / "engine" / "three_layer.csv"));
+  // The selector's output says when the reference changed (flag
+  // reference_switched, 128): once, right after the isolation.
+  std::vector<double> switched;
+  for (const Row& r : rows(out / "layered" / "reference.csv"))
+    if (r.flags & 128u) switched.push_back(r.t);
+  REQUIRE(switched.size() == 1);
+  WARN("reference switched at " << switched[0] << " s");
+  for (const Row& r : rows(out / "no_switch" / "reference.csv")) CHECK((r.flags & 128u) == 0);
+  double first_degraded = -1.0;
+  for (const Row& r : rows(out / "layered" / "three_layer.csv"))
+    if (first_degraded < 0.0 && r.imus_used < 5) first_degraded = r.t;
+  WARN("reference IMU 0 isolated at " << first_degraded << " s");
+  CHECK(first_degraded >= 20.0);
+  CHECK(first_degraded < 25.0);
+  CHECK(switched[0] > first_degraded);
+  CHECK(switched[0] < first_degraded + 0.015);
+  const double v_clean = summaryValue(out / "clean", "three_layer", "velocity_rmse");
+  const double v_fault = summaryValue(out / "layered", "three_layer", "velocity_rmse");
+  const double v_stay = summaryValue(out / "no_switch", "three_layer", "velocity_rmse");
+  WARN("velocity RMSE: fault-free " << v_clean << " m/s, reference switched " << v_fault
+                                    << " m/s, reference isolated but kept as layer 1's reference " << v_stay << " m/s");
+  CHECK(v_fault < 1.5 * v_clean);
+  // Measured: kept as layer 1's reference, the isolated IMU's error cancels
+  // in eq. (22) as well (X_i follows nav_i - nav_0 to R_s), so here the
+  // switch changes the accuracy by less than 1e-6 m/s (docs/layers.md).
+  CHECK(v_stay < 1.5 * v_clean);
 }

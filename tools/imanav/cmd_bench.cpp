@@ -29,12 +29,20 @@ struct BenchArgs {
   bool json = false;
 };
 
-// The layers of Fig. 2 by plugin, in the order they are reported.
+// The layers of Fig. 2 by plugin, in the order they are reported (layer 1:
+// the local filters and the reference selector that feeds them).
 const char* const kLayers[][2] = {{"strapdown", "mechanization"},
                                   {"local_filter", "layer1"},
                                   {"ima_compensation", "layer2"},
                                   {"joint_filter", "layer3"}};
 constexpr int kLayerCount = 4;
+
+int layerOf(const std::string& plugin) {
+  if (plugin == "reference_selector") return 1;
+  for (int l = 0; l < kLayerCount; ++l)
+    if (plugin == kLayers[l][0]) return l;
+  return -1;
+}
 
 struct Timing {
   double wall_s = 0;
@@ -52,8 +60,7 @@ Timing timeGraph(const std::string& file, const std::vector<std::string>& sets, 
   const RunStats s = makeExecutor(spec.executor)->run(*graph, options);
   Timing t{s.wall_seconds, toSeconds(s.last_time - s.first_time), s.delivered, {}};
   for (std::size_t i = 0; i < s.node_seconds.size(); ++i)
-    for (int l = 0; l < kLayerCount; ++l)
-      if (graph->nodes()[i].plugin->name == kLayers[l][0]) t.layer_s[l] += s.node_seconds[i];
+    if (const int l = layerOf(graph->nodes()[i].plugin->name); l >= 0) t.layer_s[l] += s.node_seconds[i];
   return t;
 }
 

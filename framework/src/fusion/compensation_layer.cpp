@@ -19,6 +19,7 @@ const CompensationLayerConfig& checked(const CompensationLayerConfig& c) {
 CompensationLayer::CompensationLayer(const CompensationLayerConfig& config)
     : n_(checked(config).imu_count),
       configured_reference_(config.reference_imu),
+      switch_reference_(config.switch_reference),
       compensation_(config.imu_count, config.reference_imu, config.compensation),
       faults_(config.imu_count, config.fault),
       nav_(idx(n_)),
@@ -88,6 +89,7 @@ void CompensationLayer::readmit(int i) {
 }
 
 int CompensationLayer::switchReference() {
+  if (!switch_reference_) return -1;
   const int old = reference();
   int best = -1;
   for (int i = 0; i < n_; ++i) {

@@ -23,12 +23,18 @@ void LocalLayer::initialize(const Eigen::Vector3d& llh) {
   primed_ = false;
 }
 
-LocalStep LocalLayer::step(const nav::ImuMeasurement& sample, const nav::NavState& nav_s, const nav::NavState& nav_ref) {
+LocalStep LocalLayer::step(const nav::ImuMeasurement& sample, const nav::NavState& nav_s, const nav::NavState& nav_ref,
+                           bool reference_switched) {
   LocalStep r;
   if (!primed_) {  // the first epoch only primes, as the mechanizations do
     primed_ = true;
     prev_nav_ = nav_s;
     r.primed_only = true;
+    return r;
+  }
+  if (reference_switched) {
+    restart(nav_s, nav_ref.llh, errorState(nav_s, nav_ref));
+    r.restarted = r.valid = true;
     return r;
   }
   const double dt = toSeconds(nav_s.t - prev_nav_.t);

@@ -22,7 +22,7 @@ LocalLayerConfig ThreeLayerConfig::localLayer() const {
 }
 
 CompensationLayerConfig ThreeLayerConfig::compensationLayer() const {
-  return {imu_count, reference_imu, compensation, fault};
+  return {imu_count, reference_imu, compensation, fault, switch_reference};
 }
 
 JointLayerConfig ThreeLayerConfig::jointLayer() const {

@@ -64,6 +64,7 @@ void ThreeLayerEngine::initialize(const nav::NavState& initial) {
   last_gnss_ = GnssDecision{};
   initialized_ = true;
   primed_ = false;
+  reference_switched_ = false;
   t_ = initial.t;
 }
 
@@ -92,7 +93,7 @@ EngineStatus ThreeLayerEngine::addImu(std::span<const nav::ImuMeasurement> sampl
     if (!array_.exclude(i, ExclusionReason::kMechanizationFailure, t,
                         "strapdown update failed (non-finite or bad time)") && was_ref)
       return EngineStatus::kReferenceFailure;
-    if (was_ref) switchReference(prev_nav_);
+    if (was_ref) switchReference();
   }
   t_ = t;
   runLocalLayer();
@@ -107,6 +108,8 @@ EngineStatus ThreeLayerEngine::addImu(std::span<const nav::ImuMeasurement> sampl
 
 void ThreeLayerEngine::runLocalLayer() {
   const int ref = array_.reference();
+  const bool switched = reference_switched_;
+  reference_switched_ = false;
   for (int i = 0; i < n_; ++i) array_.setSolution(i, nav_[static_cast<std::size_t>(i)]);
   for (int i = 0; i < n_; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
@@ -114,25 +117,22 @@ void ThreeLayerEngine::runLocalLayer() {
       array_.setLocal(i, false, array_.estimate(i), 0.0);
       continue;
     }
-    const LocalStep s = local_[k].step(sample_[k], nav_[k], nav_[static_cast<std::size_t>(ref)]);
+    const LocalStep s = local_[k].step(sample_[k], nav_[k], nav_[static_cast<std::size_t>(ref)], switched);
     array_.setLocal(i, s.valid, local_[k].estimate(), s.nis);
   }
   if (!primed_) return;
-  if (array_.assessLocalUpdates(t_)) switchReference(nav_);
-  if (array_.checkArray(t_) == array_.reference()) switchReference(nav_);
+  if (array_.assessLocalUpdates(t_)) switchReference();
+  if (array_.checkArray(t_) == array_.reference()) switchReference();
   out_.included_imus = array_.includedCount();
 }
 
-void ThreeLayerEngine::switchReference(const std::vector<nav::NavState>& last_stepped) {
+void ThreeLayerEngine::switchReference() {
+  // Layer 2 re-expresses the relative errors against the new reference at
+  // once; layer 1 restarts against it at its next step, as the layered
+  // graph's local filters do when the reference_selector hands them the
+  // new reference's solution.
   for (int i = 0; i < n_; ++i) array_.setSolution(i, nav_[static_cast<std::size_t>(i)]);
-  const int ref = array_.switchReference();
-  if (ref < 0) return;
-  const Eigen::Vector3d& ref_llh = nav_[static_cast<std::size_t>(ref)].llh;
-  for (int i = 0; i < n_; ++i) {
-    // Restart layer 1 against the new reference from the measured difference.
-    if (i != ref && array_.health(i).included)
-      local_[static_cast<std::size_t>(i)].restart(last_stepped[static_cast<std::size_t>(i)], ref_llh, array_.estimate(i));
-  }
+  if (array_.switchReference() >= 0) reference_switched_ = true;
 }
 
 void ThreeLayerEngine::fuseAndPredict(double dt) {

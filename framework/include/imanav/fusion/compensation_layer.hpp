@@ -20,6 +20,11 @@ struct CompensationLayerConfig {
   int reference_imu = 0;  // sec. II.B: any IMU may be the reference
   CompensationConfig compensation;
   FaultConfig fault;
+  // When the reference is isolated, switch to another one (its layer-1
+  // filters must then see the new reference's solution: ThreeLayerEngine
+  // does, the layered graph through a reference_selector node). Off: the
+  // others stay fused through their estimates against the isolated one.
+  bool switch_reference = true;
 };
 
 class CompensationLayer {
@@ -57,8 +62,10 @@ class CompensationLayer {
   // The included IMU with the most consistent innovations becomes the
   // reference; the relative errors are re-expressed against it (X_i = the
   // measured difference of the solutions) and the detection windows
-  // restart. Returns the new reference, or -1 if no IMU qualifies.
+  // restart. Returns the new reference, or -1 if no IMU qualifies or
+  // switch_reference is off.
   int switchReference();
+  bool switchesReference() const { return switch_reference_; }
 
   // eq. (22) over the included IMUs.
   const nav::NavState& fuse();
@@ -89,6 +96,7 @@ class CompensationLayer {
 
   int n_;
   int configured_reference_;
+  bool switch_reference_;
   ImaCompensation compensation_;
   FaultDetector faults_;
   std::vector<nav::NavState> nav_;

@@ -21,6 +21,7 @@ struct LocalLayerConfig {
 // Outcome of one epoch.
 struct LocalStep {
   bool primed_only = false;       // the first epoch only records the solution
+  bool restarted = false;         // restarted against a new reference (no predict/update)
   bool valid = false;             // predict and update succeeded with a finite NIS
   double nis = 0.0;
   filters::FilterStatus status;   // the failing step's status when !valid
@@ -37,8 +38,11 @@ class LocalLayer {
 
   // One epoch: eqs. (9)-(12) from the previous epoch's solution of IMU s to
   // nav_s with its calibrated sample, then eqs. (13)-(20) with Z_s of eq. (7)
-  // against nav_ref. The first epoch after initialize() only primes.
-  LocalStep step(const nav::ImuMeasurement& sample, const nav::NavState& nav_s, const nav::NavState& nav_ref);
+  // against nav_ref. The first epoch after initialize() only primes. With
+  // reference_switched (nav_ref is another IMU's than at the last epoch) the
+  // filter restarts from the measured difference instead (restart()).
+  LocalStep step(const nav::ImuMeasurement& sample, const nav::NavState& nav_s, const nav::NavState& nav_ref,
+                 bool reference_switched = false);
 
   // Closed loop: IMU s and the reference restart from `fused`, so the
   // relative error is zero again (X_s = 0, P_s(0)).

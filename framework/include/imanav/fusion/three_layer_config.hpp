@@ -36,6 +36,7 @@ struct ThreeLayerConfig {
   CompensationConfig compensation;
   GnssInsConfig joint;             // noise derived by JointLayer
   FaultConfig fault;
+  bool switch_reference = true;  // CompensationLayerConfig::switch_reference
   // Closed loop: the IMU solutions are re-centred on the fused solution at
   // every GNSS epoch and at least every recentre_period seconds.
   double recentre_period = 1.0;

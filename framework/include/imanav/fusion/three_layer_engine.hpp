@@ -76,7 +76,7 @@ class ThreeLayerEngine {
 
  private:
   void runLocalLayer();
-  void switchReference(const std::vector<nav::NavState>& last_stepped);
+  void switchReference();
   void fuseAndPredict(double dt);
   void finishUpdate(const nav::NavState& y_star_ima, const GnssDecision& d);
   void feedback(const nav::NavState& fused);
@@ -95,6 +95,7 @@ class ThreeLayerEngine {
   GnssDecision last_gnss_;
   bool initialized_ = false;
   bool primed_ = false;
+  bool reference_switched_ = false;  // layer 1 restarts against the new reference at its next step
   Timestamp t_ = 0;
 };
 

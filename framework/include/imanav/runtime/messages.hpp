@@ -52,6 +52,7 @@ enum NavFlags : std::uint32_t {
   kNavGnssRejected = 1u << 4,  // a GNSS fix was gated out at this epoch
   kNavTruth = 1u << 5,         // ground truth, not an estimate
   kNavOffsetUpdated = 1u << 6, // layer 2: second output of an epoch, after eq. (21) took a fix
+  kNavReferenceSwitched = 1u << 7, // layer 1's reference IMU changed (imus_mask: the new one)
 };
 
 // A navigation solution: attitude C_b^n, ENU velocity, geodetic position.
