@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -215,18 +216,9 @@ struct Group {
   int count = 1;
 };
 
-}  // namespace
+using Vars = std::map<std::string, double>;
 
-GraphSpec loadGraphSpec(const std::string& file, const std::vector<std::string>& overrides) {
-  std::vector<std::string> stack;
-  ConfigNodePtr root = loadWithIncludes(file, stack);
-  for (std::size_t i = 0; i < overrides.size(); ++i) applyOverride(root, overrides[i], static_cast<int>(i));
-
-  GraphSpec spec;
-  spec.file = file;
-  spec.root = root;
-  IssueList issues;
-
+void checkTopLevelKeys(const ConfigNodePtr& root, IssueList& issues) {
   std::set<std::string> seen_top;
   for (const auto& e : root->entries()) {
     if (!seen_top.insert(e.key).second) {
@@ -239,304 +231,376 @@ GraphSpec loadGraphSpec(const std::string& file, const std::vector<std::string>&
                               : "did you mean '" + near + "'?");
     }
   }
+}
 
-  spec.name = root->get("graph") ? scalarOf(root->get("graph"), "graph", issues) : fs::path(file).stem().string();
+// ---- sections -------------------------------------------------------------
 
-  // vars: evaluated in order, each may use the ones before it.
-  if (auto vars = root->get("vars")) {
-    if (!vars->isMap()) {
-      issues.add(vars->location(), "vars must be a map of name: number");
-    } else {
-      for (const auto& e : vars->entries()) {
-        try {
-          const std::string text = substitute(scalarOf(e.value, "var '" + e.key + "'", issues), spec.vars, true, e.value->location());
-          spec.vars[e.key] = evaluateExpression(text, spec.vars);
-        } catch (const std::invalid_argument& ex) {
-          issues.add(e.value->location(), "var '" + e.key + "': " + ex.what(), "vars are numbers or expressions of earlier vars");
-        } catch (const ConfigError& ex) {
-          for (const auto& i : ex.issues()) issues.add(i.where, i.message, i.hint);
+// vars: evaluated in order, each may use the ones before it.
+void readVars(const ConfigNodePtr& root, Vars& out, IssueList& issues) {
+  auto vars = root->get("vars");
+  if (!vars) return;
+  if (!vars->isMap()) {
+    issues.add(vars->location(), "vars must be a map of name: number");
+    return;
+  }
+  for (const auto& e : vars->entries()) {
+    try {
+      const std::string text = substitute(scalarOf(e.value, "var '" + e.key + "'", issues), out, true, e.value->location());
+      out[e.key] = evaluateExpression(text, out);
+    } catch (const std::invalid_argument& ex) {
+      issues.add(e.value->location(), "var '" + e.key + "': " + ex.what(), "vars are numbers or expressions of earlier vars");
+    } catch (const ConfigError& ex) {
+      for (const auto& i : ex.issues()) issues.add(i.where, i.message, i.hint);
+    }
+  }
+}
+
+// ${...} everywhere except vars itself.
+void substituteVars(const ConfigNodePtr& root, const Vars& vars) {
+  for (const auto& key : {"nodes", "connections", "executor", "logging", "plugin_paths", "processes"}) {
+    if (auto n = root->get(key)) {
+      auto replaced = substituteTree(n, vars, true);
+      const auto loc = root->entry(key)->key_location;
+      root->erase(key);
+      root->set(key, replaced, loc);
+    }
+  }
+}
+
+// Plugin paths, relative to the file that names them.
+void readPluginPaths(const ConfigNodePtr& root, const std::string& file, GraphSpec& spec, IssueList& issues) {
+  auto paths = root->get("plugin_paths");
+  if (!paths) return;
+  if (!paths->isSequence()) {
+    issues.add(paths->location(), "plugin_paths must be a list of directories");
+    return;
+  }
+  for (const auto& p : paths->items()) {
+    fs::path dir = scalarOf(p, "plugin path", issues);
+    if (dir.is_relative()) dir = fs::path(p->location().file ? *p->location().file : file).parent_path() / dir;
+    spec.plugin_paths.push_back(dir.lexically_normal().string());
+  }
+}
+
+void readExecutor(const ConfigNodePtr& root, ExecutorSpec& executor, IssueList& issues) {
+  auto ex = root->get("executor");
+  if (!ex) return;
+  executor.where = ex->location();
+  if (ex->isScalar()) {
+    executor.type = ex->scalar();
+  } else if (ex->isMap()) {
+    for (const auto& e : ex->entries()) {
+      if (std::find(kExecutorKeys.begin(), kExecutorKeys.end(), e.key) == kExecutorKeys.end()) {
+        issues.add(e.key_location, "unknown executor key '" + e.key + "'", "known: type, queue_capacity, overflow, realtime, speed");
+        continue;
+      }
+      const std::string v = scalarOf(e.value, "executor." + e.key, issues);
+      try {
+        if (e.key == "type") executor.type = v;
+        else if (e.key == "queue_capacity") executor.queue_capacity = std::stoi(v);
+        else if (e.key == "overflow") executor.overflow = v;
+        else if (e.key == "realtime") executor.realtime = (v == "true" || v == "yes" || v == "on");
+        else if (e.key == "speed") executor.speed = std::stod(v);
+      } catch (const std::exception&) {
+        issues.add(e.value->location(), "executor." + e.key + ": '" + v + "' is not a number");
+      }
+    }
+  } else {
+    issues.add(ex->location(), "executor must be a name or a map");
+  }
+  if (executor.type != "deterministic" && executor.type != "threaded") {
+    issues.add(ex->isMap() && ex->get("type") ? ex->get("type")->location() : ex->location(),
+               "unknown executor type '" + executor.type + "'", "use deterministic or threaded");
+  }
+  if (executor.overflow != "block" && executor.overflow != "drop_oldest") {
+    issues.add(ex->location(), "unknown overflow policy '" + executor.overflow + "'",
+               "use block (never drops) or drop_oldest (real time only, counted and logged)");
+  }
+  if (executor.queue_capacity < 2) issues.add(ex->location(), "executor.queue_capacity must be at least 2");
+  if (!(executor.speed > 0)) issues.add(ex->location(), "executor.speed must be positive");
+}
+
+void readLogging(const ConfigNodePtr& root, LoggingSpec& out, IssueList& issues) {
+  auto lg = root->get("logging");
+  if (!lg) return;
+  if (lg->isScalar()) {
+    out.level = lg->scalar();
+  } else if (lg->isMap()) {
+    if (auto l = lg->get("level")) out.level = scalarOf(l, "logging.level", issues);
+    if (auto nodes = lg->get("nodes")) {
+      if (!nodes->isMap()) issues.add(nodes->location(), "logging.nodes must map node id to level");
+      else {
+        for (const auto& e : nodes->entries()) {
+          const std::string lv = scalarOf(e.value, "log level", issues);
+          if (!logging::isLevelName(lv)) issues.add(e.value->location(), "unknown log level '" + lv + "'", "use trace, debug, info, warn, error, critical or off");
+          out.node_levels[e.key] = lv;
         }
       }
     }
   }
-  issues.throwIfAny();
+  if (!logging::isLevelName(out.level)) {
+    issues.add(lg->location(), "unknown log level '" + out.level + "'", "use trace, debug, info, warn, error, critical or off");
+  }
+}
 
-  // ${...} everywhere except vars itself.
+// ---- nodes ----------------------------------------------------------------
+
+// The keys of one `nodes:` entry other than `count:`; nothing if the entry
+// is unusable (reported).
+std::optional<NodeSpec> readNodeDefinition(const ConfigNode::Entry& e, IssueList& issues) {
+  if (!validId(e.key)) {
+    issues.add(e.key_location, "invalid node id '" + e.key + "'", "ids use letters, digits, '_' and '-' (and {i} for replicated nodes)");
+    return std::nullopt;
+  }
+  if (!e.value->isMap()) {
+    issues.add(e.value->location(), "node '" + e.key + "' must be a map with at least `plugin:`");
+    return std::nullopt;
+  }
+  for (const auto& ne : e.value->entries()) {
+    if (std::find(kNodeKeys.begin(), kNodeKeys.end(), ne.key) == kNodeKeys.end()) {
+      const std::string near = closestMatch(ne.key, kNodeKeys);
+      issues.add(ne.key_location, "unknown key '" + ne.key + "' in node '" + e.key + "'",
+                 near.empty() ? "node keys: plugin, count, params, log_level, process" : "did you mean '" + near + "'?");
+    }
+  }
+  NodeSpec base;
+  base.where = e.key_location;
+  const auto* plugin = e.value->entry("plugin");
+  if (!plugin) {
+    issues.add(e.key_location, "node '" + e.key + "' has no `plugin:`", "name the plugin type, e.g. plugin: ukf");
+    return std::nullopt;
+  }
+  base.plugin = scalarOf(plugin->value, "plugin", issues);
+  base.plugin_where = plugin->value->location();
+  base.params = e.value->get("params");
+  if (auto l = e.value->get("log_level")) {
+    base.log_level = scalarOf(l, "log_level", issues);
+    if (!logging::isLevelName(base.log_level)) issues.add(l->location(), "unknown log level '" + base.log_level + "'");
+  }
+  if (auto p = e.value->get("process")) base.process = scalarOf(p, "process", issues);
+  return base;
+}
+
+// `count:` of a node entry: -1 for a single node, 0 if wrong (reported).
+int readNodeCount(const ConfigNode::Entry& e, const Vars& vars, IssueList& issues) {
+  auto c = e.value->get("count");
+  if (!c) {
+    if (e.key.find('{') == std::string::npos) return -1;
+    issues.add(e.key_location, "node '" + e.key + "' has an index placeholder but no `count:`", "add count: N");
+    return 0;
+  }
+  const std::string text = scalarOf(c, "count", issues);
+  int count = 0;
   try {
-    for (const auto& key : {"nodes", "connections", "executor", "logging", "plugin_paths", "processes"}) {
-      if (auto n = root->get(key)) {
-        auto replaced = substituteTree(n, spec.vars, true);
-        const auto loc = root->entry(key)->key_location;
-        root->erase(key);
-        root->set(key, replaced, loc);
-      }
+    const double v = evaluateExpression(text, vars);
+    if (v < 1 || v != std::floor(v) || v > 4096) {
+      issues.add(c->location(), "count of node '" + e.key + "' must be a whole number from 1 to 4096, got " + text);
+      return 0;
     }
-  } catch (const ConfigError& e) {
-    throw;
+    count = static_cast<int>(v);
+  } catch (const std::invalid_argument& ex) {
+    issues.add(c->location(), ex.what(), "count is a number or an expression over vars");
+    return 0;
   }
-
-  // plugin paths, relative to the top-level file.
-  if (auto paths = root->get("plugin_paths")) {
-    if (!paths->isSequence()) {
-      issues.add(paths->location(), "plugin_paths must be a list of directories");
-    } else {
-      for (const auto& p : paths->items()) {
-        fs::path dir = scalarOf(p, "plugin path", issues);
-        if (dir.is_relative()) dir = fs::path(p->location().file ? *p->location().file : file).parent_path() / dir;
-        spec.plugin_paths.push_back(dir.lexically_normal().string());
-      }
-    }
+  if (e.key.find('{') == std::string::npos) {
+    issues.add(e.key_location, "replicated node '" + e.key + "' needs an index placeholder in its id",
+               "write e.g. `local_{i}` so each copy gets its own id");
+    return 0;
   }
+  return count;
+}
 
-  // executor
-  if (auto ex = root->get("executor")) {
-    spec.executor.where = ex->location();
-    if (ex->isScalar()) {
-      spec.executor.type = ex->scalar();
-    } else if (ex->isMap()) {
-      for (const auto& e : ex->entries()) {
-        if (std::find(kExecutorKeys.begin(), kExecutorKeys.end(), e.key) == kExecutorKeys.end()) {
-          issues.add(e.key_location, "unknown executor key '" + e.key + "'", "known: type, queue_capacity, overflow, realtime, speed");
-          continue;
-        }
-        const std::string v = scalarOf(e.value, "executor." + e.key, issues);
-        try {
-          if (e.key == "type") spec.executor.type = v;
-          else if (e.key == "queue_capacity") spec.executor.queue_capacity = std::stoi(v);
-          else if (e.key == "overflow") spec.executor.overflow = v;
-          else if (e.key == "realtime") spec.executor.realtime = (v == "true" || v == "yes" || v == "on");
-          else if (e.key == "speed") spec.executor.speed = std::stod(v);
-        } catch (const std::exception&) {
-          issues.add(e.value->location(), "executor." + e.key + ": '" + v + "' is not a number");
-        }
+// Adds the node (count < 0) or its `count` copies with {i} substituted.
+void addNodeCopies(const ConfigNode::Entry& e, const NodeSpec& base, int count, GraphSpec& spec,
+                   std::map<std::string, SourceLocation>& ids, IssueList& issues) {
+  const int copies = count < 0 ? 1 : count;
+  for (int i = 0; i < copies; ++i) {
+    NodeSpec n = base;
+    try {
+      if (count >= 0) {
+        auto vars = spec.vars;
+        vars["i"] = i;
+        n.id = substitute(e.key, vars, false, e.key_location);
+        n.params = substituteTree(base.params, vars, false);
+        n.process = substitute(base.process, vars, false, e.key_location);
+        n.replica = i;
+        n.group = e.key;
+      } else {
+        n.id = e.key;
       }
-    } else {
-      issues.add(ex->location(), "executor must be a name or a map");
+    } catch (const ConfigError& ex) {
+      for (const auto& is : ex.issues()) issues.add(is.where, is.message, is.hint);
+      return;
     }
-    if (spec.executor.type != "deterministic" && spec.executor.type != "threaded") {
-      issues.add(ex->isMap() && ex->get("type") ? ex->get("type")->location() : ex->location(),
-                 "unknown executor type '" + spec.executor.type + "'", "use deterministic or threaded");
+    if (auto it = ids.find(n.id); it != ids.end()) {
+      issues.add(e.key_location, "duplicate node id '" + n.id + "'", "first defined at " + it->second.str() + "; node ids must be unique");
+      continue;
     }
-    if (spec.executor.overflow != "block" && spec.executor.overflow != "drop_oldest") {
-      issues.add(ex->location(), "unknown overflow policy '" + spec.executor.overflow + "'",
-                 "use block (never drops) or drop_oldest (real time only, counted and logged)");
-    }
-    if (spec.executor.queue_capacity < 2) issues.add(ex->location(), "executor.queue_capacity must be at least 2");
-    if (!(spec.executor.speed > 0)) issues.add(ex->location(), "executor.speed must be positive");
+    ids[n.id] = e.key_location;
+    spec.nodes.push_back(std::move(n));
   }
+}
 
-  // logging
-  if (auto lg = root->get("logging")) {
-    if (lg->isScalar()) {
-      spec.logging.level = lg->scalar();
-    } else if (lg->isMap()) {
-      if (auto l = lg->get("level")) spec.logging.level = scalarOf(l, "logging.level", issues);
-      if (auto nodes = lg->get("nodes")) {
-        if (!nodes->isMap()) issues.add(nodes->location(), "logging.nodes must map node id to level");
-        else {
-          for (const auto& e : nodes->entries()) {
-            const std::string lv = scalarOf(e.value, "log level", issues);
-            if (!logging::isLevelName(lv)) issues.add(e.value->location(), "unknown log level '" + lv + "'", "use trace, debug, info, warn, error, critical or off");
-            spec.logging.node_levels[e.key] = lv;
-          }
-        }
-      }
-    }
-    if (!logging::isLevelName(spec.logging.level)) {
-      issues.add(lg->location(), "unknown log level '" + spec.logging.level + "'", "use trace, debug, info, warn, error, critical or off");
-    }
-  }
-
-  // nodes
-  std::map<std::string, SourceLocation> ids;
+// Returns the replicated groups, which templated connections refer to.
+std::vector<Group> readNodes(const ConfigNodePtr& root, GraphSpec& spec, IssueList& issues) {
   std::vector<Group> groups;
   auto nodes = root->get("nodes");
   if (!nodes) {
     issues.add(root->location(), "the graph has no `nodes:` section", "add `nodes:` mapping node ids to {plugin: NAME, params: {...}}");
-  } else if (!nodes->isMap()) {
+    return groups;
+  }
+  if (!nodes->isMap()) {
     issues.add(nodes->location(), "`nodes:` must map node ids to node definitions", "e.g. nodes: {sim: {plugin: sim_ima}}");
-  } else {
-    for (const auto& e : nodes->entries()) {
-      if (!validId(e.key)) {
-        issues.add(e.key_location, "invalid node id '" + e.key + "'", "ids use letters, digits, '_' and '-' (and {i} for replicated nodes)");
-        continue;
-      }
-      if (!e.value->isMap()) {
-        issues.add(e.value->location(), "node '" + e.key + "' must be a map with at least `plugin:`");
-        continue;
-      }
-      for (const auto& ne : e.value->entries()) {
-        if (std::find(kNodeKeys.begin(), kNodeKeys.end(), ne.key) == kNodeKeys.end()) {
-          const std::string near = closestMatch(ne.key, kNodeKeys);
-          issues.add(ne.key_location, "unknown key '" + ne.key + "' in node '" + e.key + "'",
-                     near.empty() ? "node keys: plugin, count, params, log_level, process" : "did you mean '" + near + "'?");
-        }
-      }
-      NodeSpec base;
-      base.where = e.key_location;
-      const auto* plugin = e.value->entry("plugin");
-      if (!plugin) {
-        issues.add(e.key_location, "node '" + e.key + "' has no `plugin:`", "name the plugin type, e.g. plugin: ukf");
-        continue;
-      }
-      base.plugin = scalarOf(plugin->value, "plugin", issues);
-      base.plugin_where = plugin->value->location();
-      base.params = e.value->get("params");
-      if (auto l = e.value->get("log_level")) {
-        base.log_level = scalarOf(l, "log_level", issues);
-        if (!logging::isLevelName(base.log_level)) issues.add(l->location(), "unknown log level '" + base.log_level + "'");
-      }
-      if (auto p = e.value->get("process")) base.process = scalarOf(p, "process", issues);
+    return groups;
+  }
+  std::map<std::string, SourceLocation> ids;
+  for (const auto& e : nodes->entries()) {
+    const auto base = readNodeDefinition(e, issues);
+    if (!base) continue;
+    const int count = readNodeCount(e, spec.vars, issues);
+    if (count == 0) continue;
+    if (count > 0) groups.push_back({e.key, count});
+    addNodeCopies(e, *base, count, spec, ids, issues);
+  }
+  return groups;
+}
 
-      int count = -1;
-      if (auto c = e.value->get("count")) {
-        const std::string text = scalarOf(c, "count", issues);
-        try {
-          const double v = evaluateExpression(text, spec.vars);
-          if (v < 1 || v != std::floor(v) || v > 4096) {
-            issues.add(c->location(), "count of node '" + e.key + "' must be a whole number from 1 to 4096, got " + text);
-            continue;
-          }
-          count = static_cast<int>(v);
-        } catch (const std::invalid_argument& ex) {
-          issues.add(c->location(), ex.what(), "count is a number or an expression over vars");
-          continue;
-        }
-        if (e.key.find('{') == std::string::npos) {
-          issues.add(e.key_location, "replicated node '" + e.key + "' needs an index placeholder in its id",
-                     "write e.g. `local_{i}` so each copy gets its own id");
-          continue;
-        }
-        groups.push_back({e.key, count});
-      } else if (e.key.find('{') != std::string::npos) {
-        issues.add(e.key_location, "node '" + e.key + "' has an index placeholder but no `count:`", "add count: N");
-        continue;
-      }
+// ---- connections ----------------------------------------------------------
 
-      const int copies = count < 0 ? 1 : count;
-      for (int i = 0; i < copies; ++i) {
-        NodeSpec n = base;
-        try {
-          if (count >= 0) {
-            auto vars = spec.vars;
-            vars["i"] = i;
-            n.id = substitute(e.key, vars, false, e.key_location);
-            n.params = substituteTree(base.params, vars, false);
-            n.process = substitute(base.process, vars, false, e.key_location);
-            n.replica = i;
-            n.group = e.key;
-          } else {
-            n.id = e.key;
-          }
-        } catch (const ConfigError& ex) {
-          for (const auto& is : ex.issues()) issues.add(is.where, is.message, is.hint);
-          break;
-        }
-        if (auto it = ids.find(n.id); it != ids.end()) {
-          issues.add(e.key_location, "duplicate node id '" + n.id + "'", "first defined at " + it->second.str() + "; node ids must be unique");
-          continue;
-        }
-        ids[n.id] = e.key_location;
-        spec.nodes.push_back(std::move(n));
-      }
+// One `connections:` entry as "lhs -> rhs" text with its options.
+struct ConnectionText {
+  std::string text;
+  ConfigNodePtr qos;
+  int explicit_count = -1;
+};
+
+std::optional<ConnectionText> readConnectionText(const ConfigNodePtr& c, const Vars& vars, IssueList& issues) {
+  ConnectionText out;
+  if (c->isScalar()) {
+    out.text = c->scalar();
+    return out;
+  }
+  if (!c->isMap()) {
+    issues.add(c->location(), "a connection is \"node.port -> node.port\" or {from:, to:, qos:}");
+    return std::nullopt;
+  }
+  const auto from = c->get("from");
+  const auto to = c->get("to");
+  if (!from || !to) {
+    issues.add(c->location(), "a connection map needs `from:` and `to:`");
+    return std::nullopt;
+  }
+  out.text = scalarOf(from, "from", issues) + " -> " + scalarOf(to, "to", issues);
+  out.qos = c->get("qos");
+  if (auto n = c->get("count")) {
+    try {
+      out.explicit_count = static_cast<int>(evaluateExpression(scalarOf(n, "count", issues), vars));
+    } catch (const std::invalid_argument& ex) {
+      issues.add(n->location(), ex.what());
+      return std::nullopt;
     }
   }
-
-  // connections
-  if (auto conns = root->get("connections")) {
-    if (!conns->isSequence()) {
-      issues.add(conns->location(), "`connections:` must be a list of \"node.port -> node.port\"");
-    } else {
-      for (const auto& c : conns->items()) {
-        std::string text;
-        ConfigNodePtr qos;
-        int explicit_count = -1;
-        if (c->isScalar()) {
-          text = c->scalar();
-        } else if (c->isMap()) {
-          const auto from = c->get("from");
-          const auto to = c->get("to");
-          if (!from || !to) {
-            issues.add(c->location(), "a connection map needs `from:` and `to:`");
-            continue;
-          }
-          text = scalarOf(from, "from", issues) + " -> " + scalarOf(to, "to", issues);
-          qos = c->get("qos");
-          if (auto n = c->get("count")) {
-            try {
-              explicit_count = static_cast<int>(evaluateExpression(scalarOf(n, "count", issues), spec.vars));
-            } catch (const std::invalid_argument& ex) {
-              issues.add(n->location(), ex.what());
-              continue;
-            }
-          }
-          for (const auto& ce : c->entries()) {
-            if (ce.key != "from" && ce.key != "to" && ce.key != "qos" && ce.key != "count") {
-              issues.add(ce.key_location, "unknown connection key '" + ce.key + "'", "use from, to, qos, count");
-            }
-          }
-        } else {
-          issues.add(c->location(), "a connection is \"node.port -> node.port\" or {from:, to:, qos:}");
-          continue;
-        }
-        const auto arrow = text.find("->");
-        if (arrow == std::string::npos) {
-          issues.add(c->location(), "connection '" + text + "' has no '->'", "write \"source.port -> target.port\"");
-          continue;
-        }
-        const std::string lhs = text.substr(0, arrow);
-        const std::string rhs = text.substr(arrow + 2);
-        int copies = 1;
-        const bool templated = text.find('{') != std::string::npos;
-        if (templated) {
-          if (explicit_count > 0) {
-            copies = explicit_count;
-          } else {
-            std::set<int> counts;
-            for (const auto& g : groups) {
-              const auto matches = [&](const std::string& side) {
-                const auto t = side.find_first_not_of(" \t");
-                return t != std::string::npos && side.compare(t, g.id_template.size() + 1, g.id_template + ".") == 0;
-              };
-              if (matches(lhs) || matches(rhs)) counts.insert(g.count);
-            }
-            if (counts.size() != 1) {
-              issues.add(c->location(),
-                         counts.empty() ? "connection '" + text + "' uses {i} but names no replicated node"
-                                        : "connection '" + text + "' joins replicated groups of different counts",
-                         "write it as {from: ..., to: ..., count: N}");
-              continue;
-            }
-            copies = *counts.begin();
-          }
-        }
-        for (int i = 0; i < copies; ++i) {
-          ConnectionSpec conn;
-          conn.where = c->location();
-          conn.qos = qos;
-          std::string l = lhs, r = rhs;
-          try {
-            if (templated) {
-              auto vars = spec.vars;
-              vars["i"] = i;
-              l = substitute(lhs, vars, false, c->location());
-              r = substitute(rhs, vars, false, c->location());
-            }
-          } catch (const ConfigError& ex) {
-            for (const auto& is : ex.issues()) issues.add(is.where, is.message, is.hint);
-            break;
-          }
-          if (!parseEndpoint(l, conn.from) || !parseEndpoint(r, conn.to)) {
-            issues.add(c->location(), "cannot read connection '" + text + "'",
-                       "endpoints are node.port or node.port[index], e.g. \"sim.imu[0] -> ins.imu\"");
-            break;
-          }
-          spec.connections.push_back(std::move(conn));
-        }
-      }
+  for (const auto& ce : c->entries()) {
+    if (ce.key != "from" && ce.key != "to" && ce.key != "qos" && ce.key != "count") {
+      issues.add(ce.key_location, "unknown connection key '" + ce.key + "'", "use from, to, qos, count");
     }
   }
+  return out;
+}
 
+// Copies of a templated connection: its `count:`, else the count of the
+// replicated group it names; 0 if that is ambiguous (reported).
+int templatedCopies(const ConfigNodePtr& c, const ConnectionText& conn, const std::string& lhs, const std::string& rhs,
+                    const std::vector<Group>& groups, IssueList& issues) {
+  if (conn.explicit_count > 0) return conn.explicit_count;
+  std::set<int> counts;
+  for (const auto& g : groups) {
+    const auto matches = [&](const std::string& side) {
+      const auto t = side.find_first_not_of(" \t");
+      return t != std::string::npos && side.compare(t, g.id_template.size() + 1, g.id_template + ".") == 0;
+    };
+    if (matches(lhs) || matches(rhs)) counts.insert(g.count);
+  }
+  if (counts.size() != 1) {
+    issues.add(c->location(),
+               counts.empty() ? "connection '" + conn.text + "' uses {i} but names no replicated node"
+                              : "connection '" + conn.text + "' joins replicated groups of different counts",
+               "write it as {from: ..., to: ..., count: N}");
+    return 0;
+  }
+  return *counts.begin();
+}
+
+void readConnection(const ConfigNodePtr& c, const std::vector<Group>& groups, GraphSpec& spec, IssueList& issues) {
+  const auto conn = readConnectionText(c, spec.vars, issues);
+  if (!conn) return;
+  const std::string& text = conn->text;
+  const auto arrow = text.find("->");
+  if (arrow == std::string::npos) {
+    issues.add(c->location(), "connection '" + text + "' has no '->'", "write \"source.port -> target.port\"");
+    return;
+  }
+  const std::string lhs = text.substr(0, arrow);
+  const std::string rhs = text.substr(arrow + 2);
+  const bool templated = text.find('{') != std::string::npos;
+  const int copies = templated ? templatedCopies(c, *conn, lhs, rhs, groups, issues) : 1;
+  for (int i = 0; i < copies; ++i) {
+    ConnectionSpec out;
+    out.where = c->location();
+    out.qos = conn->qos;
+    std::string l = lhs, r = rhs;
+    try {
+      if (templated) {
+        auto vars = spec.vars;
+        vars["i"] = i;
+        l = substitute(lhs, vars, false, c->location());
+        r = substitute(rhs, vars, false, c->location());
+      }
+    } catch (const ConfigError& ex) {
+      for (const auto& is : ex.issues()) issues.add(is.where, is.message, is.hint);
+      return;
+    }
+    if (!parseEndpoint(l, out.from) || !parseEndpoint(r, out.to)) {
+      issues.add(c->location(), "cannot read connection '" + text + "'",
+                 "endpoints are node.port or node.port[index], e.g. \"sim.imu[0] -> ins.imu\"");
+      return;
+    }
+    spec.connections.push_back(std::move(out));
+  }
+}
+
+void readConnections(const ConfigNodePtr& root, const std::vector<Group>& groups, GraphSpec& spec, IssueList& issues) {
+  auto conns = root->get("connections");
+  if (!conns) return;
+  if (!conns->isSequence()) {
+    issues.add(conns->location(), "`connections:` must be a list of \"node.port -> node.port\"");
+    return;
+  }
+  for (const auto& c : conns->items()) readConnection(c, groups, spec, issues);
+}
+
+}  // namespace
+
+GraphSpec loadGraphSpec(const std::string& file, const std::vector<std::string>& overrides) {
+  std::vector<std::string> stack;
+  ConfigNodePtr root = loadWithIncludes(file, stack);
+  for (std::size_t i = 0; i < overrides.size(); ++i) applyOverride(root, overrides[i], static_cast<int>(i));
+
+  GraphSpec spec;
+  spec.file = file;
+  spec.root = root;
+  IssueList issues;
+  checkTopLevelKeys(root, issues);
+  spec.name = root->get("graph") ? scalarOf(root->get("graph"), "graph", issues) : fs::path(file).stem().string();
+  readVars(root, spec.vars, issues);
+  issues.throwIfAny();
+
+  substituteVars(root, spec.vars);
+  readPluginPaths(root, file, spec, issues);
+  readExecutor(root, spec.executor, issues);
+  readLogging(root, spec.logging, issues);
+  const std::vector<Group> groups = readNodes(root, spec, issues);
+  readConnections(root, groups, spec, issues);
   issues.throwIfAny();
   return spec;
 }
