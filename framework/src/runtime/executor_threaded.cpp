@@ -4,6 +4,7 @@
 // sees exactly the sequence the deterministic executor would give it. A
 // channel whose watermark reached the end counts as finished (a node whose
 // ordinary inputs ended still drains its feedback inputs before it closes).
+// The links to nodes in other processes are in remote_links.cpp.
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
@@ -11,13 +12,12 @@
 #include <limits>
 #include <mutex>
 #include <optional>
-#include <set>
 #include <thread>
 #include <vector>
 
 #include "executor_common.hpp"
 #include "imanav/runtime/deployment.hpp"
-#include "imanav/runtime/logging.hpp"
+#include "remote_links.hpp"
 
 namespace imanav::detail {
 
@@ -83,27 +83,9 @@ struct Link {  // one place a node's output lands
   int flat;
 };
 
-struct SinkLink {  // an output port of a local node read in other processes
-  int port = 0;
-  bool all_channels = false;  // a remote node reads the whole array port
-  std::vector<int> channels;  // else these channels
-  std::unique_ptr<RemoteSink> sink;
-  Timestamp watermark = kNever;
-  bool wants(int channel) const {
-    return all_channels || std::find(channels.begin(), channels.end(), channel) != channels.end();
-  }
-};
-
-struct SourceLink {  // an output port of a remote node read here
-  int node = 0;
-  std::unique_ptr<RemoteSource> source;
-  std::vector<std::vector<Route>> by_channel;  // into local nodes, per channel
-  std::vector<Route> every_channel;            // into local nodes, whole port
-};
-
 }  // namespace
 
-class ThreadedExecutor final : public Executor {
+class ThreadedExecutor final : public Executor, private LocalInputs {
  public:
   explicit ThreadedExecutor(const ExecutorSpec& spec, const Deployment* deployment = nullptr)
       : spec_(spec), deployment_(deployment ? std::optional<Deployment>(*deployment) : std::nullopt) {}
@@ -112,75 +94,23 @@ class ThreadedExecutor final : public Executor {
     graph_ = &graph;
     const auto wall_start = std::chrono::steady_clock::now();
     const int count = static_cast<int>(graph.nodes().size());
-    inboxes_.clear();
-    inboxes_.reserve(count);
-    links_.assign(count, {});
     failure_ = nullptr;
     aborted_ = false;
-    remote_done_ = false;
-    local_.assign(static_cast<std::size_t>(count), true);
-    if (deployment_) {
-      for (int i = 0; i < count; ++i)
-        local_[static_cast<std::size_t>(i)] = processOf(graph.nodes()[i].spec) == deployment_->process;
-    }
-    for (auto& n : graph.nodes()) {
-      auto inbox = std::make_unique<Inbox>();
-      InputIndex idx(n);
-      inbox->channels.reserve(idx.total);
-      for (std::size_t p = 0; p < n.input_channels.size(); ++p) {
-        for (int c = 0; c < n.input_channels[p]; ++c) {
-          inbox->channels.emplace_back(static_cast<std::size_t>(spec_.queue_capacity));
-          inbox->channels.back().port = static_cast<int>(p);
-          inbox->channels.back().channel = c;
-          inbox->channels.back().feedback = n.input_feedback[p];
-        }
-      }
-      inboxes_.push_back(std::move(inbox));
-      indices_.emplace_back(n);
-    }
-    // Fan-in channels that no connection uses are closed from the start.
-    for (int i = 0; i < count; ++i) {
-      std::vector<bool> used(inboxes_[i]->channels.size(), false);
-      for (const auto& m : graph.nodes()) {
-        for (const auto& out : m.outputs) {
-          auto mark = [&](const Route& r) {
-            if (r.node == i) used[indices_[i].flat(r.port, r.channel)] = true;
-          };
-          for (const auto& ch : out.by_channel) std::for_each(ch.begin(), ch.end(), mark);
-          std::for_each(out.every_channel.begin(), out.every_channel.end(), mark);
-        }
-      }
-      for (std::size_t k = 0; k < used.size(); ++k) inboxes_[i]->channels[k].closed = !used[k];
-    }
-    for (int i = 0; i < count; ++i) {
-      if (!local_[static_cast<std::size_t>(i)]) continue;
-      for (const auto& out : graph.nodes()[i].outputs) {
-        auto add = [&](const Route& r) {
-          if (!local_[static_cast<std::size_t>(r.node)]) return;
-          Link l{r.node, indices_[r.node].flat(r.port, r.channel)};
-          for (const auto& e : links_[i]) {
-            if (e.node == l.node && e.flat == l.flat) return;
-          }
-          links_[i].push_back(l);
-        };
-        for (const auto& ch : out.by_channel) std::for_each(ch.begin(), ch.end(), add);
-        std::for_each(out.every_channel.begin(), out.every_channel.end(), add);
-      }
-    }
+    findLocalNodes(graph);
+    makeInboxes(graph);
+    makeLocalLinks(graph);
+    remote_.open(graph, deployment_ ? &*deployment_ : nullptr, local_);
 
-    makeRemoteLinks(graph);
-
-    RunStats stats;
     clearRealtimeSchedule();
     startAll(graph, &local_);
     std::vector<std::thread> threads;
     std::vector<RunStats> per_node(count);
-    std::vector<RunStats> per_source(sources_.size());
+    std::vector<RunStats> per_source(remote_.sourceCount());
     std::vector<std::thread> readers;
-    for (std::size_t k = 0; k < sources_.size(); ++k) {
+    for (std::size_t k = 0; k < remote_.sourceCount(); ++k) {
       readers.emplace_back([this, k, &per_source] {
         try {
-          runRemoteSource(sources_[k], per_source[k]);
+          remote_.runSource(k, *this, per_source[k]);
         } catch (...) {
           fail(std::current_exception());
         }
@@ -198,13 +128,85 @@ class ThreadedExecutor final : public Executor {
       });
     }
     for (auto& t : threads) t.join();
-    remote_done_ = true;
-    for (auto& l : sources_) l.source->interrupt();
+    remote_.stop();
     for (auto& t : readers) t.join();
     stopAll(graph, &local_);
-    sources_.clear();
-    sinks_.clear();
+    remote_.close();
     if (failure_) std::rethrow_exception(failure_);
+    RunStats stats = totals(per_node, per_source);
+    stats.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    return stats;
+  }
+
+ private:
+  // The nodes this process runs: all of them, or those of the deployment's process.
+  void findLocalNodes(const Graph& graph) {
+    const int count = static_cast<int>(graph.nodes().size());
+    local_.assign(static_cast<std::size_t>(count), true);
+    if (!deployment_) return;
+    for (int i = 0; i < count; ++i)
+      local_[static_cast<std::size_t>(i)] = processOf(graph.nodes()[i].spec) == deployment_->process;
+  }
+
+  // A channel per input channel of every node; fan-in channels that no
+  // connection uses are closed from the start.
+  void makeInboxes(const Graph& graph) {
+    const int count = static_cast<int>(graph.nodes().size());
+    inboxes_.clear();
+    inboxes_.reserve(count);
+    for (const auto& n : graph.nodes()) {
+      auto inbox = std::make_unique<Inbox>();
+      InputIndex idx(n);
+      inbox->channels.reserve(idx.total);
+      for (std::size_t p = 0; p < n.input_channels.size(); ++p) {
+        for (int c = 0; c < n.input_channels[p]; ++c) {
+          inbox->channels.emplace_back(static_cast<std::size_t>(spec_.queue_capacity));
+          inbox->channels.back().port = static_cast<int>(p);
+          inbox->channels.back().channel = c;
+          inbox->channels.back().feedback = n.input_feedback[p];
+        }
+      }
+      inboxes_.push_back(std::move(inbox));
+      indices_.emplace_back(n);
+    }
+    for (int i = 0; i < count; ++i) {
+      std::vector<bool> used(inboxes_[i]->channels.size(), false);
+      for (const auto& m : graph.nodes()) {
+        for (const auto& out : m.outputs) {
+          auto mark = [&](const Route& r) {
+            if (r.node == i) used[indices_[i].flat(r.port, r.channel)] = true;
+          };
+          for (const auto& ch : out.by_channel) std::for_each(ch.begin(), ch.end(), mark);
+          std::for_each(out.every_channel.begin(), out.every_channel.end(), mark);
+        }
+      }
+      for (std::size_t k = 0; k < used.size(); ++k) inboxes_[i]->channels[k].closed = !used[k];
+    }
+  }
+
+  // Per local node, the distinct local channels its outputs feed.
+  void makeLocalLinks(const Graph& graph) {
+    const int count = static_cast<int>(graph.nodes().size());
+    links_.assign(count, {});
+    for (int i = 0; i < count; ++i) {
+      if (!local_[static_cast<std::size_t>(i)]) continue;
+      for (const auto& out : graph.nodes()[i].outputs) {
+        auto add = [&](const Route& r) {
+          if (!local_[static_cast<std::size_t>(r.node)]) return;
+          Link l{r.node, indices_[r.node].flat(r.port, r.channel)};
+          for (const auto& e : links_[i]) {
+            if (e.node == l.node && e.flat == l.flat) return;
+          }
+          links_[i].push_back(l);
+        };
+        for (const auto& ch : out.by_channel) std::for_each(ch.begin(), ch.end(), add);
+        std::for_each(out.every_channel.begin(), out.every_channel.end(), add);
+      }
+    }
+  }
+
+  static RunStats totals(const std::vector<RunStats>& per_node, const std::vector<RunStats>& per_source) {
+    RunStats stats;
     for (const auto& s : per_source) {
       stats.remote_gaps += s.remote_gaps;
       stats.remote_lost += s.remote_lost;
@@ -221,11 +223,9 @@ class ThreadedExecutor final : public Executor {
       }
     }
     if (stats.first_time == kEnd) stats.first_time = 0;
-    stats.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     return stats;
   }
 
- private:
   class NodeOutput final : public Output {
    public:
     NodeOutput(ThreadedExecutor& ex, int node, RunStats& stats) : ex_(ex), node_(node), stats_(stats) {}
@@ -238,8 +238,7 @@ class ThreadedExecutor final : public Executor {
         for (const Route& r : routes.by_channel[channel]) ex_.push(r, m, stats_);
       }
       for (const Route& r : routes.every_channel) ex_.push(r, m, stats_);
-      for (SinkLink& l : ex_.sinks_[static_cast<std::size_t>(node_)])
-        if (l.port == port && l.wants(channel)) l.sink->write(m, channel);
+      ex_.remote_.write(node_, port, m, channel);
     }
     Timestamp now() const override { return now_; }
     Timestamp now_ = 0;
@@ -265,9 +264,9 @@ class ThreadedExecutor final : public Executor {
 
   // A failed node aborts everything; a stop request (SIGINT) only stops the
   // sources, and every other node drains and finishes normally.
-  bool shouldAbort() const { return aborted_.load(std::memory_order_relaxed); }
+  bool shouldAbort() const override { return aborted_.load(std::memory_order_relaxed); }
 
-  void push(const Route& r, const Message& m, RunStats& stats) {
+  void push(const Route& r, const Message& m, RunStats& stats) override {
     if (!local_[static_cast<std::size_t>(r.node)]) return;  // served by a RemoteSink
     Inbox& inbox = *inboxes_[r.node];
     std::unique_lock lock(inbox.mutex);
@@ -311,15 +310,7 @@ class ThreadedExecutor final : public Executor {
       else continue;
       inbox.changed.notify_all();
     }
-    if (sinks_.empty()) return;
-    for (SinkLink& l : sinks_[static_cast<std::size_t>(i)]) {
-      if (close) {
-        l.sink->close();
-      } else if (w > l.watermark) {
-        l.watermark = w;
-        l.sink->watermark(w);
-      }
-    }
+    remote_.publish(i, w, close);
   }
 
   void runSource(int i, RunStats& stats, const RunOptions& options) {
@@ -380,127 +371,8 @@ class ThreadedExecutor final : public Executor {
     return 0;
   }
 
-  // The routes of output port p of node i that lead into this process
-  // (into_local) or out of it: per channel, and those of the whole port.
-  struct PortRoutes {
-    int port = 0;
-    std::vector<std::vector<Route>> by_channel;
-    std::vector<Route> every_channel;
-    bool empty() const {
-      if (!every_channel.empty()) return false;
-      for (const auto& c : by_channel)
-        if (!c.empty()) return false;
-      return true;
-    }
-    const Route& first() const {
-      if (!every_channel.empty()) return every_channel.front();
-      for (const auto& c : by_channel)
-        if (!c.empty()) return c.front();
-      throw std::logic_error("PortRoutes::first on an empty set");
-    }
-  };
-
-  std::vector<PortRoutes> portsInto(const Graph& g, int i, bool into_local) const {
-    std::vector<PortRoutes> out;
-    const NodeInstance& n = g.nodes()[i];
-    auto wanted = [&](const Route& r) { return local_[static_cast<std::size_t>(r.node)] == into_local; };
-    for (std::size_t p = 0; p < n.outputs.size(); ++p) {
-      PortRoutes pr;
-      pr.port = static_cast<int>(p);
-      const auto& o = n.outputs[p];
-      pr.by_channel.resize(o.by_channel.size());
-      for (std::size_t k = 0; k < o.by_channel.size(); ++k)
-        for (const Route& r : o.by_channel[k])
-          if (wanted(r)) pr.by_channel[k].push_back(r);
-      for (const Route& r : o.every_channel)
-        if (wanted(r)) pr.every_channel.push_back(r);
-      if (!pr.empty()) out.push_back(std::move(pr));
-    }
-    return out;
-  }
-
-  void makeRemoteLinks(Graph& g) {
-    sinks_.clear();
-    sinks_.resize(g.nodes().size());
-    sources_.clear();
-    if (!deployment_) return;
-    if (!deployment_->transport) throw RuntimeFault("a split graph needs a transport (Deployment::transport)");
-    for (int i = 0; i < static_cast<int>(g.nodes().size()); ++i) {
-      const bool here = local_[static_cast<std::size_t>(i)];
-      for (PortRoutes& pr : portsInto(g, i, !here)) {
-        const ConnectionSpec& c = g.connections()[static_cast<std::size_t>(pr.first().connection)];
-        if (here) {
-          std::set<std::string> readers;
-          SinkLink l;
-          l.port = pr.port;
-          l.all_channels = !pr.every_channel.empty();
-          for (const Route& r : pr.every_channel) readers.insert(processOf(g.nodes()[r.node].spec));
-          for (std::size_t k = 0; k < pr.by_channel.size(); ++k) {
-            if (pr.by_channel[k].empty()) continue;
-            l.channels.push_back(static_cast<int>(k));
-            for (const Route& r : pr.by_channel[k]) readers.insert(processOf(g.nodes()[r.node].spec));
-          }
-          l.sink = deployment_->transport->makeSink(g, i, pr.port, c, static_cast<int>(readers.size()));
-          sinks_[static_cast<std::size_t>(i)].push_back(std::move(l));
-        } else {
-          SourceLink l;
-          l.node = i;
-          l.source = deployment_->transport->makeSource(g, i, pr.port, c);
-          l.by_channel = std::move(pr.by_channel);
-          l.every_channel = std::move(pr.every_channel);
-          sources_.push_back(std::move(l));
-        }
-      }
-    }
-    deployment_->transport->connect();
-  }
-
-  // Calls f(route) for every local route of `link`, or of its channel `channel` only.
-  template <class F>
-  static void forRoutes(const SourceLink& link, int channel, F&& f) {
-    if (channel >= 0) {
-      if (channel < static_cast<int>(link.by_channel.size()))
-        for (const Route& r : link.by_channel[static_cast<std::size_t>(channel)]) f(r);
-    } else {
-      for (const auto& c : link.by_channel)
-        for (const Route& r : c) f(r);
-    }
-    for (const Route& r : link.every_channel) f(r);
-  }
-
-  void runRemoteSource(SourceLink& link, RunStats& stats) {
-    auto log = graph_->nodes()[link.node].context.log;
-    RemoteSource::Event e;
-    bool lost = false;
-    while (!shouldAbort() && !remote_done_) {
-      if (!link.source->next(e, std::chrono::milliseconds(100))) continue;
-      switch (e.kind) {
-        case RemoteSource::Event::Kind::Data:
-          if (lost) lost = !resume(link, header(e.message).t, log);
-          if (!lost) forRoutes(link, e.channel, [&](const Route& r) { push(r, e.message, stats); });
-          break;
-        case RemoteSource::Event::Kind::Watermark:
-          if (!lost) forRoutes(link, -1, [&](const Route& r) { advance(r, e.watermark, false, false); });
-          break;
-        case RemoteSource::Event::Kind::End:
-          forRoutes(link, -1, [&](const Route& r) { advance(r, kEnd, true, false); });
-          return;
-        case RemoteSource::Event::Kind::Lost:
-          ++stats.remote_lost;
-          log->warn("{}: producer lost ({}); its consumers here go on without it", link.source->describe(), e.text);
-          forRoutes(link, -1, [&](const Route& r) { advance(r, kEnd, true, true); });
-          lost = true;
-          break;
-        case RemoteSource::Event::Kind::Gap:
-          stats.remote_gaps += e.missing;
-          log->warn("{}: {} samples missing ({})", link.source->describe(), e.missing, e.text);
-          break;
-      }
-    }
-  }
-
   // Watermark or end of a channel fed from another process.
-  void advance(const Route& r, Timestamp w, bool close, bool lost) {
+  void advance(const Route& r, Timestamp w, bool close, bool lost) override {
     Inbox& inbox = *inboxes_[r.node];
     std::lock_guard lock(inbox.mutex);
     Channel& ch = inbox.channels[indices_[r.node].flat(r.port, r.channel)];
@@ -517,28 +389,21 @@ class ThreadedExecutor final : public Executor {
     inbox.changed.notify_all();
   }
 
-  // A lost producer came back. Its messages can only continue after what
-  // each consumer has already promised downstream; returns false (and the
-  // message is dropped) while it is not there yet.
-  bool resume(SourceLink& link, Timestamp t, const std::shared_ptr<spdlog::logger>& log) {
-    bool ready = true;
-    forRoutes(link, -1, [&](const Route& r) {
-      Inbox& inbox = *inboxes_[r.node];
-      std::lock_guard lock(inbox.mutex);
-      if (t <= inbox.promised) ready = false;
-    });
-    if (!ready) return false;
-    forRoutes(link, -1, [&](const Route& r) {
-      Inbox& inbox = *inboxes_[r.node];
-      std::lock_guard lock(inbox.mutex);
-      Channel& ch = inbox.channels[indices_[r.node].flat(r.port, r.channel)];
-      ch.closed = ch.lost = ch.tell_end = false;
-      ch.tell_resume = true;
-      ch.watermark = inbox.promised;
-      inbox.changed.notify_all();
-    });
-    log->warn("{}: producer back at {:.3f} s; its consumers take it up again", link.source->describe(), toSeconds(t));
-    return true;
+  bool canResume(const Route& r, Timestamp t) override {
+    Inbox& inbox = *inboxes_[r.node];
+    std::lock_guard lock(inbox.mutex);
+    return t > inbox.promised;
+  }
+
+  // The channel takes up its producer where its consumer's promise ends.
+  void reopen(const Route& r) override {
+    Inbox& inbox = *inboxes_[r.node];
+    std::lock_guard lock(inbox.mutex);
+    Channel& ch = inbox.channels[indices_[r.node].flat(r.port, r.channel)];
+    ch.closed = ch.lost = ch.tell_end = false;
+    ch.tell_resume = true;
+    ch.watermark = inbox.promised;
+    inbox.changed.notify_all();
   }
 
   // Nothing at or before the returned time can still arrive on the node's
@@ -652,9 +517,7 @@ class ThreadedExecutor final : public Executor {
   ExecutorSpec spec_;
   std::optional<Deployment> deployment_;
   std::vector<bool> local_;                       // nodes run by this process
-  std::vector<std::vector<SinkLink>> sinks_;      // per node
-  std::vector<SourceLink> sources_;
-  std::atomic<bool> remote_done_{false};
+  RemoteLinks remote_;
   Graph* graph_ = nullptr;
   std::vector<std::unique_ptr<Inbox>> inboxes_;
   std::vector<InputIndex> indices_;
@@ -678,7 +541,5 @@ std::unique_ptr<Executor> makeExecutor(const ExecutorSpec& spec) {
 std::unique_ptr<Executor> makeExecutor(const ExecutorSpec& spec, const Deployment& deployment) {
   return std::make_unique<detail::ThreadedExecutor>(spec, &deployment);
 }
-
-std::string processOf(const NodeSpec& node) { return node.process.empty() ? "main" : node.process; }
 
 }  // namespace imanav

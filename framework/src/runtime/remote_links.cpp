@@ -1,0 +1,182 @@
+#include "remote_links.hpp"
+
+#include <chrono>
+#include <limits>
+#include <set>
+#include <stdexcept>
+#include <string>
+
+namespace imanav::detail {
+
+namespace {
+
+constexpr Timestamp kEnd = std::numeric_limits<Timestamp>::max();
+
+// The routes of one output port of a node that lead into this process, or
+// out of it: per channel, and those of the whole port.
+struct PortRoutes {
+  int port = 0;
+  std::vector<std::vector<Route>> by_channel;
+  std::vector<Route> every_channel;
+  bool empty() const {
+    if (!every_channel.empty()) return false;
+    for (const auto& c : by_channel)
+      if (!c.empty()) return false;
+    return true;
+  }
+  const Route& first() const {
+    if (!every_channel.empty()) return every_channel.front();
+    for (const auto& c : by_channel)
+      if (!c.empty()) return c.front();
+    throw std::logic_error("PortRoutes::first on an empty set");
+  }
+};
+
+std::vector<PortRoutes> portsInto(const Graph& g, int i, const std::vector<bool>& local, bool into_local) {
+  std::vector<PortRoutes> out;
+  const NodeInstance& n = g.nodes()[i];
+  auto wanted = [&](const Route& r) { return local[static_cast<std::size_t>(r.node)] == into_local; };
+  for (std::size_t p = 0; p < n.outputs.size(); ++p) {
+    PortRoutes pr;
+    pr.port = static_cast<int>(p);
+    const auto& o = n.outputs[p];
+    pr.by_channel.resize(o.by_channel.size());
+    for (std::size_t k = 0; k < o.by_channel.size(); ++k)
+      for (const Route& r : o.by_channel[k])
+        if (wanted(r)) pr.by_channel[k].push_back(r);
+    for (const Route& r : o.every_channel)
+      if (wanted(r)) pr.every_channel.push_back(r);
+    if (!pr.empty()) out.push_back(std::move(pr));
+  }
+  return out;
+}
+
+// Calls f(route) for every local route of `link`, or of its channel `channel` only.
+template <class F>
+void forRoutes(const SourceLink& link, int channel, F&& f) {
+  if (channel >= 0) {
+    if (channel < static_cast<int>(link.by_channel.size()))
+      for (const Route& r : link.by_channel[static_cast<std::size_t>(channel)]) f(r);
+  } else {
+    for (const auto& c : link.by_channel)
+      for (const Route& r : c) f(r);
+  }
+  for (const Route& r : link.every_channel) f(r);
+}
+
+}  // namespace
+
+void RemoteLinks::open(const Graph& g, const Deployment* deployment, const std::vector<bool>& local) {
+  done_ = false;
+  sinks_.clear();
+  sinks_.resize(g.nodes().size());
+  sources_.clear();
+  if (!deployment) return;
+  if (!deployment->transport) throw RuntimeFault("a split graph needs a transport (Deployment::transport)");
+  for (int i = 0; i < static_cast<int>(g.nodes().size()); ++i) {
+    const bool here = local[static_cast<std::size_t>(i)];
+    for (PortRoutes& pr : portsInto(g, i, local, !here)) {
+      const ConnectionSpec& c = g.connections()[static_cast<std::size_t>(pr.first().connection)];
+      if (here) {
+        std::set<std::string> readers;
+        SinkLink l;
+        l.port = pr.port;
+        l.all_channels = !pr.every_channel.empty();
+        for (const Route& r : pr.every_channel) readers.insert(processOf(g.nodes()[r.node].spec));
+        for (std::size_t k = 0; k < pr.by_channel.size(); ++k) {
+          if (pr.by_channel[k].empty()) continue;
+          l.channels.push_back(static_cast<int>(k));
+          for (const Route& r : pr.by_channel[k]) readers.insert(processOf(g.nodes()[r.node].spec));
+        }
+        l.sink = deployment->transport->makeSink(g, i, pr.port, c, static_cast<int>(readers.size()));
+        sinks_[static_cast<std::size_t>(i)].push_back(std::move(l));
+      } else {
+        SourceLink l;
+        l.node = i;
+        l.log = g.nodes()[i].context.log;
+        l.source = deployment->transport->makeSource(g, i, pr.port, c);
+        l.by_channel = std::move(pr.by_channel);
+        l.every_channel = std::move(pr.every_channel);
+        sources_.push_back(std::move(l));
+      }
+    }
+  }
+  deployment->transport->connect();
+}
+
+void RemoteLinks::close() {
+  sources_.clear();
+  sinks_.clear();
+}
+
+void RemoteLinks::stop() {
+  done_ = true;
+  for (auto& l : sources_) l.source->interrupt();
+}
+
+void RemoteLinks::publish(int node, Timestamp w, bool close) {
+  if (sinks_.empty()) return;
+  for (SinkLink& l : sinks_[static_cast<std::size_t>(node)]) {
+    if (close) {
+      l.sink->close();
+    } else if (w > l.watermark) {
+      l.watermark = w;
+      l.sink->watermark(w);
+    }
+  }
+}
+
+void RemoteLinks::runSource(std::size_t k, LocalInputs& inputs, RunStats& stats) {
+  SourceLink& link = sources_[k];
+  const auto& log = link.log;
+  RemoteSource::Event e;
+  bool lost = false;
+  while (!inputs.shouldAbort() && !done_) {
+    if (!link.source->next(e, std::chrono::milliseconds(100))) continue;
+    switch (e.kind) {
+      case RemoteSource::Event::Kind::Data:
+        if (lost) lost = !resume(link, header(e.message).t, inputs);
+        if (!lost) forRoutes(link, e.channel, [&](const Route& r) { inputs.push(r, e.message, stats); });
+        break;
+      case RemoteSource::Event::Kind::Watermark:
+        if (!lost) forRoutes(link, -1, [&](const Route& r) { inputs.advance(r, e.watermark, false, false); });
+        break;
+      case RemoteSource::Event::Kind::End:
+        forRoutes(link, -1, [&](const Route& r) { inputs.advance(r, kEnd, true, false); });
+        return;
+      case RemoteSource::Event::Kind::Lost:
+        ++stats.remote_lost;
+        log->warn("{}: producer lost ({}); its consumers here go on without it", link.source->describe(), e.text);
+        forRoutes(link, -1, [&](const Route& r) { inputs.advance(r, kEnd, true, true); });
+        lost = true;
+        break;
+      case RemoteSource::Event::Kind::Gap:
+        stats.remote_gaps += e.missing;
+        log->warn("{}: {} samples missing ({})", link.source->describe(), e.missing, e.text);
+        break;
+    }
+  }
+}
+
+// A lost producer came back. Its messages can only continue after what
+// each consumer has already promised downstream; returns false (and the
+// message is dropped) while it is not there yet.
+bool RemoteLinks::resume(SourceLink& link, Timestamp t, LocalInputs& inputs) {
+  const auto& log = link.log;
+  bool ready = true;
+  forRoutes(link, -1, [&](const Route& r) {
+    if (!inputs.canResume(r, t)) ready = false;
+  });
+  if (!ready) return false;
+  forRoutes(link, -1, [&](const Route& r) { inputs.reopen(r); });
+  log->warn("{}: producer back at {:.3f} s; its consumers take it up again", link.source->describe(), toSeconds(t));
+  return true;
+}
+
+}  // namespace imanav::detail
+
+namespace imanav {
+
+std::string processOf(const NodeSpec& node) { return node.process.empty() ? "main" : node.process; }
+
+}  // namespace imanav
