@@ -57,172 +57,240 @@ void setTriad(nav::SensorTriadErrors& t, const Vector3d& k, const Vector3d& thet
   (reference ? t.nonorthogonality : t.misalignment) = theta;
 }
 
-}  // namespace
+// ---- steps of calibrateArray -----------------------------------------------
 
-CalibrationResult calibrateArray(const CalibrationSession& s, const CalibrationOptions& o) {
-  validate(s);
-  const int imus = static_cast<int>(s.imu.size()), ref = s.reference_imu;
-  const double dt = 1.0 / s.imu_rate_hz;
+// The static segments; a non-empty flag excludes a position, or the rotation
+// from it to the next one.
+struct Positions {
   std::vector<StaticStats> st;
+  std::vector<std::string> flags, rot_flags;
+  int size() const { return static_cast<int>(st.size()); }
+};
+
+Positions staticPositions(const CalibrationSession& s, const CalibrationOptions& o) {
+  Positions p;
   for (int i = 0; i < static_cast<int>(s.segments.size()); ++i) {
-    if (s.segments[i].kind == SegmentKind::kStatic) st.push_back(detail::staticStats(s, i, o));
+    if (s.segments[i].kind == SegmentKind::kStatic) p.st.push_back(detail::staticStats(s, i, o));
   }
-  const int n = static_cast<int>(st.size());
-  std::vector<std::string> flags(n), rot_flags(n);
-  for (int i = 0; i < n; ++i) flags[i] = st[i].flag;
+  const int n = p.size(), imus = static_cast<int>(s.imu.size());
+  p.flags.resize(n);
+  p.rot_flags.resize(n);
+  for (int i = 0; i < n; ++i) p.flags[i] = p.st[i].flag;
   for (int i = 0; i + 1 < n; ++i) {
-    const Timestamp t0 = s.segments[st[i].segment].end, t1 = s.segments[st[i + 1].segment].start;
-    if (toSeconds(t1 - t0) > o.max_gap) rot_flags[i] = "too long to integrate";
+    const Timestamp t0 = s.segments[p.st[i].segment].end, t1 = s.segments[p.st[i + 1].segment].start;
+    if (toSeconds(t1 - t0) > o.max_gap) p.rot_flags[i] = "too long to integrate";
     for (int j = 0; j < imus && s.gyro_range > 0.0; ++j) {
-      if (gyroPeak(s.imu[j], t0, t1) >= 0.999 * s.gyro_range) rot_flags[i] = "IMU" + std::to_string(j) + " gyroscope saturated";
+      if (gyroPeak(s.imu[j], t0, t1) >= 0.999 * s.gyro_range) p.rot_flags[i] = "IMU" + std::to_string(j) + " gyroscope saturated";
     }
   }
+  return p;
+}
 
+// One pass of the fit: the positions not flagged, the rotations between
+// consecutive ones, and the sensors fitted to them.
+struct Fit {
+  std::vector<int> used;                // indices of the usable positions
+  std::vector<const StaticStats*> pos;  // their statistics
+  detail::AccelFit accel;
+  std::vector<std::vector<detail::Rotation>> rot;  // per IMU
+  std::vector<Vector3d> axes;                      // per rotation, the reference IMU's angle
+  std::vector<int> rot_index;                      // per position: its rotation to the next, or -1
+  std::vector<detail::GyroFit> gyro;               // per IMU
+};
+
+// Throws when too few positions are usable or their gravity directions are degenerate.
+void selectPositions(const CalibrationSession& s, const CalibrationOptions& o, const Positions& p, Fit& fit) {
+  fit.used.clear();
+  fit.pos.clear();
+  std::vector<Vector3d> dirs;
+  int normals = 0;
+  for (int i = 0; i < p.size(); ++i) {
+    if (!p.flags[i].empty()) continue;
+    fit.used.push_back(i);
+    fit.pos.push_back(&p.st[i]);
+    dirs.push_back(p.st[i].accel[s.reference_imu]);
+    normals += p.st[i].has_normal ? 1 : 0;
+  }
+  const int need = normals == static_cast<int>(fit.used.size()) ? std::min(6, o.min_positions) : o.min_positions;
+  if (static_cast<int>(fit.used.size()) < need) {
+    throw CalibrationError("too few usable static positions: " + std::to_string(fit.used.size()) + " of " +
+                           std::to_string(p.size()) + " (need at least " + std::to_string(need) + ")" +
+                           flaggedSummary(p.st, p.flags, s));
+  }
+  const double spread = smallestEigenvalue(dirs);
+  if (spread < o.min_spread) {
+    throw CalibrationError("degenerate orientations: the gravity directions of the static positions lie (nearly) in a "
+                           "plane or on a line (smallest eigenvalue of mean(u u^T) " + std::to_string(spread) +
+                           ", need >= " + std::to_string(o.min_spread) + "); tilt the array out of that plane");
+  }
+}
+
+// Flags the positions whose accelerometer residual stands out; true if any.
+bool flagAccelOutliers(const Fit& fit, const CalibrationOptions& o, Positions& p) {
+  bool changed = false;
+  const double med = std::max(detail::median(fit.accel.normalized), 1.0);
+  for (std::size_t k = 0; k < fit.used.size(); ++k) {
+    if (fit.accel.normalized[k] > o.outlier_factor * med) {
+      p.flags[fit.used[k]] = "accelerometer residual " + std::to_string(fit.accel.normalized[k] / med) +
+                             " x the median: disturbed or moving";
+      changed = true;
+    }
+  }
+  return changed;
+}
+
+// The rotations between consecutive usable positions; throws when there are
+// too few or their axes are degenerate.
+void selectRotations(const CalibrationSession& s, const CalibrationOptions& o, const Positions& p, double dt, Fit& fit) {
+  const int imus = static_cast<int>(s.imu.size()), ref = s.reference_imu;
+  fit.rot.assign(imus, {});
+  fit.axes.clear();
+  fit.rot_index.assign(p.size(), -1);
+  for (std::size_t k = 0; k + 1 < fit.used.size(); ++k) {
+    const int a = fit.used[k], b = fit.used[k + 1];
+    if (b != a + 1 || !p.rot_flags[a].empty()) continue;
+    const Timestamp t0 = s.segments[p.st[a].segment].end, t1 = s.segments[p.st[b].segment].start;
+    fit.rot_index[a] = static_cast<int>(fit.rot[0].size());
+    for (int j = 0; j < imus; ++j) {
+      fit.rot[j].push_back({static_cast<int>(k), static_cast<int>(k + 1), detail::gyroRun(s.imu[j], t0, t1, dt)});
+    }
+    Vector3d angle = Vector3d::Zero();
+    const detail::GyroRun& r = fit.rot[ref].back().run;
+    for (std::size_t i = 0; i < r.w.size(); ++i) angle += (r.w[i] - p.st[a].gyro[ref]) * r.dt[i];
+    fit.axes.push_back(angle);
+  }
+  if (fit.axes.size() < 3) {
+    throw CalibrationError("gyroscopes: only " + std::to_string(fit.axes.size()) +
+                           " usable rotations between consecutive static positions (need at least 3)");
+  }
+  if (smallestEigenvalue(fit.axes) < 0.5 * o.min_spread) {
+    throw CalibrationError("degenerate rotations: all rotation axes are (nearly) parallel or coplanar, the gyro "
+                           "scale factors of the other axes are not observable");
+  }
+}
+
+// Each IMU's gyroscope, weighted by the noise of the static segments.
+void fitGyroscopes(const CalibrationSession& s, double dt, const detail::EarthRate& earth, Fit& fit) {
+  const int imus = static_cast<int>(s.imu.size());
+  std::vector<double> dir_sig;
+  std::vector<double> arw;
+  for (const StaticStats* p : fit.pos) {
+    for (int j = 0; j < imus; ++j) {
+      dir_sig.push_back(p->accel_sigma[j] / std::sqrt(static_cast<double>(p->samples[j])) / s.gravity);
+      arw.push_back(p->gyro_sigma[j] * std::sqrt(dt));
+    }
+  }
+  const double dsig = detail::median(dir_sig) * std::max(1.0, fit.accel.sigma) / std::sqrt(static_cast<double>(imus));
+  fit.gyro.clear();
+  for (int j = 0; j < imus; ++j) {
+    fit.gyro.push_back(detail::fitGyroscope(j, fit.pos, fit.accel.up, fit.rot[j], dsig, detail::median(arw), earth));
+  }
+}
+
+// Flags the positions and rotations whose worst gyroscope residual stands out; true if any.
+bool flagGyroOutliers(const Fit& fit, const CalibrationOptions& o, Positions& p) {
+  bool changed = false;
+  std::vector<double> worst(fit.used.size(), 0.0), worst_rot(fit.axes.size(), 0.0);
+  for (const auto& g : fit.gyro) {
+    for (std::size_t k = 0; k < fit.used.size(); ++k) worst[k] = std::max(worst[k], g.static_normalized[k]);
+    for (std::size_t k = 0; k < fit.axes.size(); ++k) worst_rot[k] = std::max(worst_rot[k], g.rotation_normalized[k]);
+  }
+  const double gmed = std::max(detail::median(worst), 1.0), rmed = std::max(detail::median(worst_rot), 1.0);
+  for (std::size_t k = 0; k < fit.used.size(); ++k) {
+    if (worst[k] > o.outlier_factor * gmed) {
+      p.flags[fit.used[k]] = "gyroscope residual " + std::to_string(worst[k] / gmed) + " x the median: rotating while labelled static";
+      changed = true;
+    }
+  }
+  for (int a = 0; a < p.size(); ++a) {
+    if (fit.rot_index[a] >= 0 && worst_rot[fit.rot_index[a]] > o.outlier_factor * rmed) {
+      p.rot_flags[a] = "rotation residual " + std::to_string(worst_rot[fit.rot_index[a]] / rmed) + " x the median";
+      changed = true;
+    }
+  }
+  return changed;
+}
+
+// The estimate and its quality from the final fit.
+void reportEstimate(const CalibrationSession& s, const Positions& p, const Fit& fit, CalibrationResult& res) {
+  const int imus = static_cast<int>(s.imu.size()), ref = s.reference_imu;
+  res.estimate.reference_imu = ref;
+  res.estimate.imus.resize(imus);
+  for (int j = 0; j < imus; ++j) {
+    res.estimate.names.push_back(j < static_cast<int>(s.imu_names.size()) ? s.imu_names[j] : "IMU" + std::to_string(j));
+    setTriad(res.estimate.imus[j].accel, fit.accel.k[j], fit.accel.theta[j], fit.accel.bias[j], j == ref);
+    setTriad(res.estimate.imus[j].gyro, fit.gyro[j].k, fit.gyro[j].theta, fit.gyro[j].bias, j == ref);
+    res.accel_std.push_back(fit.accel.std[j]);
+    res.gyro_std.push_back(fit.gyro[j].std);
+  }
+  int normals = 0;
+  for (int i : fit.used) normals += p.st[i].has_normal ? 1 : 0;
+  res.frame_from_normals = normals >= 3;
+  if (!res.frame_from_normals) {
+    res.warnings.push_back("no face normals: the array frame is the reference accelerometer triad (its "
+                           "non-orthogonality is not observable and is reported as 0)");
+  }
+  res.used_positions = static_cast<int>(fit.used.size());
+  res.accel_sigma = fit.accel.sigma;
+  for (const auto& g : fit.gyro) res.gyro_sigma = std::max(res.gyro_sigma, g.sigma);
+}
+
+// Per static position: its flags and residuals.
+void reportPositions(const CalibrationSession& s, const Positions& p, const Fit& fit, CalibrationResult& res) {
+  const int n = p.size(), imus = static_cast<int>(s.imu.size());
+  for (int i = 0; i < n; ++i) {
+    PositionReport r;
+    r.segment = p.st[i].segment;
+    r.start = toSeconds(s.segments[r.segment].start);
+    r.end = toSeconds(s.segments[r.segment].end);
+    r.flag = p.flags[i];
+    r.rotation_flag = i + 1 < n ? p.rot_flags[i] : "";
+    const auto it = std::find(fit.used.begin(), fit.used.end(), i);
+    if (it != fit.used.end()) {
+      const std::size_t k = static_cast<std::size_t>(it - fit.used.begin());
+      r.accel_rms = fit.accel.rms[k];
+      double g2 = 0.0, r2 = 0.0;
+      for (const auto& g : fit.gyro) {
+        g2 += g.static_rms[k] * g.static_rms[k] / imus;
+        if (fit.rot_index[i] >= 0) r2 += g.rotation_rms[fit.rot_index[i]] * g.rotation_rms[fit.rot_index[i]] / imus;
+      }
+      r.gyro_rms = std::sqrt(g2);
+      r.rotation_rms = std::sqrt(r2);
+    }
+    if (fit.rot_index[i] >= 0) ++res.used_rotations;
+    else if (i + 1 < n && r.rotation_flag.empty()) r.rotation_flag = "not used (a neighbouring position is flagged)";
+    res.positions.push_back(r);
+  }
+}
+
+}  // namespace
+
+// Fits, flags outliers and fits again, at most five times.
+CalibrationResult calibrateArray(const CalibrationSession& s, const CalibrationOptions& o) {
+  validate(s);
+  const double dt = 1.0 / s.imu_rate_hz;
+  Positions p = staticPositions(s, o);
   const detail::EarthRate earth{s.has_latitude ? nav::wgs84::kOmegaIe * std::sin(s.latitude) : 0.0,
                                 nav::wgs84::kOmegaIe * (s.has_latitude ? std::cos(s.latitude) : 1.0) / std::sqrt(2.0)};
   CalibrationResult res;
-  detail::AccelFit accel;
-  std::vector<detail::GyroFit> gyro;
-  std::vector<int> used, rot_index(n, -1);
+  Fit fit;
+  fit.rot_index.assign(p.size(), -1);
   for (int iteration = 0;; ++iteration) {
-    used.clear();
-    std::vector<const StaticStats*> pos;
-    std::vector<Vector3d> dirs;
-    int normals = 0;
-    for (int i = 0; i < n; ++i) {
-      if (!flags[i].empty()) continue;
-      used.push_back(i);
-      pos.push_back(&st[i]);
-      dirs.push_back(st[i].accel[ref]);
-      normals += st[i].has_normal ? 1 : 0;
-    }
-    const int need = normals == static_cast<int>(used.size()) ? std::min(6, o.min_positions) : o.min_positions;
-    if (static_cast<int>(used.size()) < need) {
-      throw CalibrationError("too few usable static positions: " + std::to_string(used.size()) + " of " +
-                             std::to_string(n) + " (need at least " + std::to_string(need) + ")" +
-                             flaggedSummary(st, flags, s));
-    }
-    const double spread = smallestEigenvalue(dirs);
-    if (spread < o.min_spread) {
-      throw CalibrationError("degenerate orientations: the gravity directions of the static positions lie (nearly) in a "
-                             "plane or on a line (smallest eigenvalue of mean(u u^T) " + std::to_string(spread) +
-                             ", need >= " + std::to_string(o.min_spread) + "); tilt the array out of that plane");
-    }
-    accel = detail::fitAccelerometers(pos, ref, s.gravity, s.normal_std);
-    bool changed = false;
-    const double med = std::max(detail::median(accel.normalized), 1.0);
-    for (std::size_t p = 0; p < used.size(); ++p) {
-      if (accel.normalized[p] > o.outlier_factor * med) {
-        flags[used[p]] = "accelerometer residual " + std::to_string(accel.normalized[p] / med) +
-                         " x the median: disturbed or moving";
-        changed = true;
-      }
-    }
+    selectPositions(s, o, p, fit);
+    fit.accel = detail::fitAccelerometers(fit.pos, s.reference_imu, s.gravity, s.normal_std);
+    bool changed = flagAccelOutliers(fit, o, p);
     if (changed && iteration < 4) continue;
-
-    std::vector<std::vector<detail::Rotation>> rot(imus);
-    std::vector<Vector3d> axes;
-    std::fill(rot_index.begin(), rot_index.end(), -1);
-    for (std::size_t p = 0; p + 1 < used.size(); ++p) {
-      const int a = used[p], b = used[p + 1];
-      if (b != a + 1 || !rot_flags[a].empty()) continue;
-      const Timestamp t0 = s.segments[st[a].segment].end, t1 = s.segments[st[b].segment].start;
-      rot_index[a] = static_cast<int>(rot[0].size());
-      for (int j = 0; j < imus; ++j) {
-        rot[j].push_back({static_cast<int>(p), static_cast<int>(p + 1), detail::gyroRun(s.imu[j], t0, t1, dt)});
-      }
-      Vector3d angle = Vector3d::Zero();
-      const detail::GyroRun& r = rot[ref].back().run;
-      for (std::size_t i = 0; i < r.w.size(); ++i) angle += (r.w[i] - st[a].gyro[ref]) * r.dt[i];
-      axes.push_back(angle);
-    }
-    if (axes.size() < 3) {
-      throw CalibrationError("gyroscopes: only " + std::to_string(axes.size()) +
-                             " usable rotations between consecutive static positions (need at least 3)");
-    }
-    if (smallestEigenvalue(axes) < 0.5 * o.min_spread) {
-      throw CalibrationError("degenerate rotations: all rotation axes are (nearly) parallel or coplanar, the gyro "
-                             "scale factors of the other axes are not observable");
-    }
-    std::vector<double> dir_sig;
-    std::vector<double> arw;
-    for (const StaticStats* p : pos) {
-      for (int j = 0; j < imus; ++j) {
-        dir_sig.push_back(p->accel_sigma[j] / std::sqrt(static_cast<double>(p->samples[j])) / s.gravity);
-        arw.push_back(p->gyro_sigma[j] * std::sqrt(dt));
-      }
-    }
-    const double dsig = detail::median(dir_sig) * std::max(1.0, accel.sigma) / std::sqrt(static_cast<double>(imus));
-    gyro.clear();
-    for (int j = 0; j < imus; ++j) gyro.push_back(detail::fitGyroscope(j, pos, accel.up, rot[j], dsig, detail::median(arw), earth));
-
-    std::vector<double> worst(used.size(), 0.0), worst_rot(axes.size(), 0.0);
-    for (const auto& g : gyro) {
-      for (std::size_t p = 0; p < used.size(); ++p) worst[p] = std::max(worst[p], g.static_normalized[p]);
-      for (std::size_t k = 0; k < axes.size(); ++k) worst_rot[k] = std::max(worst_rot[k], g.rotation_normalized[k]);
-    }
-    const double gmed = std::max(detail::median(worst), 1.0), rmed = std::max(detail::median(worst_rot), 1.0);
-    for (std::size_t p = 0; p < used.size(); ++p) {
-      if (worst[p] > o.outlier_factor * gmed) {
-        flags[used[p]] = "gyroscope residual " + std::to_string(worst[p] / gmed) + " x the median: rotating while labelled static";
-        changed = true;
-      }
-    }
-    for (int a = 0; a < n; ++a) {
-      if (rot_index[a] >= 0 && worst_rot[rot_index[a]] > o.outlier_factor * rmed) {
-        rot_flags[a] = "rotation residual " + std::to_string(worst_rot[rot_index[a]] / rmed) + " x the median";
-        changed = true;
-      }
-    }
+    selectRotations(s, o, p, dt, fit);
+    fitGyroscopes(s, dt, earth, fit);
+    changed = flagGyroOutliers(fit, o, p) || changed;
     if (!changed) break;
     if (iteration >= 4) {
       res.warnings.push_back("outlier rejection did not settle after 5 passes");
       break;
     }
   }
-
-  res.estimate.reference_imu = ref;
-  res.estimate.imus.resize(imus);
-  for (int j = 0; j < imus; ++j) {
-    res.estimate.names.push_back(j < static_cast<int>(s.imu_names.size()) ? s.imu_names[j] : "IMU" + std::to_string(j));
-    setTriad(res.estimate.imus[j].accel, accel.k[j], accel.theta[j], accel.bias[j], j == ref);
-    setTriad(res.estimate.imus[j].gyro, gyro[j].k, gyro[j].theta, gyro[j].bias, j == ref);
-    res.accel_std.push_back(accel.std[j]);
-    res.gyro_std.push_back(gyro[j].std);
-  }
-  int normals = 0;
-  for (int i : used) normals += st[i].has_normal ? 1 : 0;
-  res.frame_from_normals = normals >= 3;
-  if (!res.frame_from_normals) {
-    res.warnings.push_back("no face normals: the array frame is the reference accelerometer triad (its "
-                           "non-orthogonality is not observable and is reported as 0)");
-  }
-  res.used_positions = static_cast<int>(used.size());
-  res.accel_sigma = accel.sigma;
-  for (const auto& g : gyro) res.gyro_sigma = std::max(res.gyro_sigma, g.sigma);
-  for (int i = 0; i < n; ++i) {
-    PositionReport r;
-    r.segment = st[i].segment;
-    r.start = toSeconds(s.segments[r.segment].start);
-    r.end = toSeconds(s.segments[r.segment].end);
-    r.flag = flags[i];
-    r.rotation_flag = i + 1 < n ? rot_flags[i] : "";
-    const auto it = std::find(used.begin(), used.end(), i);
-    if (it != used.end()) {
-      const std::size_t p = static_cast<std::size_t>(it - used.begin());
-      r.accel_rms = accel.rms[p];
-      double g2 = 0.0, r2 = 0.0;
-      for (const auto& g : gyro) {
-        g2 += g.static_rms[p] * g.static_rms[p] / imus;
-        if (rot_index[i] >= 0) r2 += g.rotation_rms[rot_index[i]] * g.rotation_rms[rot_index[i]] / imus;
-      }
-      r.gyro_rms = std::sqrt(g2);
-      r.rotation_rms = std::sqrt(r2);
-    }
-    if (rot_index[i] >= 0) ++res.used_rotations;
-    else if (i + 1 < n && r.rotation_flag.empty()) r.rotation_flag = "not used (a neighbouring position is flagged)";
-    res.positions.push_back(r);
-  }
+  reportEstimate(s, p, fit, res);
+  reportPositions(s, p, fit, res);
   return res;
 }
 
