@@ -49,7 +49,7 @@ std::vector<Variant> variants() {
   return out;
 }
 
-std::unique_ptr<detail::SigmaPointFilter> make(const Variant& v, bool closed_form) {
+std::unique_ptr<SigmaPointFilter> make(const Variant& v, bool closed_form) {
   if (v.ckf) {
     CkfParams c;
     c.closed_form_linear_update = closed_form;

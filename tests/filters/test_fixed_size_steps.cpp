@@ -14,7 +14,7 @@ using namespace imanav::filters;
 
 namespace {
 
-std::unique_ptr<detail::SigmaPointFilter> makeFilter(const std::string& kind) {
+std::unique_ptr<SigmaPointFilter> makeFilter(const std::string& kind) {
   if (kind == "ukf") return std::make_unique<Ukf>();
   return std::make_unique<Ckf>();
 }

@@ -14,7 +14,7 @@ TEST_CASE("UKF weights sum to one; the paper's printed W0(m) does not", "[ukf]")
     for (int n = 1; n <= kMaxState; ++n) {
       UkfParams p;
       p.alpha = alpha;
-      detail::SigmaLayout l;
+      SigmaLayout l;
       REQUIRE(Ukf::layoutFor(p, n, l));
       INFO("alpha " << alpha << " n " << n);
       const double lambda = alpha * alpha * 3.0 - n;  // kappa = 3 - n
@@ -34,7 +34,7 @@ TEST_CASE("UKF weights sum to one; the paper's printed W0(m) does not", "[ukf]")
 }
 
 TEST_CASE("UKF centre weights turn negative as the paper's kappa = 3 - n shrinks", "[ukf]") {
-  detail::SigmaLayout l;
+  SigmaLayout l;
   REQUIRE(Ukf::layoutFor(UkfParams{}, 4, l));
   CHECK_THAT(l.wm(0), WithinAbs(-1.0 / 3.0, 1e-15));
   CHECK_THAT(l.wc(0), WithinAbs(5.0 / 3.0, 1e-15));

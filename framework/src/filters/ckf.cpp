@@ -6,13 +6,13 @@
 
 namespace imanav::filters {
 
-Ckf::Ckf(const CkfParams& params) : detail::SigmaPointFilter(params.checks), params_(params) {
+Ckf::Ckf(const CkfParams& params) : SigmaPointFilter(params.checks), params_(params) {
   const char* why = params_.validate();
   if (*why) throw std::invalid_argument(std::string("CkfParams: ") + why);
 }
 
 FilterStatus Ckf::configure(int n) {
-  detail::SigmaLayout layout;
+  SigmaLayout layout;
   layout.gamma = std::sqrt(static_cast<double>(n));
   layout.center = false;
   layout.wm.setConstant(2 * n, 0.5 / n);

@@ -1,11 +1,11 @@
-#include "imanav/filters/detail/sigma_point_filter.hpp"
+#include "imanav/filters/sigma_point_filter.hpp"
 
 #include <type_traits>
 #include <utility>
 
 #include "imanav/filters/detail/small_cholesky.hpp"
 
-namespace imanav::filters::detail {
+namespace imanav::filters {
 namespace {
 
 // Types of one step for a state of compile-time size N: fixed-size for a
@@ -57,7 +57,7 @@ void drawPoints(const Vec& x, const Factor& L, const SigmaLayout& layout, SigmaM
 // pass over the whole matrix first: the usual case).
 template <class A>
 int firstNonFiniteColumn(const A& a) {
-  if (allFiniteFast(a)) return -1;
+  if (detail::allFiniteFast(a)) return -1;
   for (Eigen::Index k = 0; k < a.cols(); ++k)
     if (!a.col(k).allFinite()) return static_cast<int>(k);
   return 0;
@@ -192,10 +192,10 @@ void gainFromFactor(const Factor& L, Gain& K) {
 // positive definite.
 template <class Matrix>
 bool symmetricFactor(Matrix& P, Matrix& L) {
-  if (!allFiniteFast(P)) return false;
-  symmetrize(P);
+  if (!detail::allFiniteFast(P)) return false;
+  detail::symmetrize(P);
   L = P;
-  return choleskyLowerInPlace(L);
+  return detail::choleskyLowerInPlace(L);
 }
 
 FilterStatus badSigmaPoint(int k) {
@@ -237,7 +237,7 @@ FilterStatus SigmaPointFilter::stateSquareRoot(LowerFactor& L) {
     return FilterStatus::success();
   }
   L = P_;  // lower-triangular square root (paper, below eq. 9)
-  if (!choleskyLowerInPlace(L))
+  if (!detail::choleskyLowerInPlace(L))
     return FilterStatus::error(StatusCode::NumericalFailure, "Cholesky of P failed");
   return FilterStatus::success();
 }
@@ -397,7 +397,7 @@ template <int N, int M, class Vec, class Mat, class Gain>
 FilterStatus SigmaPointFilter::diagonalMoments(const MeasVector& d, const MeasMatrix& R, Vec& zhat, Mat& S,
                                                Mat& s_factor, Gain& Pxz) {
   const int n = n_;
-  if (!allFiniteFast(d)) return badMeasuredPoint(0);
+  if (!detail::allFiniteFast(d)) return badMeasuredPoint(0);
   const typename StateShape<N>::Matrix P = P_;
   zhat = d.cwiseProduct(x_);
   for (int j = 0; j < n; ++j) {
@@ -439,4 +439,4 @@ FilterStatus SigmaPointFilter::update(const MeasurementModel& model, const MeasV
 
 double SigmaPointFilter::lastNis() const { return nu_.size() == 0 ? 0.0 : nis_; }
 
-}  // namespace imanav::filters::detail
+}  // namespace imanav::filters

@@ -50,7 +50,7 @@ FilterStatus SrUkf::reset(const StateVector& x0, const StateMatrix& P0) {
   FilterStatus s = checks_.stateAndCovariance(x0, P0);
   if (!s.ok()) return s;
   const int n = static_cast<int>(x0.size());
-  detail::SigmaLayout layout;
+  SigmaLayout layout;
   if (!Ukf::layoutFor(asUkf(params_), n, layout))
     return FilterStatus::error(StatusCode::NumericalFailure,
                                "srukf: n + kappa must be > 0 (n = %d)", n);

@@ -13,12 +13,12 @@ const char* UkfParams::validate() const {
   return checks.validate();
 }
 
-Ukf::Ukf(const UkfParams& params) : detail::SigmaPointFilter(params.checks), params_(params) {
+Ukf::Ukf(const UkfParams& params) : SigmaPointFilter(params.checks), params_(params) {
   const char* why = params_.validate();
   if (*why) throw std::invalid_argument(std::string("UkfParams: ") + why);
 }
 
-bool Ukf::layoutFor(const UkfParams& p, int n, detail::SigmaLayout& out) {
+bool Ukf::layoutFor(const UkfParams& p, int n, SigmaLayout& out) {
   const double kappa = p.kappa ? *p.kappa : 3.0 - n;
   const double a2 = p.alpha * p.alpha;
   const double lambda = a2 * (n + kappa) - n;
@@ -37,7 +37,7 @@ bool Ukf::layoutFor(const UkfParams& p, int n, detail::SigmaLayout& out) {
 }
 
 FilterStatus Ukf::configure(int n) {
-  detail::SigmaLayout layout;
+  SigmaLayout layout;
   if (!layoutFor(params_, n, layout))
     return FilterStatus::error(StatusCode::NumericalFailure,
                                "ukf: n + kappa must be > 0 (n = %d)", n);

@@ -1,7 +1,7 @@
 #pragma once
 // Cubature Kalman filter (Arasaratnam & Haykin 2009): third-degree
 // spherical-radial rule, 2n points x +/- sqrt(n) L_j with equal weights 1/(2n).
-#include "imanav/filters/detail/sigma_point_filter.hpp"
+#include "imanav/filters/sigma_point_filter.hpp"
 
 namespace imanav::filters {
 
@@ -14,7 +14,7 @@ struct CkfParams {
   const char* validate() const { return checks.validate(); }
 };
 
-class Ckf : public detail::SigmaPointFilter {
+class Ckf : public SigmaPointFilter {
  public:
   // Throws std::invalid_argument if params.validate() fails.
   explicit Ckf(const CkfParams& params = {});

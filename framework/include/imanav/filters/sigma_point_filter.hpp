@@ -2,13 +2,13 @@
 // Additive-noise sigma-point Kalman filter: the algorithm of the paper's
 // eqs. (9)-(20), parameterised by the sigma-point spread and weights. The UKF
 // (2n+1 scaled points) and the CKF (2n cubature points) only choose those.
+// The base of sigma-point filters of this kind: a derived filter sets
+// layout_ in its configure(n).
 #include "imanav/filters/detail/covariance_filter.hpp"
 
 namespace imanav::filters {
 
 using SigmaWeights = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxSigma, 1>;
-
-namespace detail {
 
 // Point layout: with a centre, column 0 is x and columns 1..n / n+1..2n are
 // x +/- gamma L_j; without, columns 0..n-1 / n..2n-1 are x +/- gamma L_j.
@@ -28,7 +28,7 @@ struct SigmaLayout {
   bool psd_fallback = true;
 };
 
-class SigmaPointFilter : public CovarianceFilter {
+class SigmaPointFilter : public detail::CovarianceFilter {
  public:
   FilterStatus predict(const ProcessModel& model, const StateMatrix& Q, double dt) override;
   FilterStatus update(const MeasurementModel& model, const MeasVector& z,
@@ -78,5 +78,4 @@ class SigmaPointFilter : public CovarianceFilter {
   double nis_ = 0.0;  // of the last update, from the Cholesky factor of S
 };
 
-}  // namespace detail
 }  // namespace imanav::filters

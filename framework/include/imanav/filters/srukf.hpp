@@ -8,7 +8,7 @@
 #include <optional>
 
 #include "imanav/filters/detail/input_checks.hpp"
-#include "imanav/filters/detail/sigma_point_filter.hpp"
+#include "imanav/filters/sigma_point_filter.hpp"
 #include "imanav/filters/filter.hpp"
 
 namespace imanav::filters {
@@ -65,7 +65,7 @@ class SrUkf : public Filter {
   bool centreTerm(Mat& L, Vec& v);
 
   SrUkfParams params_;
-  detail::SigmaLayout layout_;
+  SigmaLayout layout_;
   detail::InputChecks checks_;
   int n_ = 0;
   long fallbacks_ = 0;

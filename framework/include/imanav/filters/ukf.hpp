@@ -3,7 +3,7 @@
 // with the standard (Wan & van der Merwe) mean weight W0(m) = lambda/(n+lambda).
 #include <optional>
 
-#include "imanav/filters/detail/sigma_point_filter.hpp"
+#include "imanav/filters/sigma_point_filter.hpp"
 
 namespace imanav::filters {
 
@@ -34,7 +34,7 @@ struct UkfParams {
   const char* validate() const;
 };
 
-class Ukf : public detail::SigmaPointFilter {
+class Ukf : public SigmaPointFilter {
  public:
   // Throws std::invalid_argument if params.validate() fails.
   explicit Ukf(const UkfParams& params = {});
@@ -44,7 +44,7 @@ class Ukf : public detail::SigmaPointFilter {
 
   // Sigma-point spread and weights for dimension n (paper, below eq. 12).
   // Returns false if n + kappa <= 0.
-  static bool layoutFor(const UkfParams& params, int n, detail::SigmaLayout& out);
+  static bool layoutFor(const UkfParams& params, int n, SigmaLayout& out);
 
  protected:
   FilterStatus configure(int n) override;
