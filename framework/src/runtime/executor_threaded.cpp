@@ -418,6 +418,62 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
     return low;
   }
 
+  // Waits, holding `lock` on `inbox`, until the channel with the earliest
+  // message is safe to take and returns its index; -2 once every input has
+  // ended. An abort returns at once (-1, or a channel found before it).
+  int waitForInput(int i, Inbox& inbox, std::unique_lock<std::mutex>& lock, Timestamp& published) {
+    int pick = -1;
+    for (;;) {
+      if (shouldAbort()) break;
+      pick = -1;
+      bool all_done = true;
+      Timestamp best = kEnd;
+      for (std::size_t k = 0; k < inbox.channels.size(); ++k) {
+        const Channel& ch = inbox.channels[k];
+        if (!ch.ring.empty()) {
+          all_done = false;
+          const Timestamp t = header(ch.ring.front()).t;
+          if (pick < 0 || t < best) best = t, pick = static_cast<int>(k);
+        } else if (!ch.closed && ch.watermark != kEnd) {
+          all_done = false;
+        }
+      }
+      if (all_done) {
+        pick = -2;
+        break;
+      }
+      if (pick >= 0) {
+        // A feedback message stamped t precedes ordinary inputs stamped
+        // > t: the channel is safe once everything before `best` is known.
+        bool safe = true;
+        for (std::size_t k = 0; k < inbox.channels.size(); ++k) {
+          const Channel& ch = inbox.channels[k];
+          const Timestamp needed = ch.feedback ? best - 1 : best;
+          if (ch.ring.empty() && !ch.closed && ch.watermark < needed) {
+            safe = false;
+            break;
+          }
+        }
+        if (safe) break;
+      }
+      // Before waiting, tell consumers what can no longer come from this
+      // node, so that a loop closed through a feedback input moves on.
+      if (const Timestamp bound = ordinaryBound(inbox); bound > published) {
+        published = bound;
+        inbox.promised = std::max(inbox.promised, bound);
+        lock.unlock();
+        publish(i, bound, false);
+        lock.lock();
+        continue;
+      }
+      inbox.consumer_waiting = true;
+      inbox.changed.notify_all();
+      inbox.changed.wait(lock);
+      inbox.consumer_waiting = false;
+    }
+    return pick;
+  }
+
   void runNode(int i, RunStats& stats) {
     NodeInstance& n = graph_->nodes()[i];
     Inbox& inbox = *inboxes_[i];
@@ -431,54 +487,7 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
       int notice = 0, notice_port = 0, notice_channel = 0;
       {
         std::unique_lock lock(inbox.mutex);
-        for (;;) {
-          if (shouldAbort()) break;
-          pick = -1;
-          bool all_done = true;
-          Timestamp best = kEnd;
-          for (std::size_t k = 0; k < inbox.channels.size(); ++k) {
-            const Channel& ch = inbox.channels[k];
-            if (!ch.ring.empty()) {
-              all_done = false;
-              const Timestamp t = header(ch.ring.front()).t;
-              if (pick < 0 || t < best) best = t, pick = static_cast<int>(k);
-            } else if (!ch.closed && ch.watermark != kEnd) {
-              all_done = false;
-            }
-          }
-          if (all_done) {
-            pick = -2;
-            break;
-          }
-          if (pick >= 0) {
-            // A feedback message stamped t precedes ordinary inputs stamped
-            // > t: the channel is safe once everything before `best` is known.
-            bool safe = true;
-            for (std::size_t k = 0; k < inbox.channels.size(); ++k) {
-              const Channel& ch = inbox.channels[k];
-              const Timestamp needed = ch.feedback ? best - 1 : best;
-              if (ch.ring.empty() && !ch.closed && ch.watermark < needed) {
-                safe = false;
-                break;
-              }
-            }
-            if (safe) break;
-          }
-          // Before waiting, tell consumers what can no longer come from this
-          // node, so that a loop closed through a feedback input moves on.
-          if (const Timestamp bound = ordinaryBound(inbox); bound > published) {
-            published = bound;
-            inbox.promised = std::max(inbox.promised, bound);
-            lock.unlock();
-            publish(i, bound, false);
-            lock.lock();
-            continue;
-          }
-          inbox.consumer_waiting = true;
-          inbox.changed.notify_all();
-          inbox.changed.wait(lock);
-          inbox.consumer_waiting = false;
-        }
+        pick = waitForInput(i, inbox, lock, published);
         if (pick != -1) notice = takeNotice(inbox, notice_port, notice_channel);
         if (pick >= 0) {
           Channel& ch = inbox.channels[pick];
