@@ -8,8 +8,8 @@
 #include <optional>
 
 #include "imanav/filters/detail/input_checks.hpp"
-#include "imanav/filters/sigma_point_filter.hpp"
 #include "imanav/filters/filter.hpp"
+#include "imanav/filters/sigma_point_filter.hpp"
 
 namespace imanav::filters {
 
