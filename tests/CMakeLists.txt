@@ -24,8 +24,12 @@ function(imanav_add_test_area area)
     PROPERTIES TIMEOUT 600)
 endfunction()
 
+# Counts heap allocations (operator new and malloc) in the hot-path tests.
+add_library(imanav_alloc_counter OBJECT alloc_counter.cpp)
+
 imanav_add_test_area(nav LIBS imanav::nav)
 imanav_add_test_area(filters LIBS imanav::filters)
+target_sources(test_filters PRIVATE $<TARGET_OBJECTS:imanav_alloc_counter>)
 imanav_add_test_area(runtime LIBS imanav::core imanav::nav yaml-cpp)
 add_test(NAME plugins_doc_current
   COMMAND ${CMAKE_COMMAND} -DIMANAV=$<TARGET_FILE:imanav> -DDOC=${PROJECT_SOURCE_DIR}/docs/plugins.md
@@ -48,7 +52,13 @@ if(TARGET test_runtime)
     IMANAV_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/plugins"
     IMANAV_BUILTIN_PLUGIN_DIR="${IMANAV_PLUGIN_OUTPUT_DIR}")
 endif()
-imanav_add_test_area(fusion LIBS imanav::fusion)
+imanav_add_test_area(fusion LIBS imanav::fusion imanav::core)
+if(TARGET test_fusion)
+  # The estimators are made as every node makes them: filter plugins by name.
+  add_dependencies(test_fusion ukf ekf ckf srukf)
+  target_sources(test_fusion PRIVATE $<TARGET_OBJECTS:imanav_alloc_counter>)
+  target_compile_definitions(test_fusion PRIVATE IMANAV_BUILTIN_PLUGIN_DIR="${IMANAV_PLUGIN_OUTPUT_DIR}")
+endif()
 add_subdirectory(conformance)
 imanav_add_test_area(calibration LIBS imanav::calibration)
 add_test(NAME calibration_cli
@@ -63,6 +73,7 @@ endif()
 imanav_add_test_area(layers LIBS imanav::core imanav::nav)
 if(TARGET test_layers)
   add_dependencies(test_layers imanav imanav_builtin_plugins)
+  target_sources(test_layers PRIVATE $<TARGET_OBJECTS:imanav_alloc_counter>)
   target_compile_definitions(test_layers PRIVATE IMANAV_BUILTIN_PLUGIN_DIR="${IMANAV_PLUGIN_OUTPUT_DIR}")
 endif()
 

@@ -52,7 +52,7 @@ nodes:
     params: {imu_count: "${imus}", fault_detection: false}
   faithful_ima:
     plugin: ima_compensation
-    params: {imu_count: "${imus}", eq22: literal, offset: hold, fault_detection: false}
+    params: {imu_count: "${imus}", eq22: as_printed, offset: hold, fault_detection: false}
   three_layer_faithful:
     plugin: joint_filter
     params: {imu_count: "${imus}", mode: faithful}

@@ -1,11 +1,11 @@
-# GPS + IMA, the three layers inside one `three_layer` node (ThreeLayerEngine),
-# closed loop; `--set nodes.three_layer.params.mode=faithful` for the literal
+# GPS + IMA, the three layers inside one `three_layer_engine` node (ThreeLayerEngine),
+# closed loop; `--set nodes.three_layer.params.mode=faithful` for the faithful
 # reading. Same numbers as the layered graph three_layer.yaml (tests/layers).
 include: base.yaml
 graph: paper-three-layer-engine
 nodes:
   three_layer:
-    plugin: three_layer
+    plugin: three_layer_engine
     params: {imu_count: "${imus}", mode: closed_loop}
 connections:
   - sim.truth -> three_layer.init

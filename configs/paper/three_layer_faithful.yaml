@@ -1,9 +1,9 @@
-# The three-layer fusion read literally (docs/paper-mapping.md), as layer
+# The three-layer fusion, faithful reading (docs/paper-mapping.md), as layer
 # nodes: open loop (no feedback), eq. (22) over s != reference, the eq. (21)
 # offset held between fixes (eq. 23), 6-state joint filter (eq. 24).
 # The paper has no fault detection (sec. IV, future work); in open loop the
 # relative errors grow until the NIS test excludes healthy IMUs
-# (docs/layers.md), so it is off for the literal reading.
+# (docs/layers.md), so it is off for the faithful reading.
 include: base.yaml
 graph: paper-three-layer-faithful
 nodes:
@@ -17,7 +17,7 @@ nodes:
     params: {imu_index: "{i+1}"}
   faithful_ima:
     plugin: ima_compensation
-    params: {imu_count: "${imus}", eq22: literal, offset: hold, fault_detection: false}
+    params: {imu_count: "${imus}", eq22: as_printed, offset: hold, fault_detection: false}
   three_layer_faithful:
     plugin: joint_filter
     params: {imu_count: "${imus}", mode: faithful}

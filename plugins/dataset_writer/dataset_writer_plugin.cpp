@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "imanav/nodes/conversions.hpp"
 #include "imanav/nav/io/dataset_meta_yaml.hpp"
 #include "imanav/nav/io/dataset_writer.hpp"
 #include "imanav/runtime/plugin.hpp"
@@ -138,23 +139,11 @@ class DatasetWriterNode final : public imanav::Node {
                                  " but the dataset has " + std::to_string(meta_.imu_count) +
                                  " IMUs (set the imu_count parameter when the first epoch is incomplete)");
       }
-      imanav::nav::ImuMeasurement m;
-      m.t = s.header.t;
-      m.imu_index = static_cast<int>(s.imu_index);
-      m.gyro = s.angular_rate;
-      m.accel = s.specific_force;
+      const imanav::nav::ImuMeasurement m = imanav::nodes::toMeasurement(s);
       if (m.imu_index == 0) imu_probe_.see(m.t);
       writer_->write(m);
     } else if (port == gnss_port_) {
-      const auto& g = std::get<imanav::GnssFix>(message);
-      imanav::nav::GnssMeasurement m;
-      m.t = g.header.t;
-      m.llh = g.llh;
-      m.vel_enu = g.vel_enu;
-      m.pos_std_enu = g.pos_std_enu;
-      m.vel_std_enu = g.vel_std_enu;
-      m.valid = g.valid;
-      m.has_velocity = g.has_velocity;
+      const imanav::nav::GnssMeasurement m = imanav::nodes::toMeasurement(std::get<imanav::GnssFix>(message));
       gnss_probe_.see(m.t);
       writer_->write(m);
     } else if (port == truth_imu_port_) {
@@ -162,10 +151,7 @@ class DatasetWriterNode final : public imanav::Node {
     } else if (port == truth_port_) {
       const auto& n = std::get<imanav::NavSolution>(message);
       imanav::nav::TruthSample s;
-      s.nav.t = n.header.t;
-      s.nav.q_nb = n.q_nb;
-      s.nav.vel_enu = n.vel_enu;
-      s.nav.llh = n.llh;
+      s.nav = imanav::nodes::toState(n);
       if (ideal_ && ideal_->header.t == n.header.t) {
         s.f_b = ideal_->specific_force;
         s.w_ib_b = ideal_->angular_rate;

@@ -24,7 +24,6 @@ namespace {
 namespace nav = imanav::nav;
 namespace fusion = imanav::fusion;
 namespace fn = imanav::nodes;
-using imanav::ConfigError;
 
 class ImaCompensationNode final : public imanav::Node {
  public:
@@ -45,12 +44,8 @@ class ImaCompensationNode final : public imanav::Node {
     fusion::CompensationLayerConfig c;
     c.imu_count = n_ = static_cast<int>(p.integer("imu_count"));
     reporter_.configure(producer_, log_, ctx.outputPort("health"), n_);
-    c.reference_imu = static_cast<int>(p.integer("reference_imu"));
-    if (c.reference_imu >= n_) {
-      throw ConfigError(p.where("reference_imu"), "node '" + id_ + "': reference_imu beyond imu_count",
-                        "reference_imu is an IMU index 0..imu_count-1");
-    }
-    c.compensation.eq22 = p.text("eq22") == "literal" ? fusion::Eq22Mode::kLiteral : fusion::Eq22Mode::kCentroid;
+    c.reference_imu = fn::referenceImu(ctx, n_);
+    c.compensation.eq22 = p.text("eq22") == "as_printed" ? fusion::Eq22Mode::kAsPrinted : fusion::Eq22Mode::kCentroid;
     c.compensation.offset = p.text("offset") == "hold" ? fusion::OffsetMode::kHoldRaw : fusion::OffsetMode::kFeedback;
     c.fault = fn::faultConfig(p);
     c.switch_reference = p.flag("switch_reference");
@@ -244,9 +239,9 @@ imanav::PluginDescriptor describe() {
   d.summary = "Layer 2: IMA fusion (eq. 22) and GNSS compensation (eqs. 21, 23)";
   auto& s = d.params;
   s.integer("imu_count").def(std::int64_t{5}).in(2, fusion::kMaxImus).help("IMUs in the array (S + 1); each epoch waits for all");
-  s.integer("reference_imu").def(std::int64_t{0}).in(0, fusion::kMaxImus - 1).help("reference IMU of layer 1 (sec. II.B)");
-  s.text("eq22").def(std::string("centroid")).oneOf({"centroid", "literal"})
-      .help("centroid: mean of all included solutions; literal: mean over s != reference of Y_s - X_s (docs/paper-mapping.md)");
+  fn::declareReferenceImuParam(s);
+  s.text("eq22").def(std::string("centroid")).oneOf({"centroid", "as_printed"})
+      .help("centroid: mean of all included solutions; as_printed: the printed eq. (22), mean over s != reference of Y_s - X_s (docs/paper-mapping.md)");
   s.text("offset").def(std::string("feedback")).oneOf({"feedback", "hold"})
       .help("feedback: dY only reported (the joint layer's feedback compensates); hold: eq. (23) with dY held between fixes");
   fn::declareFaultParams(s);

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "imanav/nodes/conversions.hpp"
 #include "imanav/runtime/plugin.hpp"
 #include "pipeline_metrics.hpp"
 #include "truth_buffer.hpp"
@@ -16,14 +17,7 @@ namespace imanav::metrics {
 
 namespace {
 
-nav::NavState toState(const NavSolution& n) {
-  nav::NavState s;
-  s.t = n.header.t;
-  s.q_nb = n.q_nb;
-  s.vel_enu = n.vel_enu;
-  s.llh = n.llh;
-  return s;
-}
+using nodes::toState;
 
 class Metrics final : public Node {
  public:

@@ -11,11 +11,12 @@
 
 #include "imanav/fusion/decisions.hpp"
 #include "imanav/nodes/epoch_joiner.hpp"
+#include "imanav/nodes/estimator_params.hpp"
 #include "imanav/runtime/plugin.hpp"
 
 namespace {
 
-using imanav::ConfigError;
+namespace fn = imanav::nodes;
 
 class ReferenceSelectorNode final : public imanav::Node {
  public:
@@ -28,11 +29,7 @@ class ReferenceSelectorNode final : public imanav::Node {
     select_port_ = ctx.inputPort("select");
     out_port_ = ctx.outputPort("reference");
     n_ = static_cast<int>(p.integer("imu_count"));
-    configured_ = static_cast<int>(p.integer("reference_imu"));
-    if (configured_ >= n_) {
-      throw ConfigError(p.where("reference_imu"), "node '" + id_ + "': reference_imu beyond imu_count",
-                        "reference_imu is an IMU index 0..imu_count-1");
-    }
+    configured_ = fn::referenceImu(ctx, n_);
   }
 
   void start() override {
@@ -105,7 +102,7 @@ imanav::PluginDescriptor describe() {
   d.summary = "Layer 1's reference IMU: passes on its solution, switches when layer 2 isolates it";
   auto& s = d.params;
   s.integer("imu_count").def(std::int64_t{5}).in(1, imanav::fusion::kMaxImus).help("IMUs in the array; each epoch waits for all");
-  s.integer("reference_imu").def(std::int64_t{0}).in(0, imanav::fusion::kMaxImus - 1).help("the reference at start");
+  fn::declareReferenceImuParam(s);
   d.ports = {
       imanav::PortSpec::inputs("nav", imanav::MessageType::Nav, "strapdown solution of every IMU; channel k = IMU k"),
       imanav::PortSpec::feedbackInput("select", imanav::MessageType::Nav,

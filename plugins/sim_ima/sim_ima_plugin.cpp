@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "imanav/nodes/array_calibration.hpp"
+#include "imanav/nodes/conversions.hpp"
 #include "imanav/nav/gnss_sim.hpp"
 #include "imanav/nav/imu_config.hpp"
 #include "imanav/nav/imu_noise.hpp"
@@ -121,16 +122,7 @@ class SimIma final : public imanav::SourceNode {
     ideal.angular_rate = s.w_ib_b;
     out.emit(truth_imu_port_, imanav::Message(ideal));
     if (next_fix_ < fixes_.size() && fixes_[next_fix_].t == t) {
-      const nav::GnssMeasurement& f = fixes_[next_fix_];
-      imanav::GnssFix g;
-      g.header = {t, next_fix_};
-      g.llh = f.llh;
-      g.vel_enu = f.vel_enu;
-      g.pos_std_enu = f.pos_std_enu;
-      g.vel_std_enu = f.vel_std_enu;
-      g.valid = f.valid;
-      g.has_velocity = f.has_velocity;
-      out.emit(gnss_port_, imanav::Message(g));
+      out.emit(gnss_port_, imanav::Message(src::toMessage(fixes_[next_fix_], next_fix_)));
       ++next_fix_;
     }
     ++k_;

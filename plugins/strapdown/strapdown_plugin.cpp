@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "imanav/nodes/array_calibration.hpp"
+#include "imanav/nodes/conversions.hpp"
 #include "imanav/nav/attitude.hpp"
 #include "imanav/nav/imu_config.hpp"
 #include "imanav/nav/strapdown.hpp"
@@ -65,11 +66,7 @@ class StrapdownNode final : public imanav::Node {
       warned_index_ = true;
       log_->warn("calibrating IMU {} samples with the errors of IMU {} (imu_index)", s.imu_index, imu_index_);
     }
-    nav::ImuMeasurement m;
-    m.t = s.header.t;
-    m.imu_index = static_cast<int>(s.imu_index);
-    m.gyro = s.angular_rate;
-    m.accel = s.specific_force;
+    nav::ImuMeasurement m = imanav::nodes::toMeasurement(s);
     if (calibrator_) m = calibrator_->apply(m);
     const nav::StrapdownStatus st = sd_.update(m);
     if (st != nav::StrapdownStatus::kUpdated && st != nav::StrapdownStatus::kPrimed) {
@@ -78,11 +75,9 @@ class StrapdownNode final : public imanav::Node {
     }
     const nav::NavState& x = sd_.state();
     imanav::NavSolution n;
-    n.header = {x.t, seq_++};
+    imanav::nodes::fillSolution(n, x);
+    n.header.seq = seq_++;
     n.producer = producer_;
-    n.q_nb = x.q_nb;
-    n.vel_enu = x.vel_enu;
-    n.llh = x.llh;
     n.flags = imanav::kNavHasAttitude;
     n.imus_used = 1;
     out.emit(nav_port_, imanav::Message(n));
@@ -139,12 +134,7 @@ class StrapdownNode final : public imanav::Node {
   }
 
   void initialize(const imanav::NavSolution& n) {
-    nav::NavState s;
-    s.t = n.header.t;
-    s.q_nb = n.q_nb;
-    s.vel_enu = n.vel_enu;
-    s.llh = n.llh;
-    sd_.initialize(s);
+    sd_.initialize(imanav::nodes::toState(n));
     log_->info("initialised from '{}' at {:.3f} s", n.producer.view(), n.header.t * 1e-9);
   }
 

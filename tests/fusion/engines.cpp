@@ -1,5 +1,10 @@
 #include "engines.hpp"
 
+#include <catch2/catch.hpp>
+
+#include "imanav/runtime/filter_factory.hpp"
+#include "imanav/runtime/plugin_registry.hpp"
+
 using namespace imanav;
 using namespace imanav::fusion;
 
@@ -14,10 +19,33 @@ void feedGnss(const Scenario& s, std::size_t k, std::size_t& gi, AddGnss&& add) 
 
 }  // namespace
 
-SingleImuConfig singleConfig(const nav::ImuNoiseModel& noise, FilterKind kind) {
+FilterFactory filterFactory(const std::string& plugin) {
+  static PluginRegistry registry;
+  static const bool loaded = [] {
+    std::vector<std::string> errors;
+    registry.loadDirectory(IMANAV_BUILTIN_PLUGIN_DIR, errors);
+    return errors.empty();
+  }();
+  REQUIRE(loaded);
+  return imanav::filterFactory(registry, plugin);
+}
+
+ThreeLayerConfig closedLoopPreset(const nav::ImuNoiseModel& noise, const std::string& filter) {
+  ThreeLayerConfig c = closedLoopConfig(noise);
+  c.local_filter = c.joint_filter = filterFactory(filter);
+  return c;
+}
+
+ThreeLayerConfig faithfulPreset(const nav::ImuNoiseModel& noise, const std::string& filter) {
+  ThreeLayerConfig c = faithfulConfig(noise);
+  c.local_filter = c.joint_filter = filterFactory(filter);
+  return c;
+}
+
+SingleImuConfig singleConfig(const nav::ImuNoiseModel& noise, const std::string& filter) {
   SingleImuConfig c;
   c.imu_noise = noise;
-  c.filter_factory = factoryFor(kind);
+  c.filter_factory = filterFactory(filter);
   return c;
 }
 
@@ -36,8 +64,8 @@ Errors runThreeLayer(const Scenario& s, const ThreeLayerConfig& config) {
   return runThreeLayer(s, engine);
 }
 
-Errors runSingle(const Scenario& s, FilterKind kind) {
-  SingleImuEngine engine(singleConfig(s.single_noise, kind));
+Errors runSingle(const Scenario& s, const std::string& filter) {
+  SingleImuEngine engine(singleConfig(s.single_noise, filter));
   engine.initialize(s.truth->front().nav);
   std::size_t gi = 0;
   return evaluate(s, [&](std::size_t k) -> const nav::NavState& {

@@ -22,9 +22,9 @@ TEST_CASE("fusion: GPS-aided IMA vs GPS, single IMU and virtual IMU over 5 seeds
     const Errors single = runSingle(s);
     const Errors imu0 = runArrayImu(s, 0);
     const Errors virt = runVirtual(s);
-    ThreeLayerEngine closed_engine(closedLoopConfig(s.array_noise));
+    ThreeLayerEngine closed_engine(closedLoopPreset(s.array_noise));
     const Errors closed = runThreeLayer(s, closed_engine);
-    const Errors faithful = runThreeLayer(s, faithfulConfig(s.array_noise));
+    const Errors faithful = runThreeLayer(s, faithfulPreset(s.array_noise));
     WARN("seed " << seed << " RMSE velocity [m/s] / horizontal position [m]:"
                  << "\n  GPS alone           " << gps.vel_rmse << " / " << gps.hpos_rmse
                  << "\n  single IMU (1/5 var) " << single.vel_rmse << " / " << single.hpos_rmse << "  ("
@@ -73,8 +73,8 @@ TEST_CASE("fusion: full 600 s paper flight, closed-loop IMA vs single IMU", "[fu
   const Scenario s = makeScenario(o);
   const Errors gps = gnssErrors(s);
   const Errors single = runSingle(s);
-  const Errors closed = runThreeLayer(s, closedLoopConfig(s.array_noise));
-  const Errors faithful = runThreeLayer(s, faithfulConfig(s.array_noise));
+  const Errors closed = runThreeLayer(s, closedLoopPreset(s.array_noise));
+  const Errors faithful = runThreeLayer(s, faithfulPreset(s.array_noise));
   WARN("600 s seed 11 RMSE velocity / horizontal: GPS " << gps.vel_rmse << " / " << gps.hpos_rmse << ", single "
                                                          << single.vel_rmse << " / " << single.hpos_rmse
                                                          << ", IMA closed " << closed.vel_rmse << " / "

@@ -1,7 +1,7 @@
 // Hot path: no engine allocates per IMU epoch or per GNSS fix after warm-up.
 #include <catch2/catch.hpp>
 
-#include "../filters/alloc_counter.hpp"
+#include "alloc_counter.hpp"
 #include "engines.hpp"
 
 using namespace fusion_test;
@@ -31,8 +31,8 @@ TEST_CASE("fusion: engines do not allocate on the hot path", "[fusion][allocatio
   const Scenario s = makeScenario(o);
   for (Interpretation mode : {Interpretation::kClosedLoop, Interpretation::kFaithful}) {
     INFO(toString(mode));
-    ThreeLayerEngine e(mode == Interpretation::kClosedLoop ? closedLoopConfig(s.array_noise)
-                                                           : faithfulConfig(s.array_noise));
+    ThreeLayerEngine e(mode == Interpretation::kClosedLoop ? closedLoopPreset(s.array_noise)
+                                                           : faithfulPreset(s.array_noise));
     e.initialize(s.truth->front().nav);
     const long n = countAllocations(
         s,

@@ -42,9 +42,9 @@ Vector6d meanAbsError(const Array& a) {
 
 }  // namespace
 
-TEST_CASE("fusion: eq. (22) literal mode returns the reference solution", "[fusion][layer2]") {
+TEST_CASE("fusion: eq. (22) as printed returns the reference solution", "[fusion][layer2]") {
   const Array a = makeArray();
-  ImaCompensation c(4, 0, {Eq22Mode::kLiteral, OffsetMode::kHoldRaw});
+  ImaCompensation c(4, 0, {Eq22Mode::kAsPrinted, OffsetMode::kHoldRaw});
   const nav::NavState& y = c.fuse(a.nav, a.xhat, a.inc);
   CHECK(errorState(y, a.nav[0]).norm() < 1e-9);
 }

@@ -34,15 +34,15 @@ void requireTight(const char* name, const Errors& e) {
 
 TEST_CASE("fusion: error-free data, every engine tracks the truth", "[fusion][error_free]") {
   const Scenario& s = errorFree();
-  requireTight("closed loop", runThreeLayer(s, closedLoopConfig(s.array_noise)));
-  requireTight("faithful", runThreeLayer(s, faithfulConfig(s.array_noise)));
+  requireTight("closed loop", runThreeLayer(s, closedLoopPreset(s.array_noise)));
+  requireTight("faithful", runThreeLayer(s, faithfulPreset(s.array_noise)));
   requireTight("single IMU", runSingle(s));
   requireTight("virtual IMU", runVirtual(s));
 }
 
 TEST_CASE("fusion: error-free data, no IMU is excluded and every fix is accepted", "[fusion][error_free]") {
   const Scenario& s = errorFree();
-  ThreeLayerEngine e(closedLoopConfig(s.array_noise));
+  ThreeLayerEngine e(closedLoopPreset(s.array_noise));
   runThreeLayer(s, e);
   CHECK(e.layers().included_imus == kImus);
   CHECK(e.gnssRejected() == 0);

@@ -31,8 +31,8 @@ TEST_CASE("fusion: a gyro bias step on IMU 3 is detected and excluded", "[fusion
   const Scenario faulty = faultScenario(true);
   for (Interpretation mode : {Interpretation::kClosedLoop, Interpretation::kFaithful}) {
     INFO("interpretation " << toString(mode));
-    const ThreeLayerConfig cfg = mode == Interpretation::kClosedLoop ? closedLoopConfig(clean.array_noise)
-                                                                     : faithfulConfig(clean.array_noise);
+    const ThreeLayerConfig cfg = mode == Interpretation::kClosedLoop ? closedLoopPreset(clean.array_noise)
+                                                                     : faithfulPreset(clean.array_noise);
     const Errors ref = runThreeLayer(clean, cfg);
     ThreeLayerEngine engine(cfg);
     const Errors with_fault = runThreeLayer(faulty, engine);
@@ -69,7 +69,7 @@ TEST_CASE("fusion: a fault on the reference IMU excludes the reference", "[fusio
   o.fault_time = 30.0;
   o.fault_gyro_bias = {0.0, 0.0, 0.5 * std::numbers::pi / 180.0};
   const Scenario s = makeScenario(o);
-  ThreeLayerEngine engine(closedLoopConfig(s.array_noise));
+  ThreeLayerEngine engine(closedLoopPreset(s.array_noise));
   const Errors e = runThreeLayer(s, engine);
   WARN("reference fault: IMU 0 " << (engine.health(0).included ? "kept" : "excluded") << " at "
                                  << toSeconds(engine.health(0).excluded_at) << " s (" << engine.health(0).detail.data()

@@ -1,6 +1,8 @@
 // The estimators are interchangeable in every layer.
 #include <catch2/catch.hpp>
 
+#include <string>
+
 #include "engines.hpp"
 
 using namespace fusion_test;
@@ -13,15 +15,12 @@ TEST_CASE("fusion: closed-loop engine with ukf, ekf, ckf and srukf", "[fusion][f
   const Scenario s = makeScenario(o);
   const Errors gps = gnssErrors(s);
   Errors ukf;
-  for (FilterKind kind : {FilterKind::kUkf, FilterKind::kEkf, FilterKind::kCkf, FilterKind::kSrUkf}) {
-    ThreeLayerConfig c = closedLoopConfig(s.array_noise);
-    c.local_filter = factoryFor(kind);
-    c.joint_filter = factoryFor(kind);
-    ThreeLayerEngine engine(c);
+  for (const char* kind : {"ukf", "ekf", "ckf", "srukf"}) {
+    ThreeLayerEngine engine(closedLoopPreset(s.array_noise, kind));
     const Errors e = runThreeLayer(s, engine);
-    WARN(toString(kind) << ": " << e.vel_rmse << " m/s / " << e.hpos_rmse << " m, " << e.us_per_epoch
+    WARN(kind << ": " << e.vel_rmse << " m/s / " << e.hpos_rmse << " m, " << e.us_per_epoch
                         << " us/epoch");
-    if (kind == FilterKind::kUkf) ukf = e;
+    if (std::string(kind) == "ukf") ukf = e;
     CHECK(e.hpos_rmse < 0.5 * gps.hpos_rmse);
     CHECK(engine.layers().included_imus == kImus);
     // The error models are nearly linear: every filter gives the same answer.

@@ -16,7 +16,7 @@ TEST_CASE("fusion: GNSS position jumps are gated with a reason", "[fusion][gate]
   o.seed = 5;
   o.gnss.jumps.push_back({60'000'000'000LL, Eigen::Vector3d(50.0, 0.0, 0.0), 5'000'000'000LL});
   const Scenario s = makeScenario(o);
-  ThreeLayerEngine engine(closedLoopConfig(s.array_noise));
+  ThreeLayerEngine engine(closedLoopPreset(s.array_noise));
   engine.initialize(s.truth->front().nav);
   std::size_t gi = 0;
   int gated_in_jump = 0, accepted_in_jump = 0, gated_outside = 0;
@@ -52,7 +52,7 @@ TEST_CASE("fusion: after gate_reset_after gated fixes the gate re-opens and the 
   const Scenario s = makeScenario(o);
   for (const int reset_after : {5, 0}) {
     INFO("gate_reset_after " << reset_after);
-    ThreeLayerConfig c = closedLoopConfig(s.array_noise);
+    ThreeLayerConfig c = closedLoopPreset(s.array_noise);
     c.joint.gate_reset_after = reset_after;
     ThreeLayerEngine engine(c);
     engine.initialize(s.truth->front().nav);

@@ -12,7 +12,7 @@
 #include "imanav/fusion/pending_fix.hpp"
 #include "imanav/fusion/three_layer_config.hpp"
 #include "imanav/nav/strapdown.hpp"
-#include "scenario.hpp"
+#include "engines.hpp"
 
 using namespace fusion_test;
 using namespace imanav;
@@ -65,7 +65,7 @@ TEST_CASE("fusion: the local layer primes, steps over dt and follows a relative 
   const std::vector<nav::TruthSample>& tr = truth(60.0);
   LocalLayerConfig cfg;
   cfg.imu_noise = memsNoise();
-  LocalLayer layer(1, cfg, makeFilter(FilterKind::kUkf));
+  LocalLayer layer(1, cfg, filterFactory("ukf")());
   layer.initialize(tr[0].nav.llh);
   Vector9d offset;
   offset << 0.0, 0.0, 0.0, 0.05, -0.02, 0.01, 0.0, 0.0, 0.0;
@@ -153,7 +153,7 @@ TEST_CASE("fusion: the joint layer uses a held fix at its epoch and re-centres i
   for (const bool closed : {true, false}) {
     INFO((closed ? "closed loop" : "faithful"));
     const ThreeLayerConfig preset = closed ? closedLoopConfig(memsNoise(), 5) : faithfulConfig(memsNoise(), 5);
-    JointLayer layer(preset.jointLayer(), makeFilter(FilterKind::kUkf));
+    JointLayer layer(preset.jointLayer(), filterFactory("ukf")());
     layer.initialize(tr[0].nav);
     int fixes = 0, recentres = 0;
     for (std::size_t k = 1; k < 600; ++k) {

@@ -2,7 +2,7 @@
 // RELATIVE TO THE REFERENCE (eq. 7 observes only the difference).
 #include <catch2/catch.hpp>
 
-#include "imanav/fusion/filter_factory.hpp"
+#include "engines.hpp"
 #include "imanav/fusion/local_filter.hpp"
 #include "imanav/nav/strapdown.hpp"
 #include "scenario.hpp"
@@ -13,11 +13,11 @@ using namespace imanav::fusion;
 
 TEST_CASE("fusion: local filter tracks nav_s minus nav_ref for every filter kind", "[fusion][layer1]") {
   const std::vector<nav::TruthSample>& tr = truth(120.0);
-  for (FilterKind kind : {FilterKind::kUkf, FilterKind::kEkf, FilterKind::kCkf, FilterKind::kSrUkf}) {
-    INFO("filter " << toString(kind));
+  for (const char* kind : {"ukf", "ekf", "ckf", "srukf"}) {
+    INFO("filter " << kind);
     LocalFilterConfig cfg;
     cfg.noise = processNoiseFrom(memsNoise(), 1.0, 2.0);
-    LocalFilter lf(1, cfg, makeFilter(kind));
+    LocalFilter lf(1, cfg, filterFactory(kind)());
     nav::Strapdown ref, s;
     ref.initialize(tr[0].nav);
     Vector9d offset;

@@ -1,27 +1,14 @@
-// The fusion node plugins allocate nothing per epoch in steady state: global
-// operator new is replaced here (the plugins resolve to it too) and counted.
+// The fusion node plugins allocate nothing per epoch in steady state: the
+// tests' allocation counter (alloc_counter.hpp: operator new and malloc,
+// which the plugins resolve to too) counts every heap allocation.
 #include <catch2/catch.hpp>
 
 #include <array>
-#include <atomic>
-#include <cstdlib>
-#include <new>
 
+#include "alloc_counter.hpp"
 #include "imanav/runtime/logging.hpp"
 #include "imanav/runtime/plugin.hpp"
 #include "imanav/runtime/plugin_registry.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace imanav;
 
@@ -75,7 +62,7 @@ struct Driven : Output {
 }  // namespace
 
 TEST_CASE("allocations: three_layer and virtual_imu_gps fuse epochs without allocating", "[allocations]") {
-  for (const char* plugin : {"three_layer", "virtual_imu_gps"}) {
+  for (const char* plugin : {"three_layer_engine", "virtual_imu_gps"}) {
     INFO(plugin);
     Driven sim("sim_ima", "{imu_count: 5, duration: 30, gnss_rate_hz: 10}");
     Driven fusion(plugin, "{imu_count: 5}");
@@ -96,10 +83,10 @@ TEST_CASE("allocations: three_layer and virtual_imu_gps fuse epochs without allo
       }
     };
     for (int k = 0; k < 20; ++k) step();
-    const long before = g_allocations.load();
     const long emitted_before = fusion.emitted;
+    alloc_counter::start();
     for (int k = 0; k < 1000; ++k) step();
-    CHECK(g_allocations.load() - before == 0);
+    CHECK(alloc_counter::stop() == 0);
     CHECK(fusion.emitted - emitted_before >= 1000);
   }
 }

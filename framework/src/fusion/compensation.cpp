@@ -19,8 +19,8 @@ const nav::NavState& ImaCompensation::fuse(const nav::NavState* nav, const Vecto
   Vector9d mean_x = Vector9d::Zero();
   int count = 0;
   for (int i = 0; i < n_; ++i) {
-    const bool literal_skip = config_.eq22 == Eq22Mode::kLiteral && i == ref_;
-    use_[i] = included[i] && !literal_skip;
+    const bool printed_skip = config_.eq22 == Eq22Mode::kAsPrinted && i == ref_;
+    use_[i] = included[i] && !printed_skip;
     if (!use_[i]) continue;
     const Vector9d x = i == ref_ ? Vector9d::Zero() : xhat[i];
     corrected_[static_cast<std::size_t>(i)] = correctNav(nav[i], x);

@@ -34,7 +34,7 @@ ThreeLayerConfig faithfulConfig(const nav::ImuNoiseModel& noise, int imu_count) 
   c.interpretation = Interpretation::kFaithful;
   c.imu_count = imu_count;
   c.imu_noise = noise;
-  c.compensation = {Eq22Mode::kLiteral, OffsetMode::kHoldRaw};
+  c.compensation = {Eq22Mode::kAsPrinted, OffsetMode::kHoldRaw};
   c.joint.estimate_attitude = false;  // eq. (24)
   // Literally Z' = Y*_IMA - Y_GPS = Y_IMA hat - mean_i Y_IMU_i: the GNSS
   // cancels, so a GNSS innovation gate has nothing to test (it only rejects

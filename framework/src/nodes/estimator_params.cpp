@@ -3,6 +3,8 @@
 #include <memory>
 #include <string>
 
+#include "imanav/runtime/config_error.hpp"
+
 namespace imanav::nodes {
 
 void declareEstimatorParams(ParamSchema& s) {
@@ -38,6 +40,20 @@ void declareFaultParams(ParamSchema& s) {
   s.real("fault_position_threshold").si("m").def(f.position_threshold).atLeast(0).help("relative position error threshold");
   s.real("fault_spread_factor").def(f.spread_factor).atLeast(0).help("threshold = max(absolute, factor x median deviation)");
   s.integer("fault_min_included").def(std::int64_t{f.min_included}).in(1, fusion::kMaxImus).help("IMUs always kept in the fusion");
+}
+
+void declareReferenceImuParam(ParamSchema& s) {
+  s.integer("reference_imu").def(std::int64_t{0}).in(0, fusion::kMaxImus - 1)
+      .help("reference IMU of layer 1 (sec. II.B) at start; layer 2 may switch it when it is isolated");
+}
+
+int referenceImu(const NodeContext& ctx, int imu_count) {
+  const int r = static_cast<int>(ctx.params.integer("reference_imu"));
+  if (r >= imu_count) {
+    throw ConfigError(ctx.params.where("reference_imu"), "node '" + ctx.id + "': reference_imu beyond imu_count",
+                      "reference_imu is an IMU index 0..imu_count-1");
+  }
+  return r;
 }
 
 fusion::FaultConfig faultConfig(const ParamSet& p) {

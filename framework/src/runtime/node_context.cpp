@@ -5,6 +5,7 @@
 #include "imanav/runtime/data_files.hpp"
 
 #include "imanav/filters/filter.hpp"
+#include "imanav/runtime/filter_factory.hpp"
 #include "imanav/runtime/plugin_registry.hpp"
 
 namespace imanav {
@@ -57,24 +58,7 @@ int NodeContext::outputPort(const std::string& name) const {
 std::unique_ptr<filters::Filter> NodeContext::createFilter(const std::string& plugin,
                                                            const ConfigNodePtr& params,
                                                            const SourceLocation& where) const {
-  const PluginDescriptor* d = registry ? registry->find(plugin) : nullptr;
-  if (!d || d->kind != PluginKind::Filter) {
-    std::vector<std::string> filters;
-    if (registry) {
-      for (const auto* p : registry->all()) {
-        if (p->kind == PluginKind::Filter) filters.push_back(p->name);
-      }
-    }
-    std::string list;
-    for (const auto& f : filters) list += (list.empty() ? "" : ", ") + f;
-    const std::string near = closestMatch(plugin, filters);
-    throw ConfigError(where, "node '" + id + "': unknown filter plugin '" + plugin + "'",
-                      (near.empty() ? "" : "did you mean '" + near + "'? ") + "filter plugins: " + list);
-  }
-  IssueList issues;
-  ParamSet validated = validateParams(d->params, params, where, "filter '" + plugin + "' of node '" + id + "'", issues);
-  issues.throwIfAny();
-  return d->create_filter(validated);
+  return imanav::createFilter(registry, plugin, params, where, "node '" + id + "'");
 }
 
 }  // namespace imanav

@@ -9,7 +9,7 @@
 //  eq. (23) compensated(): Y*_IMA = Y_IMA hat - dY.
 //
 // Eq. (22) modes:
-//  kLiteral:  mean over s != reference of (Y_s - X_s). With X_s the error
+//  kAsPrinted: mean over s != reference of (Y_s - X_s). With X_s the error
 //             relative to the reference, every term is the reference
 //             solution again (plus filter noise): the array does not average.
 //  kCentroid: the array centroid, the mean of all included solutions
@@ -29,7 +29,7 @@
 
 namespace imanav::fusion {
 
-enum class Eq22Mode { kLiteral, kCentroid };
+enum class Eq22Mode { kAsPrinted, kCentroid };
 enum class OffsetMode { kHoldRaw, kFeedback };
 
 struct CompensationConfig {

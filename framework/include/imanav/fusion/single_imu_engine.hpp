@@ -19,7 +19,7 @@ struct SingleImuConfig {
   double noise_scale = 1.0;      // variance scale of imu_noise for Q (1/N for a mean of N IMUs)
   double bias_window = 10.0;     // s (process_noise.hpp)
   GnssInsConfig filter;          // noise filled in by the engine
-  FilterFactory filter_factory = factoryFor(FilterKind::kUkf);
+  FilterFactory filter_factory;  // must be set
   std::optional<nav::ImuDeterministicErrors> calibration;  // unset: data already calibrated
 };
 

@@ -1,6 +1,6 @@
 #pragma once
 // Configuration of the three-layer engine. Two presets:
-//  faithfulConfig():   the literal reading of the paper, made to run: open
+//  faithfulConfig():   the faithful reading of the paper (as printed), made to run: open
 //      loop, eq. (22) over s != reference, eq. (21) offset held between GNSS
 //      epochs, 6-state joint filter (eq. 24) whose measurement (eq. 26) then
 //      no longer contains the GNSS (docs/paper-mapping.md);
@@ -40,8 +40,8 @@ struct ThreeLayerConfig {
   // Closed loop: the IMU solutions are re-centred on the fused solution at
   // every GNSS epoch and at least every recentre_period seconds.
   double recentre_period = 1.0;
-  FilterFactory local_filter = factoryFor(FilterKind::kUkf);  // one per s != reference
-  FilterFactory joint_filter = factoryFor(FilterKind::kUkf);
+  FilterFactory local_filter;  // one per IMU (the reference may switch); must be set
+  FilterFactory joint_filter;  // must be set
   // Optional calibration (eq. 1 parameters per IMU): if not empty, raw data
   // are calibrated with nav::ImuCalibrator; empty: data already calibrated.
   std::vector<nav::ImuDeterministicErrors> calibration;

@@ -30,6 +30,18 @@ inline nav::GnssMeasurement toMeasurement(const GnssFix& f) {
   return g;
 }
 
+inline GnssFix toMessage(const nav::GnssMeasurement& g, std::uint64_t seq) {
+  GnssFix f;
+  f.header = {g.t, seq};
+  f.llh = g.llh;
+  f.vel_enu = g.vel_enu;
+  f.pos_std_enu = g.pos_std_enu;
+  f.vel_std_enu = g.vel_std_enu;
+  f.valid = g.valid;
+  f.has_velocity = g.has_velocity;
+  return f;
+}
+
 inline nav::NavState toState(const NavSolution& n) {
   nav::NavState s;
   s.t = n.header.t;

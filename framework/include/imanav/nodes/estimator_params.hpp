@@ -19,6 +19,11 @@ void declareCommonParams(ParamSchema& s);
 // Faulty-IMU detection (fault_detector.hpp): ima_compensation and three_layer.
 void declareFaultParams(ParamSchema& s);
 
+// reference_imu: layer 1's reference IMU (sec. II.B).
+void declareReferenceImuParam(ParamSchema& s);
+// Its value, checked against imu_count (ConfigError at the parameter).
+int referenceImu(const NodeContext& ctx, int imu_count);
+
 fusion::FaultConfig faultConfig(const ParamSet& p);
 // The GNSS options that are set override the preset in g.
 void applyGnssParams(const ParamSet& p, fusion::GnssInsConfig& g);

@@ -1,4 +1,4 @@
-// Fusion plugin `three_layer`: the IMA-GPS three-layer engine of Wang et
+// Fusion plugin `three_layer_engine`: the IMA-GPS three-layer engine of Wang et
 // al. 2020 (fusion::ThreeLayerEngine, layers 1-3, eqs. 2-28) as a node. It
 // collects one epoch of all IMU channels, feeds it to the engine and emits
 // the final solution Y* (eqs. 27-28), the layer-2 output Y_IMA hat (eq. 22)
@@ -39,11 +39,7 @@ class ThreeLayerNode final : public imanav::Node {
     const nav::ImuNoiseModel noise = fn::loadNoise(ctx);
     fusion::ThreeLayerConfig c = p.text("mode") == "faithful" ? fusion::faithfulConfig(noise, n_)
                                                              : fusion::closedLoopConfig(noise, n_);
-    c.reference_imu = static_cast<int>(p.integer("reference_imu"));
-    if (c.reference_imu >= n_) {
-      throw ConfigError(p.where("reference_imu"), "node '" + id_ + "': reference_imu beyond imu_count",
-                        "reference_imu is an IMU index 0..imu_count-1");
-    }
+    c.reference_imu = fn::referenceImu(ctx, n_);
     if (p.has("recentre_period")) c.recentre_period = p.real("recentre_period");
     if (p.has("local_bias_window")) c.local_bias_window = p.real("local_bias_window");
     if (p.has("joint_bias_window")) c.joint_bias_window = p.real("joint_bias_window");
@@ -94,7 +90,7 @@ class ThreeLayerNode final : public imanav::Node {
   }
 
   void finish() override {
-    fn::requireInitialized(initialized_, "three_layer", id_);
+    fn::requireInitialized(initialized_, "three_layer_engine", id_);
     if (joiner_.incomplete() > 0) log_->warn("{} incomplete IMU epochs dropped", joiner_.incomplete());
     if (bad_ > 0) log_->warn("{} epochs rejected by the engine", bad_);
     log_->info("{} solutions, GNSS accepted {} rejected {}, reference IMU {}", seq_, engine_->gnssAccepted(),
@@ -173,15 +169,15 @@ class ThreeLayerNode final : public imanav::Node {
 
 imanav::PluginDescriptor describe() {
   imanav::PluginDescriptor d;
-  d.name = "three_layer";
+  d.name = "three_layer_engine";
   d.kind = imanav::PluginKind::Fusion;
   d.version = "1.0.0";
   d.summary = "IMA-GPS three-layer fusion (local filters, IMA compensation, joint filter; eqs. 2-28)";
   auto& s = d.params;
   s.integer("imu_count").def(std::int64_t{5}).in(2, fusion::kMaxImus).help("IMUs in the array (S + 1); each epoch waits for all");
   s.text("mode").def(std::string("closed_loop")).oneOf({"closed_loop", "faithful"})
-      .help("closed_loop: working interpretation with feedback; faithful: literal open-loop reading (docs/paper-mapping.md)");
-  s.integer("reference_imu").def(std::int64_t{0}).in(0, fusion::kMaxImus - 1).help("reference IMU of layer 1 (sec. II.B)");
+      .help("closed_loop: working interpretation with feedback; faithful: the paper read as printed, open loop (docs/paper-mapping.md)");
+  fn::declareReferenceImuParam(s);
   fn::declareCommonParams(s);
   s.real("recentre_period").si("s").atLeast(0.01).help("closed loop: re-centre the IMUs at least this often; unset: preset (1 s)");
   s.real("local_bias_window").si("s").atLeast(0).help("bias window of the layer-1 Q (docs/fusion.md); unset: preset (1 s)");
