@@ -22,13 +22,19 @@ function(imanav_library name dir)
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endfunction()
 
-# Navigation maths: plain C++ on Eigen, no runtime dependency.
-imanav_library(nav nav PUBLIC Eigen3::Eigen yaml-cpp)
+# What every library shares: quantities with units, the one Gaussian
+# generator, the configuration error with its source location.
+imanav_library(base base PUBLIC Eigen3::Eigen)
+# Navigation maths: plain C++ on Eigen, no runtime dependency, no file formats.
+imanav_library(nav nav PUBLIC imanav_base Eigen3::Eigen)
 # Estimators: plain C++ on Eigen, independent of the navigation code.
-imanav_library(filters filters PUBLIC Eigen3::Eigen)
+imanav_library(filters filters PUBLIC imanav_base Eigen3::Eigen)
+# File formats (docs/data-formats.md): the dataset, CSV, KF-GINS and RTKLIB
+# files, and the strict YAML reader with the navigation models' YAML files.
+imanav_library(io io PUBLIC imanav_nav imanav_base Eigen3::Eigen yaml-cpp)
 # Graph runtime: messages, parameters, plugins, YAML pipelines, executors.
 imanav_library(core runtime
-  PUBLIC imanav_nav imanav_filters Eigen3::Eigen spdlog::spdlog
+  PUBLIC imanav_base imanav_nav imanav_filters Eigen3::Eigen spdlog::spdlog
   PRIVATE yaml-cpp Boost::filesystem ${CMAKE_DL_LIBS})
 target_compile_definitions(imanav_core PUBLIC BOOST_DLL_USE_STD_FS
   PRIVATE IMANAV_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
@@ -37,7 +43,7 @@ imanav_library(fusion fusion PUBLIC imanav_nav imanav_filters Eigen3::Eigen)
 # Plugin conformance kit (docs/conformance.md): checks any plugin library.
 imanav_library(conformance conformance PUBLIC imanav_core imanav_filters)
 # Off-line IMU-array calibration (docs/calibration.md): plain C++ on the navigation maths.
-imanav_library(calibration calibration PUBLIC imanav_nav Eigen3::Eigen)
+imanav_library(calibration calibration PUBLIC imanav_nav Eigen3::Eigen PRIVATE imanav_io)
 
 # DDS transport (docs/distributed.md): imanav messages over Cyclone DDS topics,
 # middleware only. One IDL per message type in idl/, compiled by idlc at build

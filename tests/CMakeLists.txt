@@ -24,7 +24,8 @@ function(imanav_add_test_area area)
     PROPERTIES TIMEOUT 600)
 endfunction()
 
-imanav_add_test_area(nav LIBS imanav::nav)
+imanav_add_test_area(nav LIBS imanav::nav imanav::io)
+imanav_add_test_area(io LIBS imanav::io)
 imanav_add_test_area(filters LIBS imanav::filters)
 imanav_add_test_area(runtime LIBS imanav::core imanav::nav yaml-cpp)
 add_test(NAME plugins_doc_current
@@ -48,19 +49,19 @@ if(TARGET test_runtime)
     IMANAV_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/plugins"
     IMANAV_BUILTIN_PLUGIN_DIR="${IMANAV_PLUGIN_OUTPUT_DIR}")
 endif()
-imanav_add_test_area(fusion LIBS imanav::fusion)
+imanav_add_test_area(fusion LIBS imanav::fusion imanav::io)
 add_subdirectory(conformance)
-imanav_add_test_area(calibration LIBS imanav::calibration)
+imanav_add_test_area(calibration LIBS imanav::calibration imanav::io)
 add_test(NAME calibration_cli
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calibration/cli_check.sh $<TARGET_FILE:imanav> ${CMAKE_BINARY_DIR}/calibration-cli)
 
-imanav_add_test_area(sources LIBS imanav::core imanav::nav)
+imanav_add_test_area(sources LIBS imanav::core imanav::io)
 if(TARGET test_sources)
   add_dependencies(test_sources imanav sim_ima csv_replay dataset_writer strapdown nav_writer)
   target_compile_definitions(test_sources PRIVATE IMANAV_BUILTIN_PLUGIN_DIR="${IMANAV_PLUGIN_OUTPUT_DIR}")
 endif()
 
-imanav_add_test_area(layers LIBS imanav::core imanav::nav)
+imanav_add_test_area(layers LIBS imanav::core imanav::io)
 if(TARGET test_layers)
   add_dependencies(test_layers imanav imanav_builtin_plugins)
   target_compile_definitions(test_layers PRIVATE IMANAV_BUILTIN_PLUGIN_DIR="${IMANAV_PLUGIN_OUTPUT_DIR}")

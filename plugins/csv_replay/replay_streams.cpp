@@ -3,24 +3,18 @@
 #include <filesystem>
 #include <set>
 
-#include "imanav/nav/io/dataset.hpp"
-#include "imanav/nav/io/dataset_gnss_file_reader.hpp"
-#include "imanav/nav/io/dataset_meta_yaml.hpp"
-#include "imanav/nav/io/dataset_reader.hpp"
-#include "imanav/nav/io/dataset_truth_file_reader.hpp"
-#include "imanav/nav/io/imu_csv_options.hpp"
-#include "imanav/nav/io/imu_csv_reader.hpp"
-#include "imanav/nav/io/kfgins_gnss_reader.hpp"
-#include "imanav/nav/io/kfgins_imu_reader.hpp"
-#include "imanav/nav/io/rtklib_pos_reader.hpp"
-#include "imanav/runtime/config_error.hpp"
+#include "imanav/io/dataset.hpp"
+#include "imanav/io/imu_csv.hpp"
+#include "imanav/io/kfgins.hpp"
+#include "imanav/io/rtklib.hpp"
+#include "imanav/base/config_error.hpp"
 
 namespace imanav::sources {
 
 namespace {
 
 namespace fs = std::filesystem;
-namespace io = nav::io;
+namespace io = imanav::io;
 
 std::string requiredPath(const NodeContext& ctx, const std::string& param, const std::string& why) {
   if (ctx.params.text(param).empty()) {

@@ -6,7 +6,7 @@
 #include <memory>
 #include <optional>
 
-#include "imanav/nav/io/imu_stream_merger.hpp"
+#include "imanav/io/imu_stream.hpp"
 #include "imanav/nav/types.hpp"
 #include "imanav/runtime/node.hpp"
 
@@ -14,7 +14,7 @@ namespace imanav::sources {
 
 struct ReplayStreams {
   int imu_count = 0;
-  std::unique_ptr<nav::io::ImuStreamMerger> imu;                        // null: no IMU data
+  std::unique_ptr<io::ImuStreamMerger> imu;                        // null: no IMU data
   std::function<std::optional<nav::GnssMeasurement>()> gnss;            // empty: no GNSS
   std::function<std::optional<nav::TruthSample>()> truth;               // empty: no truth
 };

@@ -1,18 +1,17 @@
 // Sink plugin `dataset_writer`: records IMU samples, GNSS fixes and truth as
-// an imanav dataset folder (nav::io::DatasetWriter, docs/data-formats.md).
+// an imanav dataset folder (io::DatasetWriter, docs/data-formats.md).
 #include <algorithm>
 #include <filesystem>
 #include <optional>
 #include <vector>
 
-#include "imanav/nav/io/dataset_meta_yaml.hpp"
-#include "imanav/nav/io/dataset_writer.hpp"
+#include "imanav/io/dataset.hpp"
 #include "imanav/runtime/plugin.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-namespace io = imanav::nav::io;
+namespace io = imanav::io;
 using imanav::Timestamp;
 
 // Messages held back at most while waiting for the first IMU epoch (a

@@ -1,2 +1,2 @@
-imanav_add_plugin(local_filter SOURCES local_filter_plugin.cpp LIBS imanav::fusion imanav::nav sim_ima_calibration)
+imanav_add_plugin(local_filter SOURCES local_filter_plugin.cpp LIBS imanav::fusion imanav::nav imanav::io sim_ima_calibration)
 target_include_directories(local_filter PRIVATE ${PROJECT_SOURCE_DIR}/plugins/three_layer ${PROJECT_SOURCE_DIR}/plugins/sim_ima)

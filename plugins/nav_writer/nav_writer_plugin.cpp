@@ -7,7 +7,7 @@
 #include <string>
 
 #include "imanav/nav/attitude.hpp"
-#include "imanav/nav/io/number_format.hpp"
+#include "imanav/io/fields.hpp"
 #include "imanav/runtime/plugin.hpp"
 
 namespace {
@@ -40,7 +40,7 @@ class CsvFile {
 
   void write(const imanav::NavSolution& n) {
     line_.clear();
-    imanav::nav::io::appendSeconds(line_, n.header.t);
+    imanav::io::appendSeconds(line_, n.header.t);
     const imanav::nav::EulerAngles e = imanav::nav::eulerFromQuat(n.q_nb);
     for (double v : {n.llh.x(), n.llh.y(), n.llh.z(), n.vel_enu.x(), n.vel_enu.y(), n.vel_enu.z(), e.roll, e.pitch,
                      e.yaw, n.q_nb.w(), n.q_nb.x(), n.q_nb.y(), n.q_nb.z()}) {

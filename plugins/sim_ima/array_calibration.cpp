@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "imanav/nav/gaussian.hpp"
+#include "imanav/base/gaussian.hpp"
 
 namespace imanav::sources {
 
@@ -30,13 +30,13 @@ Spread spreadOf(const nav::ImuArrayCalibration& table, Get&& get, bool skip_refe
   return s;
 }
 
-Eigen::Vector3d draw(const Spread& s, nav::GaussianRng& rng) {
+Eigen::Vector3d draw(const Spread& s, GaussianRng& rng) {
   Eigen::Vector3d v;
   for (int i = 0; i < 3; ++i) v[i] = s.mean[i] + s.sigma[i] * rng();
   return v;
 }
 
-nav::SensorTriadErrors drawTriad(const nav::ImuArrayCalibration& table, bool gyro, nav::GaussianRng& rng) {
+nav::SensorTriadErrors drawTriad(const nav::ImuArrayCalibration& table, bool gyro, GaussianRng& rng) {
   auto triad = [gyro](const nav::ImuDeterministicErrors& e) -> const nav::SensorTriadErrors& {
     return gyro ? e.gyro : e.accel;
   };
@@ -61,7 +61,7 @@ nav::ImuDeterministicErrors arrayImuErrors(const nav::ImuArrayCalibration& table
   const int m = static_cast<int>(table.imus.size());
   if (index < m) return table.imus[index];
   if (m == 1) return table.imus[0];
-  nav::GaussianRng rng(deriveSeed(kCalibrationStream, static_cast<std::uint64_t>(index)));
+  GaussianRng rng(deriveSeed(kCalibrationStream, static_cast<std::uint64_t>(index)));
   nav::ImuDeterministicErrors e;
   e.accel = drawTriad(table, false, rng);
   e.gyro = drawTriad(table, true, rng);

@@ -5,7 +5,7 @@
 #include <exception>
 #include <string>
 
-#include "imanav/runtime/config_error.hpp"
+#include "imanav/base/config_error.hpp"
 #include "imanav/runtime/node.hpp"
 
 namespace imanav::sources {

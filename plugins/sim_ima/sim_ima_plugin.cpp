@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "array_calibration.hpp"
+#include "imanav/io/nav_yaml.hpp"
 #include "imanav/nav/gnss_sim.hpp"
 #include "imanav/nav/imu_config.hpp"
 #include "imanav/nav/imu_noise.hpp"
@@ -49,7 +50,7 @@ class SimIma final : public imanav::SourceNode {
     truth_imu_port_ = ctx.outputPort("truth_imu");
     count_ = static_cast<int>(p.integer("imu_count"));
 
-    motion_ = src::loadParamFile(ctx, "motion", "motion", [](const std::string& f) { return nav::loadMotionDefinition(f); });
+    motion_ = src::loadParamFile(ctx, "motion", "motion", [](const std::string& f) { return imanav::io::loadMotionDefinition(f); });
     if (p.has("rate_hz")) motion_.imu_rate = p.real("rate_hz");
     try {
       const nav::TrajectoryGenerator check(motion_);
@@ -174,7 +175,7 @@ class SimIma final : public imanav::SourceNode {
     std::vector<nav::ImuDeterministicErrors> table(count_);
     if (errors) {
       const auto cal = src::loadParamFile(ctx, "calibration", "calibration",
-                                          [](const std::string& f) { return nav::loadImuArrayCalibration(f); });
+                                          [](const std::string& f) { return imanav::io::loadImuArrayCalibration(f); });
       table = src::arrayErrors(cal, count_);
       if (count_ > static_cast<int>(cal.imus.size())) {
         ctx.log->info("imu_count {} exceeds the {} IMUs of the calibration file: IMUs {}..{} drawn from its spread",
@@ -183,7 +184,7 @@ class SimIma final : public imanav::SourceNode {
     }
     nav::ImuNoiseModel model;
     if (noise) {
-      model = src::loadParamFile(ctx, "noise", "noise", [](const std::string& f) { return nav::loadImuNoiseModel(f); });
+      model = src::loadParamFile(ctx, "noise", "noise", [](const std::string& f) { return imanav::io::loadImuNoiseModel(f); });
     }
     imus_.clear();
     const auto seed = static_cast<std::uint64_t>(p.integer("seed"));

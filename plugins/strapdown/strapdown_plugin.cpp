@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "array_calibration.hpp"
+#include "imanav/io/nav_yaml.hpp"
 #include "imanav/nav/attitude.hpp"
 #include "imanav/nav/imu_config.hpp"
 #include "imanav/nav/strapdown.hpp"
@@ -34,7 +35,7 @@ class StrapdownNode final : public imanav::Node {
     imu_index_ = static_cast<std::uint32_t>(p.integer("imu_index"));
     if (!p.text("calibration").empty()) {
       const auto table = imanav::sources::loadParamFile(
-          ctx, "calibration", "calibration", [](const std::string& f) { return nav::loadImuArrayCalibration(f); });
+          ctx, "calibration", "calibration", [](const std::string& f) { return imanav::io::loadImuArrayCalibration(f); });
       calibrator_.emplace(imanav::sources::arrayImuErrors(table, static_cast<int>(imu_index_)));
     }
     configureInitialState(ctx);

@@ -16,6 +16,7 @@
 #include "imanav/fusion/filter_factory.hpp"
 #include "imanav/fusion/three_layer_config.hpp"
 #include "imanav/fusion/gnss_ins_filter.hpp"
+#include "imanav/io/nav_yaml.hpp"
 #include "imanav/nav/imu_config.hpp"
 #include "imanav/runtime/plugin.hpp"
 #include "param_files.hpp"
@@ -92,12 +93,12 @@ inline fusion::FilterFactory filterFactory(const NodeContext& ctx) {
 inline std::vector<nav::ImuDeterministicErrors> loadCalibration(const NodeContext& ctx, int count) {
   if (ctx.params.text("calibration").empty()) return {};
   const auto table = sources::loadParamFile(ctx, "calibration", "calibration",
-                                            [](const std::string& f) { return nav::loadImuArrayCalibration(f); });
+                                            [](const std::string& f) { return io::loadImuArrayCalibration(f); });
   return sources::arrayErrors(table, count);
 }
 
 inline nav::ImuNoiseModel loadNoise(const NodeContext& ctx) {
-  return sources::loadParamFile(ctx, "noise", "noise", [](const std::string& f) { return nav::loadImuNoiseModel(f); });
+  return sources::loadParamFile(ctx, "noise", "noise", [](const std::string& f) { return io::loadImuNoiseModel(f); });
 }
 
 // filter, filter_params, calibration, noise: every node that runs an estimator.

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "imanav/io/nav_yaml.hpp"
 #include "imanav/nav/earth.hpp"
 #include "imanav/nav/imu_noise.hpp"
 #include "imanav/nav/strapdown.hpp"
@@ -10,6 +11,7 @@
 #include "support.hpp"
 
 using namespace imanav;
+using namespace imanav::io;
 using namespace imanav::nav;
 
 namespace {

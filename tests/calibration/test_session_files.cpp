@@ -5,6 +5,7 @@
 #include "imanav/calibration/calibration_yaml.hpp"
 #include "imanav/calibration/session.hpp"
 #include "imanav/calibration/solids.hpp"
+#include "imanav/io/nav_yaml.hpp"
 #include "support.hpp"
 
 using namespace imanav::calibration;
@@ -41,7 +42,7 @@ TEST_CASE("calibration: session folder round trip and loadable output YAML", "[f
   CHECK(compareCalibrations(a.estimate, b.estimate).at("accel_scale") < 1e-9);
 
   writeCalibrationYaml(dir / "calib.yaml", b);
-  const imanav::nav::ImuArrayCalibration loaded = imanav::nav::loadImuArrayCalibration((dir / "calib.yaml").string());
+  const imanav::nav::ImuArrayCalibration loaded = imanav::io::loadImuArrayCalibration((dir / "calib.yaml").string());
   REQUIRE(loaded.imus.size() == 5);
   for (const auto& [group, err] : compareCalibrations(loaded, b.estimate)) {
     INFO(group);

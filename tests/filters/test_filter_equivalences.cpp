@@ -5,11 +5,12 @@
 #include "imanav/filters/benchmarks.hpp"
 #include "imanav/filters/ckf.hpp"
 #include "imanav/filters/ekf.hpp"
-#include "imanav/filters/random.hpp"
+#include "imanav/base/gaussian.hpp"
 #include "imanav/filters/srukf.hpp"
 #include "imanav/filters/ukf.hpp"
 #include "test_models.hpp"
 
+using imanav::GaussianRng;
 using namespace imanav::filters;
 
 namespace {
@@ -80,7 +81,7 @@ TEST_CASE("SR-UKF with a negative W0(c) (n = 15) matches the UKF", "[srukf]") {
   GaussianRng rng(5);
   for (int k = 0; k < 50; ++k) {
     MeasVector z = MeasVector::Zero(m);
-    for (int i = 0; i < m; ++i) z(i) = 0.1 * rng.normal();
+    for (int i = 0; i < m; ++i) z(i) = 0.1 * rng();
     REQUIRE(ukf.predict(process, Q, 0.1).ok());
     REQUIRE(sr.predict(process, Q, 0.1).ok());
     REQUIRE(ukf.update(meas, z, R).ok());

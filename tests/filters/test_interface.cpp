@@ -6,9 +6,10 @@
 #include <string>
 
 #include "imanav/filters/benchmarks.hpp"
-#include "imanav/filters/random.hpp"
+#include "imanav/base/gaussian.hpp"
 #include "test_filter_list.hpp"
 
+using imanav::GaussianRng;
 using namespace imanav::filters;
 
 TEST_CASE("FilterStatus carries a code and a bounded message", "[interface]") {
@@ -60,8 +61,8 @@ TEST_CASE("seeded Gaussian samples are reproducible and standard", "[interface]"
   double sum = 0.0, sq = 0.0;
   const int n = 200000;
   for (int i = 0; i < n; ++i) {
-    const double u = a.normal();
-    REQUIRE(u == b.normal());
+    const double u = a();
+    REQUIRE(u == b());
     sum += u;
     sq += u * u;
   }

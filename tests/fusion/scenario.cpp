@@ -4,12 +4,14 @@
 #include <cmath>
 #include <map>
 
+#include "imanav/io/nav_yaml.hpp"
 #include "imanav/nav/attitude.hpp"
 #include "imanav/nav/earth.hpp"
 #include "imanav/nav/motion.hpp"
 #include "imanav/nav/trajectory.hpp"
 
 using namespace imanav;
+using namespace imanav::io;
 using namespace imanav::nav;
 
 namespace fusion_test {

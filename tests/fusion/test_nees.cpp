@@ -5,7 +5,7 @@
 
 #include "engines.hpp"
 #include "imanav/nav/earth.hpp"
-#include "imanav/nav/gaussian.hpp"
+#include "imanav/base/gaussian.hpp"
 
 using namespace fusion_test;
 using namespace imanav;
@@ -25,7 +25,7 @@ TEST_CASE("fusion: single-IMU GNSS/INS NEES is sane over 30 Monte-Carlo runs", "
     SingleImuEngine engine(cfg);
     // Initial error drawn from P(0).
     const GnssInsConfig& g = cfg.filter;
-    nav::GaussianRng rng(900 + static_cast<std::uint64_t>(run));
+    GaussianRng rng(900 + static_cast<std::uint64_t>(run));
     const nav::NavState& t0 = s.truth->front().nav;
     Vector9d d;
     const double rm = nav::meridianRadius(t0.llh.x()) + t0.llh.z();

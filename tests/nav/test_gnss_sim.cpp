@@ -4,12 +4,14 @@
 #include <fstream>
 #include <numbers>
 
+#include "imanav/io/nav_yaml.hpp"
 #include "imanav/nav/earth.hpp"
 #include "imanav/nav/gnss_sim.hpp"
 #include "imanav/nav/trajectory.hpp"
-#include "imanav/nav/yaml_quantity.hpp"
+#include "imanav/io/yaml_reader.hpp"
 
 using namespace imanav;
+using namespace imanav::io;
 using namespace imanav::nav;
 using Eigen::Vector3d;
 
@@ -156,7 +158,7 @@ TEST_CASE("gnss: YAML configuration", "[gnss]") {
   try {
     loadGnssSimConfig(path);
     FAIL("no throw");
-  } catch (const ConfigError& e) {
+  } catch (const io::ConfigError& e) {
     CHECK(std::string(e.what()).find(path + ":2:10") != std::string::npos);
   }
 }

@@ -5,12 +5,15 @@
 #include <numbers>
 #include <random>
 
+#include "imanav/io/nav_yaml.hpp"
 #include "imanav/nav/attitude.hpp"
 #include "imanav/nav/imu_config.hpp"
 #include "imanav/nav/imu_error_model.hpp"
 #include "imanav/nav/imu_noise.hpp"
-#include "imanav/nav/yaml_quantity.hpp"
+#include "imanav/io/yaml_reader.hpp"
 
+using imanav::GaussianRng;
+using namespace imanav::io;
 using namespace imanav::nav;
 using Eigen::Matrix3d;
 using Eigen::Vector3d;

@@ -4,11 +4,13 @@
 #include <fstream>
 #include <numbers>
 
+#include "imanav/io/nav_yaml.hpp"
 #include "imanav/nav/earth.hpp"
 #include "imanav/nav/trajectory.hpp"
-#include "imanav/nav/yaml_quantity.hpp"
+#include "imanav/io/yaml_reader.hpp"
 
 using namespace imanav;
+using namespace imanav::io;
 using namespace imanav::nav;
 using Eigen::Vector3d;
 
@@ -27,7 +29,7 @@ std::string writeTemp(const std::string& name, const std::string& text) {
 std::string loadError(const std::string& path) {
   try {
     loadMotionDefinition(path);
-  } catch (const ConfigError& e) {
+  } catch (const io::ConfigError& e) {
     return e.what();
   }
   return "";

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "imanav/io/nav_yaml.hpp"
 #include "imanav/nav/earth.hpp"
 #include "imanav/nav/imu_config.hpp"
 #include "imanav/nav/imu_noise.hpp"
@@ -10,6 +11,7 @@
 #include "imanav/nav/trajectory.hpp"
 
 using namespace imanav;
+using namespace imanav::io;
 using namespace imanav::nav;
 using Eigen::Vector3d;
 

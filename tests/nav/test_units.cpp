@@ -2,7 +2,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "imanav/units.hpp"
+#include "imanav/base/units.hpp"
 
 using imanav::units::convert;
 using imanav::units::parseQuantity;

@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include "imanav/runtime/config_error.hpp"
+#include "imanav/base/config_error.hpp"
 #include "sources_fixtures.hpp"
 
 using namespace imanav;

@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "imanav/calibration/calibration_yaml.hpp"
 #include "imanav/calibration/session_sim.hpp"
+#include "imanav/io/nav_yaml.hpp"
 #include "imanav/runtime/data_files.hpp"
 
 namespace imanav::cli {
@@ -38,11 +39,11 @@ void addCalibrationSessionOptions(CLI::App* cmd, CalibrationSessionArgs& a) {
 int runCalibrationSession(const CalibrationSessionArgs& a) {
   calibration::SessionSimConfig c;
   c.solid = calibration::parseSolid(a.solid);
-  c.calibration = nav::loadImuArrayCalibration(configFile(a.calibration, "calibration/paper-table1.yaml", "--calibration"));
+  c.calibration = io::loadImuArrayCalibration(configFile(a.calibration, "calibration/paper-table1.yaml", "--calibration"));
   if (a.no_errors) {
     for (auto& e : c.calibration.imus) e = nav::ImuDeterministicErrors{};
   }
-  if (!a.no_noise) c.noise = nav::loadImuNoiseModel(configFile(a.noise, "calibration/mems-noise.yaml", "--noise"));
+  if (!a.no_noise) c.noise = io::loadImuNoiseModel(configFile(a.noise, "calibration/mems-noise.yaml", "--noise"));
   c.seed = static_cast<std::uint64_t>(a.seed);
   c.imu_count = a.imus;
   c.dwell = a.dwell;

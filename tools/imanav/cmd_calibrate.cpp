@@ -7,6 +7,7 @@
 #include "imanav/calibration/calibration_yaml.hpp"
 #include "imanav/calibration/calibrator.hpp"
 #include "imanav/calibration/truth_compare.hpp"
+#include "imanav/io/nav_yaml.hpp"
 
 namespace imanav::cli {
 namespace {
@@ -35,7 +36,7 @@ int runCalibrate(const CalibrateArgs& a) {
   }
   for (const auto& w : r.warnings) std::fprintf(stderr, "  warning: %s\n", w.c_str());
   if (!a.truth.empty()) {
-    const nav::ImuArrayCalibration truth = nav::loadImuArrayCalibration(a.truth);
+    const nav::ImuArrayCalibration truth = io::loadImuArrayCalibration(a.truth);
     std::cout << calibration::groupErrorsJson(calibration::compareCalibrations(r.estimate, truth)) << "\n";
   }
   return kExitOk;

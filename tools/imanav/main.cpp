@@ -2,7 +2,7 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "imanav/runtime/config_error.hpp"
+#include "imanav/base/config_error.hpp"
 
 int main(int argc, char** argv) {
 #ifdef IMANAV_BUILT_WITH_AVX2

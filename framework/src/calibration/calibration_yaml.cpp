@@ -4,7 +4,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "imanav/nav/io/data_error.hpp"
+#include "imanav/io/data_error.hpp"
 
 namespace imanav::calibration {
 namespace {
@@ -32,7 +32,7 @@ void values(std::ostream& o, const char* name, const nav::SensorTriadErrors& t, 
 void writeText(const std::filesystem::path& file, const std::string& text) {
   std::ofstream out(file);
   out << text;
-  if (!out) throw nav::io::DataError(file.string(), 0, 0, "cannot write the calibration file");
+  if (!out) throw io::DataError(file.string(), 0, 0, "cannot write the calibration file");
 }
 
 void triad(std::ostream& o, const char* name, const nav::SensorTriadErrors& t, const TriadStd& sd, bool reference,

@@ -3,11 +3,10 @@
 #include <sstream>
 
 #include "imanav/calibration/session.hpp"
-#include "imanav/nav/io/data_error.hpp"
-#include "imanav/nav/io/dataset_imu_file_reader.hpp"
-#include "imanav/nav/io/dataset_writer.hpp"
-#include "imanav/nav/io/read_all.hpp"
-#include "imanav/nav/yaml_quantity.hpp"
+#include "imanav/io/data_error.hpp"
+#include "imanav/io/dataset.hpp"
+#include "imanav/io/text_table.hpp"
+#include "imanav/io/yaml_reader.hpp"
 
 namespace imanav::calibration {
 
@@ -44,7 +43,7 @@ std::string sessionYaml(const CalibrationSession& s) {
   return o.str();
 }
 
-SessionSegment readSegment(const nav::YamlContext& ctx, const YAML::Node& n) {
+SessionSegment readSegment(const io::YamlContext& ctx, const YAML::Node& n) {
   if (!n.IsMap()) ctx.fail(n, "expected a map {type, start, end[, face, face_normal]}");
   SessionSegment g;
   const std::string type = ctx.string(n, "type");
@@ -71,27 +70,27 @@ SessionSegment readSegment(const nav::YamlContext& ctx, const YAML::Node& n) {
 }  // namespace
 
 void writeSession(const std::filesystem::path& folder, const CalibrationSession& s) {
-  nav::io::DatasetMeta meta;
+  io::DatasetMeta meta;
   meta.imu_count = static_cast<int>(s.imu.size());
   meta.imu_rate_hz = s.imu_rate_hz;
   meta.description = "IMU-array calibration session (" + s.solid + "), labels in session.yaml";
-  nav::io::DatasetWriter writer(folder, meta);
+  io::DatasetWriter writer(folder, meta);
   for (const auto& samples : s.imu) {
     for (const nav::ImuMeasurement& m : samples) writer.write(m);
   }
   writer.close();
   std::ofstream out(sessionFile(folder));
   out << sessionYaml(s);
-  if (!out) throw nav::io::DataError(sessionFile(folder).string(), 0, 0, "cannot write the session file");
+  if (!out) throw io::DataError(sessionFile(folder).string(), 0, 0, "cannot write the session file");
 }
 
 CalibrationSession readSession(const std::filesystem::path& folder) {
   const std::string file = sessionFile(folder).string();
   if (!std::filesystem::is_regular_file(file)) {
-    throw nav::io::DataError(file, 0, 0, "no session.yaml", "label the static and rotation segments, see docs/calibration.md");
+    throw io::DataError(file, 0, 0, "no session.yaml", "label the static and rotation segments, see docs/calibration.md");
   }
-  const nav::YamlContext ctx(file);
-  const YAML::Node root = nav::YamlContext::loadFile(file);
+  const io::YamlContext ctx(file);
+  const YAML::Node root = io::YamlContext::loadFile(file);
   if (!root.IsMap()) ctx.fail(root, "expected a map");
   if (root["format"] && root["format"].Scalar() != kSessionFormatName) {
     ctx.fail(root["format"], std::string("format must be ") + kSessionFormatName);
@@ -126,11 +125,11 @@ CalibrationSession readSession(const std::filesystem::path& folder) {
       ctx.fail(n, "segments must be in time order and must not overlap");
     }
   }
-  nav::io::ValidationOptions v = nav::io::ValidationOptions::forImu();
+  io::ValidationOptions v = io::ValidationOptions::forImu();
   v.nominal_interval_s = 1.0 / s.imu_rate_hz;
   for (int k = 0; k < count; ++k) {
-    nav::io::DatasetImuFileReader reader(nav::io::datasetImuFile(folder, k), k, v);
-    s.imu.push_back(nav::io::readAll(reader));
+    io::DatasetImuFileReader reader(io::datasetImuFile(folder, k), k, v);
+    s.imu.push_back(io::readAll(reader));
   }
   return s;
 }

@@ -6,7 +6,7 @@
 
 #include "imanav/nav/attitude.hpp"
 #include "imanav/nav/earth.hpp"
-#include "imanav/nav/gaussian.hpp"
+#include "imanav/base/gaussian.hpp"
 #include "imanav/nav/imu_noise.hpp"
 
 namespace imanav::calibration {
@@ -98,7 +98,7 @@ SimulatedSession simulateSession(const SessionSimConfig& cfg) {
   const Timestamp rot = std::max<Timestamp>(1, std::llround(cfg.rotation_time * cfg.imu_rate)) * period;
 
   const std::vector<Vector3d> up = tour(cfg.custom_normals.empty() ? faceNormals(cfg.solid) : cfg.custom_normals);
-  nav::GaussianRng twist_rng(cfg.seed ^ 0x5eed5eedULL);
+  GaussianRng twist_rng(cfg.seed ^ 0x5eed5eedULL);
   const Vector3d z = Vector3d::UnitZ();
   std::vector<Quaterniond> q{Quaterniond(Eigen::AngleAxisd((2.0 * twist_rng.uniform() - 1.0) * M_PI, z)) *
                              Quaterniond::FromTwoVectors(up[0], z)};
@@ -158,7 +158,7 @@ SimulatedSession simulateSession(const SessionSimConfig& cfg) {
   s.imu.resize(imus);
   for (int j = 0; j < imus; ++j) {
     nav::TriadNoiseProcess gyro(cfg.noise.gyro), accel(cfg.noise.accel);
-    nav::GaussianRng rng(cfg.seed * 1000003ULL + static_cast<std::uint64_t>(j));
+    GaussianRng rng(cfg.seed * 1000003ULL + static_cast<std::uint64_t>(j));
     double n_static = 0.0;
     s.imu[j].reserve(count);
     for (std::size_t k = 0; k < count; ++k) {

@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "imanav/runtime/config_error.hpp"
+#include "imanav/base/config_error.hpp"
 #include "imanav/runtime/logging.hpp"
 
 namespace imanav::conformance::detail {

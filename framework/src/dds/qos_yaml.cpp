@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "imanav/dds/qos.hpp"
-#include "imanav/units.hpp"
+#include "imanav/base/units.hpp"
 
 namespace imanav::dds {
 

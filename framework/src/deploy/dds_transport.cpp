@@ -8,7 +8,7 @@
 #include "imanav/dds/stream_reader.hpp"
 #include "imanav/dds/stream_writer.hpp"
 #include "imanav/dds/topic_name.hpp"
-#include "imanav/runtime/config_error.hpp"
+#include "imanav/base/config_error.hpp"
 #include "imanav/runtime/executor.hpp"
 
 namespace imanav::deploy {

@@ -6,7 +6,7 @@
 
 #include "conformance_util.hpp"
 #include "imanav/filters/benchmarks.hpp"
-#include "imanav/filters/random.hpp"
+#include "imanav/base/gaussian.hpp"
 
 namespace imanav::filters {
 

@@ -3,7 +3,7 @@
 #include <Eigen/Cholesky>
 
 #include "imanav/filters/benchmarks.hpp"
-#include "imanav/filters/random.hpp"
+#include "imanav/base/gaussian.hpp"
 
 namespace imanav::filters::conformance {
 

@@ -5,7 +5,7 @@
 
 #include "conformance_util.hpp"
 #include "imanav/filters/detail/input_checks.hpp"
-#include "imanav/filters/random.hpp"
+#include "imanav/base/gaussian.hpp"
 
 namespace imanav::filters {
 
@@ -70,7 +70,7 @@ CheckResult checkCovarianceStability(const FilterFactory& make, const StabilityC
     for (long k = 0; k < o.steps; ++k) {
       truth = F * truth + rng.sample(LQ);
       MeasVector z = H * truth;
-      z(0) += 1e-3 * rng.normal();
+      z(0) += 1e-3 * rng();
       s = f->predict(process, Q, dt);
       if (!s.ok()) note(k, s.message());
       inspect(k);

@@ -5,8 +5,7 @@
 #include <stdexcept>
 
 #include "imanav/nav/earth.hpp"
-#include "imanav/nav/gaussian.hpp"
-#include "imanav/nav/yaml_quantity.hpp"
+#include "imanav/base/gaussian.hpp"
 
 namespace imanav::nav {
 namespace {
@@ -72,57 +71,6 @@ std::vector<GnssMeasurement> simulateGnss(const std::vector<TruthSample>& truth,
     out.push_back(m);
   }
   return out;
-}
-
-GnssSimConfig loadGnssSimConfig(const std::string& path) {
-  const YamlContext ctx(path);
-  const YAML::Node root = YamlContext::loadFile(path);
-  GnssSimConfig c;
-  if (!root || root.IsNull()) return c;
-  if (!root.IsMap()) ctx.fail(root, "expected a map of GNSS simulator settings");
-  static const char* kKeys[] = {"rate",    "seed",          "position_sigma", "velocity_sigma",
-                                "latency", "with_velocity", "outages",        "jumps"};
-  for (const auto& kv : root) {
-    const std::string key = kv.first.Scalar();
-    if (std::none_of(std::begin(kKeys), std::end(kKeys), [&](const char* k) { return key == k; })) {
-      ctx.fail(kv.first, "unknown GNSS simulator setting '" + key + "'");
-    }
-  }
-  c.rate = ctx.quantityOr(root, "rate", "Hz", c.rate);
-  if (!(c.rate > 0.0)) ctx.fail(root["rate"], "rate must be positive");
-  if (root["seed"]) {
-    try {
-      c.seed = root["seed"].as<std::uint64_t>();
-    } catch (const YAML::Exception&) {
-      ctx.fail(root["seed"], "seed must be a non-negative integer");
-    }
-  }
-  c.position_sigma_enu = ctx.vector3Or(root, "position_sigma", "m", c.position_sigma_enu);
-  c.velocity_sigma_enu = ctx.vector3Or(root, "velocity_sigma", "m/s", c.velocity_sigma_enu);
-  if ((c.position_sigma_enu.array() < 0.0).any()) ctx.fail(root["position_sigma"], "sigmas must be non-negative");
-  if ((c.velocity_sigma_enu.array() < 0.0).any()) ctx.fail(root["velocity_sigma"], "sigmas must be non-negative");
-  c.latency = fromSeconds(ctx.quantityOr(root, "latency", "s", 0.0));
-  if (c.latency < 0) ctx.fail(root["latency"], "latency must be non-negative");
-  if (root["with_velocity"]) c.with_velocity = root["with_velocity"].as<bool>();
-  if (const YAML::Node o = root["outages"]) {
-    if (!o.IsSequence()) ctx.fail(o, "expected a sequence of {start, end}");
-    for (const auto& n : o) {
-      GnssOutage g{fromSeconds(ctx.quantity(n, "start", "s")), fromSeconds(ctx.quantity(n, "end", "s"))};
-      if (g.end <= g.start) ctx.fail(n, "outage end must be after its start");
-      c.outages.push_back(g);
-    }
-  }
-  if (const YAML::Node j = root["jumps"]) {
-    if (!j.IsSequence()) ctx.fail(j, "expected a sequence of {time, offset, duration}");
-    for (const auto& n : j) {
-      GnssJump g;
-      g.time = fromSeconds(ctx.quantity(n, "time", "s"));
-      g.offset_enu = ctx.vector3(ctx.require(n, "offset"), "m");
-      g.duration = fromSeconds(ctx.quantityOr(n, "duration", "s", 0.0));
-      c.jumps.push_back(g);
-    }
-  }
-  return c;
 }
 
 }  // namespace imanav::nav

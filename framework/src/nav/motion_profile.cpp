@@ -5,7 +5,7 @@
 #include <numbers>
 #include <string>
 
-#include "imanav/units.hpp"
+#include "imanav/base/units.hpp"
 
 namespace imanav::nav {
 namespace {

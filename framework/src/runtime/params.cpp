@@ -6,7 +6,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "imanav/units.hpp"
+#include "imanav/base/units.hpp"
 
 namespace imanav {
 

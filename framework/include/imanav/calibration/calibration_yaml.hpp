@@ -1,7 +1,7 @@
 #pragma once
 // Output of the calibration: the calibration YAML the pipelines consume
 // (schema of configs/calibration/paper-table1.yaml, read by
-// nav::loadImuArrayCalibration) plus, per triad, a `std` map and a top-level
+// io::loadImuArrayCalibration) plus, per triad, a `std` map and a top-level
 // `calibration_report` (per-position residual RMS, flags, warnings).
 #include <filesystem>
 #include <string>

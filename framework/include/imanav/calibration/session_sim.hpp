@@ -10,6 +10,7 @@
 #include "imanav/calibration/session.hpp"
 #include "imanav/calibration/solids.hpp"
 #include "imanav/nav/imu_config.hpp"
+#include "imanav/nav/imu_noise.hpp"
 
 namespace imanav::calibration {
 

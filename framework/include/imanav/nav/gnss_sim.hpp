@@ -12,7 +12,7 @@
 //    `duration` (<= 0: until the end);
 //  - seeded: the same seed gives the same data (GaussianRng).
 //
-// YAML (loadGnssSimConfig), every key optional:
+// YAML (io::loadGnssSimConfig in imanav/io/nav_yaml.hpp), every key optional:
 //   rate: 1 Hz
 //   seed: 7
 //   position_sigma: {value: [2.5, 2.5, 5.0], unit: m}
@@ -51,8 +51,6 @@ struct GnssSimConfig {
   std::vector<GnssJump> jumps;
   std::uint64_t seed = 1;
 };
-
-GnssSimConfig loadGnssSimConfig(const std::string& path);
 
 // Simulates the fixes over a truth trajectory (uniformly sampled, sorted).
 // Throws std::invalid_argument if the GNSS period is not a whole number of

@@ -1,12 +1,10 @@
 #pragma once
-// YAML files of the IMU error model (formats: docs/imu-error-model.md,
-// examples: configs/calibration/). Errors are ConfigError naming
-// file:line:column.
+// The deterministic errors of an IMU array, as read from its calibration
+// YAML by io::loadImuArrayCalibration (imanav/io/nav_yaml.hpp).
 #include <string>
 #include <vector>
 
 #include "imanav/nav/imu_error_model.hpp"
-#include "imanav/nav/imu_noise.hpp"
 
 namespace imanav::nav {
 
@@ -15,11 +13,5 @@ struct ImuArrayCalibration {
   std::vector<std::string> names;
   std::vector<ImuDeterministicErrors> imus;
 };
-
-// Deterministic errors of every IMU of an array (e.g. paper-table1.yaml).
-ImuArrayCalibration loadImuArrayCalibration(const std::string& path);
-
-// Stochastic error model (e.g. mems-noise.yaml).
-ImuNoiseModel loadImuNoiseModel(const std::string& path);
 
 }  // namespace imanav::nav

@@ -11,7 +11,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 
-#include "imanav/nav/gaussian.hpp"
+#include "imanav/base/gaussian.hpp"
 #include "imanav/nav/imu_error_model.hpp"
 #include "imanav/nav/types.hpp"
 

@@ -1,12 +1,15 @@
 #pragma once
-// Motion definition of a simulated flight (configs/motion/*.yaml): an initial
+// Motion definition of a simulated flight (configs/motion/*.yaml, read by
+// io::loadMotionDefinition in imanav/io/nav_yaml.hpp): an initial
 // state and a sequence of manoeuvre segments. Kinematic model: the velocity is
 // along the body nose axis (no angle of attack or sideslip),
 // v^n = C_b^n [0, V, 0]^T, so the flight-path angle equals the pitch and the
 // track equals the yaw. Every change is shaped by C3-smooth ramps (septic
 // smoothstep), so angular rate and specific force are C2 in time.
 #include <Eigen/Core>
+#include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "imanav/nav/attitude.hpp"
@@ -49,10 +52,20 @@ struct MotionDefinition {
   double duration() const;
 };
 
-const char* segmentTypeName(SegmentType t);
+// The segment type names of the motion files.
+inline constexpr std::array<std::pair<const char*, SegmentType>, 10> kSegmentTypeNames{{
+    {"static", SegmentType::kStatic},
+    {"hold", SegmentType::kHold},
+    {"cruise", SegmentType::kCruise},
+    {"accelerate", SegmentType::kAccelerate},
+    {"decelerate", SegmentType::kDecelerate},
+    {"climb", SegmentType::kClimb},
+    {"descend", SegmentType::kDescend},
+    {"turn", SegmentType::kTurn},
+    {"pitch", SegmentType::kPitch},
+    {"roll", SegmentType::kRoll},
+}};
 
-// Reads a motion YAML (format in configs/motion/paper-flight.yaml). Errors
-// are ConfigError naming file:line:column.
-MotionDefinition loadMotionDefinition(const std::string& path);
+const char* segmentTypeName(SegmentType t);
 
 }  // namespace imanav::nav

@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "imanav/runtime/config_error.hpp"
+#include "imanav/base/config_error.hpp"
 
 namespace imanav {
 

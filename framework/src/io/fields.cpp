@@ -1,0 +1,176 @@
+#include "imanav/io/fields.hpp"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+
+namespace imanav::io {
+namespace {
+
+std::string_view trimBlanks(std::string_view text) {
+  const auto first = text.find_first_not_of(" \t");
+  if (first == std::string_view::npos) return {};
+  const auto last = text.find_last_not_of(" \t");
+  return text.substr(first, last - first + 1);
+}
+
+std::string quoted(std::string_view text) {
+  std::string out;
+  out.reserve(text.size() + 2);
+  out.append("'").append(text).append("'");
+  return out;
+}
+
+bool isDigit(char c) { return c >= '0' && c <= '9'; }
+
+int decimalDigitsOf(std::int64_t nanos_per_unit) {
+  int digits = 0;
+  while (nanos_per_unit > 1 && nanos_per_unit % 10 == 0) {
+    nanos_per_unit /= 10;
+    ++digits;
+  }
+  return nanos_per_unit == 1 ? digits : -1;
+}
+
+Parsed<Timestamp> timeThroughDouble(std::string_view text, std::int64_t nanos_per_unit) {
+  const Parsed<double> number = parseFiniteDouble(text);
+  if (!number.value) return {std::nullopt, number.problem};
+  const double nanos = *number.value * static_cast<double>(nanos_per_unit);
+  if (std::fabs(nanos) >= 9.2e18) return {std::nullopt, quoted(text) + " is out of the int64 nanosecond range"};
+  return {static_cast<Timestamp>(std::llround(nanos)), {}};
+}
+
+}  // namespace
+
+void splitFields(std::string_view line, Delimiter delimiter, std::vector<std::string_view>& fields) {
+  fields.clear();
+  if (delimiter == Delimiter::Comma) {
+    std::size_t start = 0;
+    while (true) {
+      const auto comma = line.find(',', start);
+      fields.push_back(trimBlanks(line.substr(start, comma == std::string_view::npos ? comma : comma - start)));
+      if (comma == std::string_view::npos) break;
+      start = comma + 1;
+    }
+    return;
+  }
+  std::size_t pos = 0;
+  while (true) {
+    const auto begin = line.find_first_not_of(" \t", pos);
+    if (begin == std::string_view::npos) break;
+    auto end = line.find_first_of(" \t", begin);
+    if (end == std::string_view::npos) end = line.size();
+    fields.push_back(line.substr(begin, end - begin));
+    pos = end;
+  }
+}
+
+Parsed<double> parseFiniteDouble(std::string_view text) {
+  if (text.empty()) return {std::nullopt, "empty field, expected a number"};
+  std::string_view digits = text;
+  if (digits.front() == '+') digits.remove_prefix(1);
+  double value = 0.0;
+  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+  if (ec == std::errc::result_out_of_range) return {std::nullopt, quoted(text) + " is out of the double range"};
+  if (ec != std::errc() || end != digits.data() + digits.size() || digits.empty() || digits.front() == '+') {
+    return {std::nullopt, quoted(text) + " is not a number"};
+  }
+  if (std::isnan(value)) return {std::nullopt, "NaN value " + quoted(text) + " is not allowed"};
+  if (std::isinf(value)) return {std::nullopt, "infinite value " + quoted(text) + " is not allowed"};
+  return {value, {}};
+}
+
+Parsed<std::int64_t> parseInteger(std::string_view text) {
+  if (text.empty()) return {std::nullopt, "empty field, expected an integer"};
+  std::string_view digits = text;
+  if (digits.front() == '+') digits.remove_prefix(1);
+  std::int64_t value = 0;
+  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+  if (ec == std::errc::result_out_of_range) return {std::nullopt, quoted(text) + " is out of the int64 range"};
+  if (ec != std::errc() || end != digits.data() + digits.size() || digits.empty() || digits.front() == '+') {
+    return {std::nullopt, quoted(text) + " is not an integer"};
+  }
+  return {value, {}};
+}
+
+Parsed<Timestamp> parseDecimalNanos(std::string_view text, std::int64_t nanos_per_unit) {
+  const int unit_digits = decimalDigitsOf(nanos_per_unit);
+  if (unit_digits < 0 || unit_digits > 9) return {std::nullopt, "internal: time unit is not a power of ten"};
+  if (text.empty()) return {std::nullopt, "empty field, expected a time"};
+  if (text.find_first_of("eE") != std::string_view::npos) return timeThroughDouble(text, nanos_per_unit);
+
+  std::size_t pos = 0;
+  const bool negative = text[0] == '-';
+  if (text[0] == '-' || text[0] == '+') pos = 1;
+  const std::int64_t whole_limit = (std::numeric_limits<std::int64_t>::max() - nanos_per_unit) / nanos_per_unit;
+  std::int64_t whole = 0;
+  std::size_t digit_count = 0;
+  for (; pos < text.size() && isDigit(text[pos]); ++pos, ++digit_count) {
+    const int digit = text[pos] - '0';
+    if (whole > (whole_limit - digit) / 10) {
+      return {std::nullopt, quoted(text) + " is out of the int64 nanosecond range"};
+    }
+    whole = whole * 10 + digit;
+  }
+  std::int64_t fraction = 0;
+  int fraction_digits = 0;
+  bool round_up = false;
+  if (pos < text.size() && text[pos] == '.') {
+    for (++pos; pos < text.size() && isDigit(text[pos]); ++pos, ++digit_count) {
+      if (fraction_digits < unit_digits) {
+        fraction = fraction * 10 + (text[pos] - '0');
+      } else if (fraction_digits == unit_digits) {
+        round_up = text[pos] >= '5';
+      }
+      ++fraction_digits;
+    }
+  }
+  if (pos != text.size() || digit_count == 0) {
+    const Parsed<double> number = parseFiniteDouble(text);
+    return {std::nullopt, number.value ? quoted(text) + " is not a decimal time" : number.problem};
+  }
+  for (int d = fraction_digits; d < unit_digits; ++d) fraction *= 10;
+  const std::int64_t magnitude = whole * nanos_per_unit + fraction + (round_up ? 1 : 0);
+  return {negative ? -magnitude : magnitude, {}};
+}
+
+void appendDouble(std::string& out, double value) {
+  if (!std::isfinite(value)) throw std::invalid_argument("cannot write a NaN or infinite value");
+  std::array<char, 32> buffer{};
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  out.append(buffer.data(), result.ptr);
+}
+
+std::string formatDouble(double value) {
+  std::string out;
+  appendDouble(out, value);
+  return out;
+}
+
+void appendSeconds(std::string& out, Timestamp t) {
+  const std::uint64_t magnitude = t < 0 ? 0 - static_cast<std::uint64_t>(t) : static_cast<std::uint64_t>(t);
+  if (t < 0) out += '-';
+  std::array<char, 24> buffer{};
+  const auto whole_end = std::to_chars(buffer.data(), buffer.data() + buffer.size(),
+                                       magnitude / static_cast<std::uint64_t>(kNanosPerSecond)).ptr;
+  out.append(buffer.data(), whole_end);
+  out += '.';
+  std::uint64_t fraction = magnitude % static_cast<std::uint64_t>(kNanosPerSecond);
+  std::array<char, 9> digits{};
+  for (int i = 8; i >= 0; --i) {
+    digits[static_cast<std::size_t>(i)] = static_cast<char>('0' + fraction % 10);
+    fraction /= 10;
+  }
+  out.append(digits.data(), digits.size());
+}
+
+std::string formatSeconds(Timestamp t) {
+  std::string out;
+  appendSeconds(out, t);
+  return out;
+}
+
+}  // namespace imanav::io
