@@ -1,1 +1,1 @@
-imanav_add_plugin(sim_ima SOURCES sim_ima_plugin.cpp LIBS imanav::nav imanav::nodes)
+imanav_add_plugin(sim_ima SOURCES sim_ima_plugin.cpp LIBS imanav::nav imanav::io imanav::nodes)

@@ -8,6 +8,7 @@
 
 #include "imanav/nodes/array_calibration.hpp"
 #include "imanav/nodes/conversions.hpp"
+#include "imanav/io/nav_yaml.hpp"
 #include "imanav/nav/attitude.hpp"
 #include "imanav/nav/imu_config.hpp"
 #include "imanav/nav/strapdown.hpp"
@@ -35,7 +36,7 @@ class StrapdownNode final : public imanav::Node {
     imu_index_ = static_cast<std::uint32_t>(p.integer("imu_index"));
     if (!p.text("calibration").empty()) {
       const auto table = imanav::nodes::loadParamFile(
-          ctx, "calibration", "calibration", [](const std::string& f) { return nav::loadImuArrayCalibration(f); });
+          ctx, "calibration", "calibration", [](const std::string& f) { return imanav::io::loadImuArrayCalibration(f); });
       calibrator_.emplace(imanav::nodes::arrayImuErrors(table, static_cast<int>(imu_index_)));
     }
     configureInitialState(ctx);

@@ -3,7 +3,7 @@
 #include <memory>
 #include <string>
 
-#include "imanav/runtime/config_error.hpp"
+#include "imanav/base/config_error.hpp"
 
 namespace imanav::nodes {
 

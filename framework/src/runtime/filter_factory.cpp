@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "imanav/runtime/config_error.hpp"
+#include "imanav/base/config_error.hpp"
 #include "imanav/runtime/params.hpp"
 #include "imanav/runtime/plugin_registry.hpp"
 

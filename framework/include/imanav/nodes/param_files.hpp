@@ -10,7 +10,7 @@
 #include "imanav/nav/imu_config.hpp"
 #include "imanav/nav/imu_noise.hpp"
 
-#include "imanav/runtime/config_error.hpp"
+#include "imanav/base/config_error.hpp"
 #include "imanav/runtime/node.hpp"
 
 namespace imanav::nodes {
