@@ -3,11 +3,11 @@
 #include <filesystem>
 #include <set>
 
+#include "imanav/base/config_error.hpp"
 #include "imanav/io/dataset.hpp"
 #include "imanav/io/imu_csv.hpp"
 #include "imanav/io/kfgins.hpp"
 #include "imanav/io/rtklib.hpp"
-#include "imanav/base/config_error.hpp"
 
 namespace imanav::sources {
 

@@ -6,8 +6,8 @@
 #include <memory>
 #include <string>
 
-#include "imanav/nav/attitude.hpp"
 #include "imanav/io/fields.hpp"
+#include "imanav/nav/attitude.hpp"
 #include "imanav/runtime/plugin.hpp"
 
 namespace {

@@ -2,10 +2,10 @@
 #include <Eigen/Cholesky>
 #include <catch2/catch.hpp>
 
+#include "imanav/base/gaussian.hpp"
 #include "imanav/filters/benchmarks.hpp"
 #include "imanav/filters/ckf.hpp"
 #include "imanav/filters/ekf.hpp"
-#include "imanav/base/gaussian.hpp"
 #include "imanav/filters/srukf.hpp"
 #include "imanav/filters/ukf.hpp"
 #include "test_models.hpp"

@@ -5,8 +5,8 @@
 #include <numbers>
 #include <string>
 
-#include "imanav/filters/benchmarks.hpp"
 #include "imanav/base/gaussian.hpp"
+#include "imanav/filters/benchmarks.hpp"
 #include "test_filter_list.hpp"
 
 using imanav::GaussianRng;

@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "engines.hpp"
-#include "imanav/nav/earth.hpp"
 #include "imanav/base/gaussian.hpp"
+#include "imanav/nav/earth.hpp"
 
 using namespace fusion_test;
 using namespace imanav;

@@ -3,8 +3,8 @@
 #include <memory>
 #include <numbers>
 
-#include "imanav/io/imu_csv.hpp"
 #include "imanav/io/data_error.hpp"
+#include "imanav/io/imu_csv.hpp"
 #include "imanav/io/imu_stream.hpp"
 #include "imanav/io/text_table.hpp"
 #include "test_io_support.hpp"

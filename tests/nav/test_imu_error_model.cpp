@@ -6,11 +6,11 @@
 #include <random>
 
 #include "imanav/io/nav_yaml.hpp"
+#include "imanav/io/yaml_reader.hpp"
 #include "imanav/nav/attitude.hpp"
 #include "imanav/nav/imu_config.hpp"
 #include "imanav/nav/imu_error_model.hpp"
 #include "imanav/nav/imu_noise.hpp"
-#include "imanav/io/yaml_reader.hpp"
 
 using imanav::GaussianRng;
 using namespace imanav::io;

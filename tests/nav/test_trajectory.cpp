@@ -5,9 +5,9 @@
 #include <numbers>
 
 #include "imanav/io/nav_yaml.hpp"
+#include "imanav/io/yaml_reader.hpp"
 #include "imanav/nav/earth.hpp"
 #include "imanav/nav/trajectory.hpp"
-#include "imanav/io/yaml_reader.hpp"
 
 using namespace imanav;
 using namespace imanav::io;

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "imanav/base/gaussian.hpp"
 #include "imanav/nav/attitude.hpp"
 #include "imanav/nav/earth.hpp"
-#include "imanav/base/gaussian.hpp"
 #include "imanav/nav/imu_noise.hpp"
 
 namespace imanav::calibration {

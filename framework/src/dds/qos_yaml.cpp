@@ -3,8 +3,8 @@
 #include <cmath>
 #include <vector>
 
-#include "imanav/dds/qos.hpp"
 #include "imanav/base/units.hpp"
+#include "imanav/dds/qos.hpp"
 
 namespace imanav::dds {
 

@@ -4,11 +4,11 @@
 #include <stdexcept>
 #include <thread>
 
+#include "imanav/base/config_error.hpp"
 #include "imanav/dds/qos.hpp"
 #include "imanav/dds/stream_reader.hpp"
 #include "imanav/dds/stream_writer.hpp"
 #include "imanav/dds/topic_name.hpp"
-#include "imanav/base/config_error.hpp"
 #include "imanav/runtime/executor.hpp"
 
 namespace imanav::deploy {

@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "conformance_util.hpp"
-#include "imanav/filters/benchmarks.hpp"
 #include "imanav/base/gaussian.hpp"
+#include "imanav/filters/benchmarks.hpp"
 
 namespace imanav::filters {
 

@@ -2,8 +2,8 @@
 
 #include <Eigen/Cholesky>
 
-#include "imanav/filters/benchmarks.hpp"
 #include "imanav/base/gaussian.hpp"
+#include "imanav/filters/benchmarks.hpp"
 
 namespace imanav::filters::conformance {
 

@@ -4,8 +4,8 @@
 #include <limits>
 
 #include "conformance_util.hpp"
-#include "imanav/filters/detail/input_checks.hpp"
 #include "imanav/base/gaussian.hpp"
+#include "imanav/filters/detail/input_checks.hpp"
 
 namespace imanav::filters {
 

@@ -1,20 +1,19 @@
 #include "imanav/io/data_error.hpp"
 
+#include <memory>
 #include <utility>
+
+#include "imanav/base/config_error.hpp"
 
 namespace imanav::io {
 namespace {
 
+// The format of every located error of imanav (ConfigIssue::format).
 std::string formatWhat(const std::string& file, std::size_t line, std::size_t column,
                        const std::string& message, const std::string& hint) {
-  std::string what = file;
-  if (line > 0) {
-    what.append(":").append(std::to_string(line));
-    if (column > 0) what.append(":").append(std::to_string(column));
-  }
-  what.append(": error: ").append(message);
-  if (!hint.empty()) what.append("\n  hint: ").append(hint);
-  return what;
+  const SourceLocation where{std::make_shared<const std::string>(file), static_cast<int>(line),
+                             static_cast<int>(column)};
+  return ConfigIssue{where, message, hint}.format();
 }
 
 }  // namespace

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "imanav/nav/earth.hpp"
 #include "imanav/base/gaussian.hpp"
+#include "imanav/nav/earth.hpp"
 
 namespace imanav::nav {
 namespace {
