@@ -33,15 +33,16 @@ imanav_library(filters filters PUBLIC imanav_base Eigen3::Eigen)
 # files, and the strict YAML reader with the navigation models' YAML files.
 imanav_library(io io PUBLIC imanav_nav imanav_base Eigen3::Eigen yaml-cpp)
 # Graph runtime: messages, parameters, plugins, YAML pipelines, executors.
+# Quantities come from the base; the navigation maths is not needed.
 imanav_library(core runtime
-  PUBLIC imanav_base imanav_nav imanav_filters Eigen3::Eigen spdlog::spdlog
+  PUBLIC imanav_base imanav_filters Eigen3::Eigen spdlog::spdlog
   PRIVATE yaml-cpp Boost::filesystem ${CMAKE_DL_LIBS})
 target_compile_definitions(imanav_core PUBLIC BOOST_DLL_USE_STD_FS
   PRIVATE IMANAV_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 # Three-layer IMA-GPS fusion engine: plain C++ on the navigation maths and the estimators.
 imanav_library(fusion fusion PUBLIC imanav_nav imanav_filters Eigen3::Eigen)
 # Plugin conformance kit (docs/conformance.md): checks any plugin library.
-imanav_library(conformance conformance PUBLIC imanav_core imanav_filters)
+imanav_library(conformance conformance PUBLIC imanav_core imanav_filters PRIVATE imanav_nav)
 # Off-line IMU-array calibration (docs/calibration.md): plain C++ on the navigation maths.
 imanav_library(calibration calibration PUBLIC imanav_nav Eigen3::Eigen PRIVATE imanav_io)
 
