@@ -41,7 +41,6 @@ ThreeLayerEngine::ThreeLayerEngine(ThreeLayerConfig config)
       array_(config_.compensationLayer()),
       joint_(config_.jointLayer(), config_.joint_filter()),
       sample_(static_cast<std::size_t>(n_)),
-      prev_nav_(static_cast<std::size_t>(n_)),
       nav_(static_cast<std::size_t>(n_)) {
   for (const nav::ImuDeterministicErrors& e : config_.calibration) calibrators_.emplace_back(e);
 }
@@ -51,7 +50,7 @@ void ThreeLayerEngine::initialize(const nav::NavState& initial) {
   for (int i = 0; i < n_; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
     strapdown_[k].initialize(initial);
-    prev_nav_[k] = nav_[k] = initial;
+    nav_[k] = initial;
     local_[k].initialize(initial.llh);
     array_.setSolution(i, initial);
   }
@@ -83,7 +82,6 @@ EngineStatus ThreeLayerEngine::addImu(std::span<const nav::ImuMeasurement> sampl
   const double dt = toSeconds(t - t_);
   for (int i = 0; i < n_; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
-    prev_nav_[k] = strapdown_[k].state();
     const nav::StrapdownStatus st = strapdown_[k].update(sample_[k]);
     if (st == nav::StrapdownStatus::kUpdated || st == nav::StrapdownStatus::kPrimed) {
       nav_[k] = strapdown_[k].state();

@@ -89,7 +89,6 @@ class ThreeLayerEngine {
   CompensationLayer array_;
   JointLayer joint_;
   std::vector<nav::ImuMeasurement> sample_;  // calibrated samples of the epoch
-  std::vector<nav::NavState> prev_nav_;      // solutions at the previous epoch
   std::vector<nav::NavState> nav_;           // solutions at this epoch
   LayerOutputs out_;
   GnssDecision last_gnss_;
