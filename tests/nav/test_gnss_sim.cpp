@@ -158,7 +158,7 @@ TEST_CASE("gnss: YAML configuration", "[gnss]") {
   try {
     loadGnssSimConfig(path);
     FAIL("no throw");
-  } catch (const io::ConfigError& e) {
+  } catch (const imanav::ConfigError& e) {
     CHECK(std::string(e.what()).find(path + ":2:10") != std::string::npos);
   }
 }

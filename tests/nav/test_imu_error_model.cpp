@@ -15,6 +15,7 @@
 using imanav::GaussianRng;
 using namespace imanav::io;
 using namespace imanav::nav;
+using imanav::ConfigError;
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 

@@ -29,7 +29,7 @@ std::string writeTemp(const std::string& name, const std::string& text) {
 std::string loadError(const std::string& path) {
   try {
     loadMotionDefinition(path);
-  } catch (const io::ConfigError& e) {
+  } catch (const imanav::ConfigError& e) {
     return e.what();
   }
   return "";

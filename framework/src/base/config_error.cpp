@@ -15,6 +15,10 @@ std::string SourceLocation::str() const {
   return s.str();
 }
 
+SourceLocation SourceLocation::in(std::string file, int line, int column) {
+  return {std::make_shared<const std::string>(std::move(file)), line, column};
+}
+
 std::string ConfigIssue::format() const {
   std::string out = where.str() + ": error: " + message;
   if (!hint.empty()) out += "\n  hint: " + hint;
@@ -37,6 +41,16 @@ ConfigError::ConfigError(std::vector<ConfigIssue> issues)
 
 ConfigError::ConfigError(SourceLocation where, std::string message, std::string hint)
     : ConfigError(std::vector<ConfigIssue>{{std::move(where), std::move(message), std::move(hint)}}) {}
+
+const ConfigIssue& ConfigError::first() const {
+  static const ConfigIssue none;
+  return issues_.empty() ? none : issues_.front();
+}
+
+std::string ConfigError::file() const {
+  const SourceLocation& w = first().where;
+  return w.file ? *w.file : std::string();
+}
 
 void IssueList::add(SourceLocation where, std::string message, std::string hint) {
   issues_.push_back({std::move(where), std::move(message), std::move(hint)});

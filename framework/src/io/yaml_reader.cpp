@@ -8,7 +8,7 @@
 namespace imanav::io {
 namespace {
 
-std::size_t oneBased(int zero_based) { return zero_based < 0 ? 0 : static_cast<std::size_t>(zero_based) + 1; }
+int oneBased(int zero_based) { return zero_based < 0 ? 0 : zero_based + 1; }
 
 std::string knownKeyList(std::initializer_list<std::string_view> known) {
   std::string list;
@@ -27,7 +27,7 @@ YAML::Node loadYamlFile(const std::filesystem::path& file) {
   try {
     return YAML::LoadFile(file.string());
   } catch (const YAML::ParserException& e) {
-    throw ConfigError(file.string(), oneBased(e.mark.line), oneBased(e.mark.column), "YAML syntax error: " + e.msg);
+    throw ConfigError(SourceLocation::in(file.string(), oneBased(e.mark.line), oneBased(e.mark.column)), "YAML syntax error: " + e.msg);
   } catch (const YAML::BadFile&) {
     throw DataError(file.string(), 0, 0, "cannot open file", "check the file permissions");
   }
@@ -35,7 +35,7 @@ YAML::Node loadYamlFile(const std::filesystem::path& file) {
 
 ConfigError configErrorAt(const std::string& source, const YAML::Node& node, std::string message, std::string hint) {
   const YAML::Mark mark = node.IsDefined() ? node.Mark() : YAML::Mark::null_mark();
-  return ConfigError(source, oneBased(mark.line), oneBased(mark.column), std::move(message), std::move(hint));
+  return ConfigError(SourceLocation::in(source, oneBased(mark.line), oneBased(mark.column)), std::move(message), std::move(hint));
 }
 
 double yamlFiniteNumber(const YAML::Node& node, const std::string& source) {
@@ -156,9 +156,9 @@ YAML::Node YamlContext::loadFile(const std::string& path) {
   try {
     return YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
-    throw ConfigError(path, 0, 0, "cannot open file");
+    throw ConfigError(SourceLocation::in(path), "cannot open file");
   } catch (const YAML::Exception& e) {
-    throw ConfigError(path, oneBased(e.mark.line), oneBased(e.mark.column), "YAML syntax error: " + e.msg);
+    throw ConfigError(SourceLocation::in(path, oneBased(e.mark.line), oneBased(e.mark.column)), "YAML syntax error: " + e.msg);
   }
 }
 

@@ -15,6 +15,9 @@ struct SourceLocation {
 
   std::string str() const;  // "file:line:column"
   bool known() const { return file != nullptr; }
+
+  // A location in the file `file` (line, column 1-based; 0 = not meaningful).
+  static SourceLocation in(std::string file, int line = 0, int column = 0);
 };
 
 struct ConfigIssue {
@@ -32,8 +35,17 @@ class ConfigError : public std::runtime_error {
   ConfigError(SourceLocation where, std::string message, std::string hint = {});
 
   const std::vector<ConfigIssue>& issues() const { return issues_; }
+  // The first issue's parts (a file reader throws one issue): the file name
+  // ("" if unknown), line and column (0 = not meaningful), message, hint.
+  std::string file() const;
+  int line() const { return first().where.line; }
+  int column() const { return first().where.column; }
+  const std::string& message() const { return first().message; }
+  const std::string& hint() const { return first().hint; }
 
  private:
+  const ConfigIssue& first() const;
+
   std::vector<ConfigIssue> issues_;
 };
 

@@ -47,7 +47,7 @@ std::filesystem::path sessionFile(const std::filesystem::path& folder);
 // imu_k.csv, empty gnss.csv and truth.csv). Throws io::DataError.
 void writeSession(const std::filesystem::path& folder, const CalibrationSession& session);
 
-// Reads session.yaml and imu_k.csv; throws io::ConfigError (YAML, with
+// Reads session.yaml and imu_k.csv; throws imanav::ConfigError (YAML, with
 // file:line:column) or io::DataError (CSV).
 CalibrationSession readSession(const std::filesystem::path& folder);
 

@@ -1,10 +1,13 @@
 #pragma once
-// The exception types of the io library: bad or missing data (DataError) and
-// bad configuration files read by the io library (ConfigError), both located
-// by file, line and column.
+// The exception type of the io library for bad or missing data (DataError),
+// located by file, line and column. A bad YAML configuration file read by
+// the io library is the framework's one imanav::ConfigError
+// (base/config_error.hpp), located the same way.
 #include <cstddef>
 #include <stdexcept>
 #include <string>
+
+#include "imanav/base/config_error.hpp"
 
 namespace imanav::io {
 
@@ -30,13 +33,6 @@ class DataError : public std::runtime_error {
   std::size_t column_;
   std::string message_;
   std::string hint_;
-};
-
-// A bad option in a YAML configuration; file() is the YAML file (or the source
-// name given to the parser), line() and column() come from YAML::Node::Mark().
-class ConfigError : public DataError {
- public:
-  using DataError::DataError;
 };
 
 }  // namespace imanav::io

@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
 
+#include "imanav/base/config_error.hpp"
 #include "imanav/io/data_error.hpp"
 #include "imanav/io/validation.hpp"
 

@@ -20,8 +20,6 @@ auto loadParamFile(const NodeContext& ctx, const std::string& param, const char*
   const std::string path = ctx.resolvePath(param);
   try {
     return load(path);
-  } catch (const ConfigError&) {
-    throw;
   } catch (const std::exception& e) {
     throw ConfigError(ctx.params.where(param), "node '" + ctx.id + "': bad " + what + " file: " + e.what(),
                       "fix the file or point '" + param + "' at another one");
