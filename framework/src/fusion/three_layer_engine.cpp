@@ -111,10 +111,7 @@ void ThreeLayerEngine::runLocalLayer() {
   for (int i = 0; i < n_; ++i) array_.setSolution(i, nav_[static_cast<std::size_t>(i)]);
   for (int i = 0; i < n_; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
-    if (i == ref || !array_.health(i).included) {
-      array_.setLocal(i, false, array_.estimate(i), 0.0);
-      continue;
-    }
+    if (i == ref || !array_.health(i).included) continue;  // layer 2 does not read their layer-1 outcome
     const LocalStep s = local_[k].step(sample_[k], nav_[k], nav_[static_cast<std::size_t>(ref)], switched);
     array_.setLocal(i, s.valid, local_[k].estimate(), s.nis);
   }

@@ -74,8 +74,6 @@ class CompensationLayer {
   // eq. (21) with `fix` about the last fused solution.
   const Vector6d& applyFix(const nav::GnssMeasurement& fix);
   void holdFix(const nav::GnssMeasurement& fix) { pending_.hold(fix); }
-  // The closed-loop feedback removed dY.
-  void clearOffset() { compensation_.clearOffset(); }
   // Closed loop: every IMU was re-centred on `fused`; the relative errors
   // and dY are zero again and Y_IMA hat is `fused`.
   void recentre(const nav::NavState& fused);

@@ -53,14 +53,7 @@ class EpochJoiner {
     have_.reset();
     return true;
   }
-  // Are the required parts (the ones still needed, e.g. after a producer
-  // was lost) all in?
-  bool complete() const { return (have_ & need_) == need_; }
-  // Drop the parts of the open epoch (it will not be run).
-  void discard() { have_.reset(); }
-
   Timestamp time() const { return t_; }
-  bool open() const { return have_.any(); }
   std::uint64_t incomplete() const { return incomplete_; }
 
  private:
