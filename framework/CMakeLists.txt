@@ -23,20 +23,21 @@ function(imanav_library name dir)
 endfunction()
 
 # What every library shares: quantities with units, the one Gaussian
-# generator, the configuration error with its source location.
-imanav_library(base base PUBLIC Eigen3::Eigen)
+# generator, the configuration error with its source location, and the one
+# strict YAML reader (a located tree, the scalar grammar, typed maps).
+imanav_library(base base PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
 # Navigation maths: plain C++ on Eigen, no runtime dependency, no file formats.
 imanav_library(nav nav PUBLIC imanav_base Eigen3::Eigen)
 # Estimators: plain C++ on Eigen, independent of the navigation code.
 imanav_library(filters filters PUBLIC imanav_base Eigen3::Eigen)
 # File formats (docs/data-formats.md): the dataset, CSV, KF-GINS and RTKLIB
-# files, and the strict YAML reader with the navigation models' YAML files.
-imanav_library(io io PUBLIC imanav_nav imanav_base Eigen3::Eigen yaml-cpp)
+# files, and the navigation models' YAML files (read by the base's YAML reader).
+imanav_library(io io PUBLIC imanav_nav imanav_base Eigen3::Eigen PRIVATE yaml-cpp)
 # Graph runtime: messages, parameters, plugins, YAML pipelines, executors.
 # Quantities come from the base; the navigation maths is not needed.
 imanav_library(core runtime
   PUBLIC imanav_base imanav_filters Eigen3::Eigen spdlog::spdlog
-  PRIVATE yaml-cpp Boost::filesystem ${CMAKE_DL_LIBS})
+  PRIVATE Boost::filesystem ${CMAKE_DL_LIBS})
 target_compile_definitions(imanav_core PUBLIC BOOST_DLL_USE_STD_FS
   PRIVATE IMANAV_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 # Three-layer IMA-GPS fusion engine: plain C++ on the navigation maths and the estimators.

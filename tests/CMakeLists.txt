@@ -31,7 +31,7 @@ imanav_add_test_area(nav LIBS imanav::nav imanav::io)
 imanav_add_test_area(io LIBS imanav::io)
 imanav_add_test_area(filters LIBS imanav::filters)
 target_sources(test_filters PRIVATE $<TARGET_OBJECTS:imanav_alloc_counter>)
-imanav_add_test_area(runtime LIBS imanav::core imanav::nav yaml-cpp)
+imanav_add_test_area(runtime LIBS imanav::core imanav::nav)
 add_test(NAME plugins_doc_current
   COMMAND ${CMAKE_COMMAND} -DIMANAV=$<TARGET_FILE:imanav> -DDOC=${PROJECT_SOURCE_DIR}/docs/plugins.md
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_plugins_doc.cmake)

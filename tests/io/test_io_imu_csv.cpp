@@ -3,6 +3,7 @@
 #include <memory>
 #include <numbers>
 
+#include "imanav/base/config_node.hpp"
 #include "imanav/io/data_error.hpp"
 #include "imanav/io/imu_csv.hpp"
 #include "imanav/io/imu_stream.hpp"
@@ -24,7 +25,7 @@ ImuCsvOptions optionsFor(const std::filesystem::path& file) {
   return options;
 }
 
-ImuCsvOptions parse(const std::string& yaml) { return ImuCsvOptions::fromYaml(YAML::Load(yaml), "imu.yaml"); }
+ImuCsvOptions parse(const std::string& yaml) { return ImuCsvOptions::fromConfig(ConfigNode::loadString(yaml, "imu.yaml")); }
 
 ConfigError parseError(const std::string& yaml) {
   try {
@@ -213,7 +214,7 @@ TEST_CASE("axis mappings accept rotations only", "[io]") {
   CHECK_THAT(rotationMatrixProblem(Eigen::Matrix3d::Identity() * 2.0), Contains("not orthonormal"));
 }
 
-TEST_CASE("ImuCsvOptions::fromYaml reads every documented key", "[io]") {
+TEST_CASE("ImuCsvOptions::fromConfig reads every documented key", "[io]") {
   const ImuCsvOptions options = parse(R"(
 file: wide.csv
 delimiter: whitespace
@@ -255,7 +256,7 @@ validation: {max_gap_factor: 3, nominal_interval_s: 0.005, on_bad_record: warn, 
   CHECK(by_name.imus.front().imu_index == 4);
 }
 
-TEST_CASE("ImuCsvOptions::fromYaml errors name the YAML file, line and column", "[io]") {
+TEST_CASE("ImuCsvOptions::fromConfig errors name the YAML file, line and column", "[io]") {
   ConfigError e = parseError("file: a.csv\ngyro_units: deg/s\n");
   CHECK(e.file() == "imu.yaml");
   CHECK(e.line() == 2);

@@ -6,7 +6,7 @@
 #include <random>
 
 #include "imanav/io/nav_yaml.hpp"
-#include "imanav/io/yaml_reader.hpp"
+#include "imanav/base/config_error.hpp"
 #include "imanav/nav/attitude.hpp"
 #include "imanav/nav/imu_config.hpp"
 #include "imanav/nav/imu_error_model.hpp"

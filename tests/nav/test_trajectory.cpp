@@ -5,7 +5,7 @@
 #include <numbers>
 
 #include "imanav/io/nav_yaml.hpp"
-#include "imanav/io/yaml_reader.hpp"
+#include "imanav/base/config_error.hpp"
 #include "imanav/nav/earth.hpp"
 #include "imanav/nav/trajectory.hpp"
 

@@ -36,6 +36,11 @@ TEST_CASE("expressions evaluate with variables and precedence", "[graph]") {
   CHECK_THROWS_WITH(evaluateExpression("imus + nope", v), Catch::Contains("unknown variable 'nope'"));
   CHECK_THROWS_WITH(evaluateExpression("1 / (i - 2)", v), Catch::Contains("division by zero"));
   CHECK_THROWS_WITH(evaluateExpression("(1 + 2", v), Catch::Contains("missing ')'"));
+  CHECK_THROWS_WITH(evaluateExpression("1e999 + i", v), Catch::Contains("number out of the double range"));
+  const std::string deep = std::string(40000, '(') + "1" + std::string(40000, ')');
+  CHECK_THROWS_WITH(evaluateExpression(deep, v), Catch::Contains("nested deeper than 200 levels"));
+  const std::string fine = std::string(150, '(') + "i" + std::string(150, ')');
+  CHECK(evaluateExpression(fine, v) == 2);
 }
 
 TEST_CASE("a replicated node expands with its index; one var sets the IMU count", "[graph][replication]") {

@@ -1,12 +1,15 @@
+#include <cmath>
 #include <fstream>
+#include <numbers>
 #include <iomanip>
 #include <sstream>
 
 #include "imanav/calibration/session.hpp"
+
+#include "imanav/base/config_reader.hpp"
 #include "imanav/io/data_error.hpp"
 #include "imanav/io/dataset.hpp"
 #include "imanav/io/text_table.hpp"
-#include "imanav/io/yaml_reader.hpp"
 
 namespace imanav::calibration {
 
@@ -43,24 +46,29 @@ std::string sessionYaml(const CalibrationSession& s) {
   return o.str();
 }
 
-SessionSegment readSegment(const io::YamlContext& ctx, const YAML::Node& n) {
-  if (!n.IsMap()) ctx.fail(n, "expected a map {type, start, end[, face, face_normal]}");
+SessionSegment readSegment(const ConfigNodePtr& node) {
+  const ConfigMap map(node, "session segment {type, start, end[, face, face_normal]}");
+  map.rejectUnknownKeys({"type", "start", "end", "face", "face_normal"});
   SessionSegment g;
-  const std::string type = ctx.string(n, "type");
+  const std::string type = map.text("type");
   if (type == "static") {
     g.kind = SegmentKind::kStatic;
   } else if (type == "rotation") {
     g.kind = SegmentKind::kRotation;
   } else {
-    ctx.fail(n["type"], "segment type must be 'static' or 'rotation'");
+    map.failAtKey("type", "segment type must be 'static' or 'rotation'");
   }
-  g.start = fromSeconds(ctx.quantity(n, "start", "s"));
-  g.end = fromSeconds(ctx.quantity(n, "end", "s"));
-  if (g.end <= g.start) ctx.fail(n, "segment end must be after its start");
-  if (n["face"]) g.face = static_cast<int>(ctx.quantity(n, "face", "1"));
-  if (n["face_normal"]) {
-    const Eigen::Vector3d v = ctx.vector3(n["face_normal"], "1");
-    if (!(v.norm() > 0.5)) ctx.fail(n["face_normal"], "face_normal must be a (near-)unit vector");
+  g.start = fromSeconds(map.quantity("start", "s"));
+  g.end = fromSeconds(map.quantity("end", "s"));
+  if (g.end <= g.start) map.fail(nullptr, "segment end must be after its start");
+  if (map.has("face")) {
+    const std::int64_t face = map.integer("face");
+    if (face < 0) map.failAtKey("face", "face must not be negative");
+    g.face = static_cast<int>(face);
+  }
+  if (map.has("face_normal")) {
+    const Eigen::Vector3d v = map.vector3("face_normal", "1");
+    if (!(v.norm() > 0.5)) map.failAtKey("face_normal", "face_normal must be a (near-)unit vector");
     g.has_normal = true;
     g.up_normal = v.normalized();
   }
@@ -89,45 +97,52 @@ CalibrationSession readSession(const std::filesystem::path& folder) {
   if (!std::filesystem::is_regular_file(file)) {
     throw io::DataError(file, 0, 0, "no session.yaml", "label the static and rotation segments, see docs/calibration.md");
   }
-  const io::YamlContext ctx(file);
-  const YAML::Node root = io::YamlContext::loadFile(file);
-  if (!root.IsMap()) ctx.fail(root, "expected a map");
-  if (root["format"] && root["format"].Scalar() != kSessionFormatName) {
-    ctx.fail(root["format"], std::string("format must be ") + kSessionFormatName);
+  const ConfigMap root(ConfigNode::loadFile(file), "calibration session");
+  root.rejectUnknownKeys({"format", "version", "solid", "imu_count", "imu_rate", "gravity", "latitude", "accel_range",
+                          "gyro_range", "face_normal_std", "reference_imu", "imu_names", "segments"});
+  if (root.has("format") && root.text("format") != kSessionFormatName) {
+    root.failAtKey("format", std::string("format must be ") + kSessionFormatName);
+  }
+  if (root.has("version") && root.integer("version") != kSessionFormatVersion) {
+    root.failAtKey("version", "unsupported session version " + std::to_string(root.integer("version")),
+                   "this reader supports version " + std::to_string(kSessionFormatVersion));
   }
   CalibrationSession s;
-  s.solid = root["solid"] ? root["solid"].Scalar() : "unknown";
-  const int count = static_cast<int>(ctx.quantity(root, "imu_count", "1"));
-  if (count < 1) ctx.fail(root["imu_count"], "imu_count must be at least 1");
-  s.imu_rate_hz = ctx.quantity(root, "imu_rate", "Hz");
-  if (!(s.imu_rate_hz > 0.0)) ctx.fail(root["imu_rate"], "imu_rate must be positive");
-  s.gravity = ctx.quantity(root, "gravity", "m/s^2");
-  if (!(s.gravity > 9.7 && s.gravity < 9.9)) ctx.fail(root["gravity"], "gravity must be the local g (9.7 .. 9.9 m/s^2)");
-  if (root["latitude"]) {
+  s.solid = root.text("solid", "unknown");
+  const std::int64_t count = root.integer("imu_count");
+  if (count < 1 || count > 4096) root.failAtKey("imu_count", "imu_count must be between 1 and 4096");
+  s.imu_rate_hz = root.quantity("imu_rate", "Hz");
+  if (!(s.imu_rate_hz > 0.0)) root.failAtKey("imu_rate", "imu_rate must be positive");
+  s.gravity = root.quantity("gravity", "m/s^2");
+  if (!(s.gravity > 9.7 && s.gravity < 9.9)) root.failAtKey("gravity", "gravity must be the local g (9.7 .. 9.9 m/s^2)");
+  if (root.has("latitude")) {
     s.has_latitude = true;
-    s.latitude = ctx.quantity(root, "latitude", "rad");
+    s.latitude = root.quantity("latitude", "rad");
+    if (!(std::abs(s.latitude) <= std::numbers::pi / 2)) root.failAtKey("latitude", "latitude must be within +-90 deg");
   }
-  s.accel_range = ctx.quantityOr(root, "accel_range", "m/s^2", 0.0);
-  s.gyro_range = ctx.quantityOr(root, "gyro_range", "rad/s", 0.0);
-  s.normal_std = ctx.quantityOr(root, "face_normal_std", "rad", s.normal_std);
-  if (!(s.normal_std > 0.0)) ctx.fail(root["face_normal_std"], "face_normal_std must be positive");
-  s.reference_imu = static_cast<int>(ctx.quantityOr(root, "reference_imu", "1", 0.0));
-  if (s.reference_imu < 0 || s.reference_imu >= count) ctx.fail(root["reference_imu"], "reference_imu out of range");
-  if (const YAML::Node names = root["imu_names"]) {
-    if (!names.IsSequence() || static_cast<int>(names.size()) != count) ctx.fail(names, "imu_names needs imu_count names");
-    for (const auto& n : names) s.imu_names.push_back(n.Scalar());
+  s.accel_range = root.quantity("accel_range", "m/s^2", 0.0);
+  s.gyro_range = root.quantity("gyro_range", "rad/s", 0.0);
+  if (s.accel_range < 0.0) root.failAtKey("accel_range", "accel_range must not be negative", "0 = not given");
+  if (s.gyro_range < 0.0) root.failAtKey("gyro_range", "gyro_range must not be negative", "0 = not given");
+  s.normal_std = root.quantity("face_normal_std", "rad", s.normal_std);
+  if (!(s.normal_std > 0.0)) root.failAtKey("face_normal_std", "face_normal_std must be positive");
+  const std::int64_t reference = root.integer("reference_imu", 0);
+  if (reference < 0 || reference >= count) root.failAtKey("reference_imu", "reference_imu out of range");
+  s.reference_imu = static_cast<int>(reference);
+  if (root.has("imu_names")) {
+    const auto& names = root.sequence("imu_names");
+    if (static_cast<std::int64_t>(names.size()) != count) root.failAtKey("imu_names", "imu_names needs imu_count names");
+    for (const auto& n : names) s.imu_names.push_back(configText(*n));
   }
-  const YAML::Node segs = ctx.require(root, "segments");
-  if (!segs.IsSequence()) ctx.fail(segs, "expected a sequence of segments");
-  for (const auto& n : segs) {
-    s.segments.push_back(readSegment(ctx, n));
+  for (const auto& n : root.sequence("segments", true)) {
+    s.segments.push_back(readSegment(n));
     if (s.segments.size() > 1 && s.segments.back().start < s.segments[s.segments.size() - 2].end) {
-      ctx.fail(n, "segments must be in time order and must not overlap");
+      failAt(*n, "segments must be in time order and must not overlap");
     }
   }
   io::ValidationOptions v = io::ValidationOptions::forImu();
   v.nominal_interval_s = 1.0 / s.imu_rate_hz;
-  for (int k = 0; k < count; ++k) {
+  for (int k = 0; k < static_cast<int>(count); ++k) {
     io::DatasetImuFileReader reader(io::datasetImuFile(folder, k), k, v);
     s.imu.push_back(io::readAll(reader));
   }

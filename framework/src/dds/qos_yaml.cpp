@@ -1,8 +1,9 @@
 #include <algorithm>
-#include <charconv>
+#include <cstdint>
 #include <cmath>
 #include <vector>
 
+#include "imanav/base/number_text.hpp"
 #include "imanav/base/units.hpp"
 #include "imanav/dds/qos.hpp"
 
@@ -67,14 +68,9 @@ bool duration(const ConfigNode& n, const std::string& what, IssueList& issues, d
 }
 
 bool depth(const ConfigNode& n, const std::string& what, IssueList& issues, int& out) {
-  long long v = 0;
-  bool ok = n.isScalar() && !n.scalar().empty();
-  if (ok) {
-    const auto& s = n.scalar();
-    const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-    ok = r.ec == std::errc() && r.ptr == s.data() + s.size();
-  }
-  if (!ok || v < 1 || v > kMaxQosDepth) {
+  const Parsed<std::int64_t> parsed = n.isScalar() ? parseInteger(n.scalar()) : Parsed<std::int64_t>{};
+  const std::int64_t v = parsed.value.value_or(0);
+  if (!parsed.value || v < 1 || v > kMaxQosDepth) {
     issues.add(n.location(), what + " must be an integer in [1, " + std::to_string(kMaxQosDepth) + "], got " + got(n),
                "depth is the number of samples kept per writer with history: keep_last");
     return false;

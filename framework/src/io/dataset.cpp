@@ -9,10 +9,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "imanav/base/config_reader.hpp"
 #include "imanav/io/data_error.hpp"
 #include "imanav/io/fields.hpp"
 #include "imanav/io/text_table.hpp"
-#include "imanav/io/yaml_reader.hpp"
 
 namespace imanav::io {
 
@@ -43,17 +43,18 @@ void emitNumberList(YAML::Emitter& out, std::initializer_list<double> values) {
   out << YAML::EndSeq;
 }
 
-ImuMount readMount(const YAML::Node& node, const std::string& source) {
-  const YamlMapReader map(node, source, "imu_mounts entry");
+ImuMount readMount(const ConfigNodePtr& node) {
+  const ConfigMap map(node, "imu_mounts entry");
   map.rejectUnknownKeys({"position_b_m", "q_bs_wxyz"});
   ImuMount mount;
-  const auto position = yamlNumberList(map.required("position_b_m"), source, 3);
+  const auto position = configNumberList(*map.required("position_b_m"), 3);
   mount.position_b = Eigen::Vector3d(position[0], position[1], position[2]);
-  const auto q = yamlNumberList(map.required("q_bs_wxyz"), source, 4);
+  const auto q = configNumberList(*map.required("q_bs_wxyz"), 4);
   mount.q_bs = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
-  if (std::abs(mount.q_bs.norm() - 1.0) > 1e-6) {
-    map.fail(map.required("q_bs_wxyz"), "q_bs_wxyz is not a unit quaternion (norm " +
-                                            formatDouble(mount.q_bs.norm()) + ")");
+  const double norm = mount.q_bs.norm();
+  if (!(std::abs(norm - 1.0) <= 1e-6)) {
+    map.failAtKey("q_bs_wxyz", "q_bs_wxyz is not a unit quaternion (norm " +
+                                   (std::isfinite(norm) ? formatDouble(norm) : std::string("not finite")) + ")");
   }
   return mount;
 }
@@ -92,32 +93,31 @@ DatasetMeta readDatasetMeta(const std::filesystem::path& file) {
   if (!std::filesystem::exists(file)) {
     throw DataError(source, 0, 0, "file not found", "an imanav dataset folder must contain meta.yaml");
   }
-  const YAML::Node root = loadYamlFile(file);
-  const YamlMapReader map(root, source, "dataset meta");
+  const ConfigMap map(ConfigNode::loadFile(source), "dataset meta");
   map.rejectUnknownKeys({"format", "version", "imu_count", "imu_rate_hz", "gnss_rate_hz", "description", "imu_mounts"});
   if (map.text("format") != kDatasetFormatName) {
-    map.fail(map.required("format"), "not an imanav dataset (format '" + map.text("format") + "')",
-             std::string("expected format: ") + kDatasetFormatName);
+    map.failAtKey("format", "not an imanav dataset (format '" + map.text("format") + "')",
+                  std::string("expected format: ") + kDatasetFormatName);
   }
   if (map.integer("version") != kDatasetFormatVersion) {
-    map.fail(map.required("version"), "unsupported dataset version " + std::to_string(map.integer("version")),
-             "this reader supports version " + std::to_string(kDatasetFormatVersion));
+    map.failAtKey("version", "unsupported dataset version " + std::to_string(map.integer("version")),
+                  "this reader supports version " + std::to_string(kDatasetFormatVersion));
   }
   DatasetMeta meta;
   const std::int64_t imu_count = map.integer("imu_count");
-  if (imu_count < 1 || imu_count > 4096) map.fail(map.required("imu_count"), "imu_count must be between 1 and 4096");
+  if (imu_count < 1 || imu_count > 4096) map.failAtKey("imu_count", "imu_count must be between 1 and 4096");
   meta.imu_count = static_cast<int>(imu_count);
   meta.imu_rate_hz = map.number("imu_rate_hz", 0.0);
   meta.gnss_rate_hz = map.number("gnss_rate_hz", 0.0);
-  if (meta.imu_rate_hz < 0.0) map.fail(map.required("imu_rate_hz"), "imu_rate_hz must not be negative");
-  if (meta.gnss_rate_hz < 0.0) map.fail(map.required("gnss_rate_hz"), "gnss_rate_hz must not be negative");
+  if (meta.imu_rate_hz < 0.0) map.failAtKey("imu_rate_hz", "imu_rate_hz must not be negative");
+  if (meta.gnss_rate_hz < 0.0) map.failAtKey("gnss_rate_hz", "gnss_rate_hz must not be negative");
   meta.description = map.text("description", "");
   if (map.has("imu_mounts")) {
-    const YAML::Node mounts = map.required("imu_mounts");
-    if (!mounts.IsSequence() || mounts.size() != static_cast<std::size_t>(meta.imu_count)) {
-      map.fail(mounts, "imu_mounts must be a list with one entry per IMU (" + std::to_string(meta.imu_count) + ")");
+    const auto& mounts = map.sequence("imu_mounts", true);
+    if (mounts.size() != static_cast<std::size_t>(meta.imu_count)) {
+      map.failAtKey("imu_mounts", "imu_mounts must be a list with one entry per IMU (" + std::to_string(meta.imu_count) + ")");
     }
-    for (const auto& mount : mounts) meta.imu_mounts.push_back(readMount(mount, source));
+    for (const auto& mount : mounts) meta.imu_mounts.push_back(readMount(mount));
   }
   return meta;
 }

@@ -68,34 +68,6 @@ void splitFields(std::string_view line, Delimiter delimiter, std::vector<std::st
   }
 }
 
-Parsed<double> parseFiniteDouble(std::string_view text) {
-  if (text.empty()) return {std::nullopt, "empty field, expected a number"};
-  std::string_view digits = text;
-  if (digits.front() == '+') digits.remove_prefix(1);
-  double value = 0.0;
-  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-  if (ec == std::errc::result_out_of_range) return {std::nullopt, quoted(text) + " is out of the double range"};
-  if (ec != std::errc() || end != digits.data() + digits.size() || digits.empty() || digits.front() == '+') {
-    return {std::nullopt, quoted(text) + " is not a number"};
-  }
-  if (std::isnan(value)) return {std::nullopt, "NaN value " + quoted(text) + " is not allowed"};
-  if (std::isinf(value)) return {std::nullopt, "infinite value " + quoted(text) + " is not allowed"};
-  return {value, {}};
-}
-
-Parsed<std::int64_t> parseInteger(std::string_view text) {
-  if (text.empty()) return {std::nullopt, "empty field, expected an integer"};
-  std::string_view digits = text;
-  if (digits.front() == '+') digits.remove_prefix(1);
-  std::int64_t value = 0;
-  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-  if (ec == std::errc::result_out_of_range) return {std::nullopt, quoted(text) + " is out of the int64 range"};
-  if (ec != std::errc() || end != digits.data() + digits.size() || digits.empty() || digits.front() == '+') {
-    return {std::nullopt, quoted(text) + " is not an integer"};
-  }
-  return {value, {}};
-}
-
 Parsed<Timestamp> parseDecimalNanos(std::string_view text, std::int64_t nanos_per_unit) {
   const int unit_digits = decimalDigitsOf(nanos_per_unit);
   if (unit_digits < 0 || unit_digits > 9) return {std::nullopt, "internal: time unit is not a power of ten"};

@@ -1,3 +1,4 @@
+#include <charconv>
 #include <cctype>
 #include <cmath>
 #include <map>
@@ -65,7 +66,19 @@ class Parser {
       }
     }
   }
+  // Nesting (parentheses, signs) is bounded so that a hostile expression
+  // cannot overflow the stack of this recursive parser.
+  static constexpr int kMaxDepth = 200;
+  struct Nesting {
+    explicit Nesting(Parser& p) : parser(p) {
+      if (++parser.depth_ > kMaxDepth) parser.fail("nested deeper than " + std::to_string(kMaxDepth) + " levels");
+    }
+    ~Nesting() { --parser.depth_; }
+    Parser& parser;
+  };
+
   double unary() {
+    const Nesting nesting(*this);
     if (eat('-')) return -unary();
     if (eat('+')) return unary();
     return primary();
@@ -80,9 +93,12 @@ class Parser {
     if (pos_ >= s_.size()) fail("unexpected end");
     const char c = s_[pos_];
     if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') {
-      std::size_t used = 0;
-      const double v = std::stod(s_.substr(pos_), &used);
-      pos_ += used;
+      double v = 0.0;
+      const char* begin = s_.data() + pos_;
+      const auto [end, ec] = std::from_chars(begin, s_.data() + s_.size(), v);
+      if (ec == std::errc::result_out_of_range) fail("number out of the double range");
+      if (ec != std::errc()) fail("bad number");
+      pos_ += static_cast<std::size_t>(end - begin);
       return v;
     }
     if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
@@ -99,6 +115,7 @@ class Parser {
   const std::string& s_;
   const std::map<std::string, double>& vars_;
   std::size_t pos_ = 0;
+  int depth_ = 0;
 };
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "imanav/base/number_text.hpp"
 #include "imanav/runtime/logging.hpp"
 
 namespace imanav {
@@ -198,13 +199,9 @@ bool parseEndpoint(const std::string& text, Endpoint& ep) {
   if (const auto lb = port.find('['); lb != std::string::npos) {
     if (port.back() != ']') return false;
     const std::string idx = port.substr(lb + 1, port.size() - lb - 2);
-    try {
-      std::size_t used = 0;
-      ep.index = std::stoi(idx, &used);
-      if (used != idx.size() || ep.index < 0) return false;
-    } catch (...) {
-      return false;
-    }
+    const Parsed<std::int64_t> index = parseInteger(idx);
+    if (!index.value || *index.value < 0 || *index.value > 4095) return false;
+    ep.index = static_cast<int>(*index.value);
     port = port.substr(0, lb);
   }
   ep.port = port;
@@ -295,14 +292,25 @@ void readExecutor(const ConfigNodePtr& root, ExecutorSpec& executor, IssueList& 
         continue;
       }
       const std::string v = scalarOf(e.value, "executor." + e.key, issues);
-      try {
-        if (e.key == "type") executor.type = v;
-        else if (e.key == "queue_capacity") executor.queue_capacity = std::stoi(v);
-        else if (e.key == "overflow") executor.overflow = v;
-        else if (e.key == "realtime") executor.realtime = (v == "true" || v == "yes" || v == "on");
-        else if (e.key == "speed") executor.speed = std::stod(v);
-      } catch (const std::exception&) {
-        issues.add(e.value->location(), "executor." + e.key + ": '" + v + "' is not a number");
+      if (e.key == "type") {
+        executor.type = v;
+      } else if (e.key == "overflow") {
+        executor.overflow = v;
+      } else if (e.key == "queue_capacity") {
+        const Parsed<std::int64_t> capacity = parseInteger(v);
+        if (capacity.value && *capacity.value >= 1 && *capacity.value <= (1 << 20)) {
+          executor.queue_capacity = static_cast<int>(*capacity.value);
+        } else {
+          issues.add(e.value->location(), "executor.queue_capacity: '" + v + "' is not an integer in [1, 1048576]");
+        }
+      } else if (e.key == "realtime") {
+        const Parsed<bool> realtime = parseFlag(v);
+        if (realtime.value) executor.realtime = *realtime.value;
+        else issues.add(e.value->location(), "executor.realtime: " + realtime.problem, "write true or false");
+      } else if (e.key == "speed") {
+        const Parsed<double> speed = parseFiniteDouble(v);
+        if (speed.value) executor.speed = *speed.value;
+        else issues.add(e.value->location(), "executor.speed: " + speed.problem);
       }
     }
   } else {

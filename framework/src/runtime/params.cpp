@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "imanav/base/number_text.hpp"
 #include "imanav/base/units.hpp"
 
 namespace imanav {
@@ -137,17 +138,15 @@ void ParamSet::set(const std::string& name, ParamValue v, SourceLocation where, 
 namespace {
 
 bool parseInt(const std::string& s, std::int64_t& out) {
-  const char* b = s.data();
-  const char* e = s.data() + s.size();
-  if (b != e && *b == '+') ++b;
-  auto r = std::from_chars(b, e, out);
-  return r.ec == std::errc() && r.ptr == e;
+  const Parsed<std::int64_t> parsed = parseInteger(s);
+  if (parsed.value) out = *parsed.value;
+  return parsed.value.has_value();
 }
 
 bool parseBool(const std::string& s, bool& out) {
-  if (s == "true" || s == "True" || s == "yes" || s == "on") return out = true, true;
-  if (s == "false" || s == "False" || s == "no" || s == "off") return out = false, true;
-  return false;
+  const Parsed<bool> parsed = parseFlag(s);
+  if (parsed.value) out = *parsed.value;
+  return parsed.value.has_value();
 }
 
 struct Converter {

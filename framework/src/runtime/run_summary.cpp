@@ -7,33 +7,24 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <yaml-cpp/yaml.h>
+#include "imanav/base/config_reader.hpp"
 
 namespace imanav {
 
 RunSummary readRunSummary(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);  // JSON is valid YAML flow syntax
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(path + ": cannot read run summary: " + e.what());
-  }
-  if (!root["pipelines"] || !root["pipelines"].IsMap()) {
-    throw std::runtime_error(path + ": not a run summary (no \"pipelines\" object)");
-  }
+  // JSON is valid YAML flow syntax: the one strict YAML reader reads it.
+  const ConfigMap root(ConfigNode::loadFile(path), "run summary");
+  if (!root.has("pipelines")) root.fail(nullptr, "not a run summary (no \"pipelines\" object)");
+  const ConfigMap pipelines = root.map("pipelines");
   RunSummary s;
-  for (const auto& p : root["pipelines"]) {
+  for (const auto& pipeline : pipelines.node()->entries()) {
+    const ConfigMap values(pipeline.value, "pipeline '" + pipeline.key + "'");
     PipelineSummary ps;
-    for (const auto& kv : p.second) {
-      if (kv.second.IsNull()) continue;
-      try {
-        ps.values[kv.first.as<std::string>()] = kv.second.as<double>();
-      } catch (const YAML::Exception&) {
-        throw std::runtime_error(path + ":" + std::to_string(kv.second.Mark().line + 1) + ": value of '" +
-                                 kv.first.as<std::string>() + "' is not a number");
-      }
+    for (const auto& value : values.node()->entries()) {
+      if (value.value->isNull()) continue;
+      ps.values[value.key] = configNumber(*value.value);
     }
-    s.pipelines[p.first.as<std::string>()] = ps;
+    s.pipelines[pipeline.key] = ps;
   }
   return s;
 }

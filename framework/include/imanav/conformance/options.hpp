@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "imanav/runtime/config_node.hpp"
+#include "imanav/base/config_node.hpp"
 
 namespace imanav::conformance {
 

@@ -17,7 +17,7 @@
 #include <string>
 #include <string_view>
 
-#include "imanav/runtime/config_node.hpp"
+#include "imanav/base/config_node.hpp"
 
 namespace imanav::dds {
 

@@ -7,12 +7,13 @@
 #include <string_view>
 #include <vector>
 
+#include "imanav/base/number_text.hpp"
 #include "imanav/time.hpp"
 
 namespace imanav::io {
 
-// Splitting a text line into fields and parsing numeric fields strictly:
-// the whole field must be consumed, and NaN or infinity is never accepted.
+// Splitting a text line into fields; numeric fields are parsed with the one
+// grammar of imanav/base/number_text.hpp (parseFiniteDouble, parseInteger).
 enum class Delimiter {
   Comma,       // fields separated by ',', blanks around each field ignored
   Whitespace,  // fields separated by runs of spaces or tabs
@@ -20,19 +21,6 @@ enum class Delimiter {
 
 // Fields are views into line. A comma-separated line "a,,b" has an empty middle field.
 void splitFields(std::string_view line, Delimiter delimiter, std::vector<std::string_view>& fields);
-
-// The outcome of parsing one field: a value, or what is wrong with the text.
-template <class T>
-struct Parsed {
-  std::optional<T> value;
-  std::string problem;  // set when value is empty
-};
-
-// A finite double in decimal or exponent notation; a leading '+' is allowed.
-Parsed<double> parseFiniteDouble(std::string_view text);
-
-// A decimal integer, optional sign.
-Parsed<std::int64_t> parseInteger(std::string_view text);
 
 // A time value in a unit of nanos_per_unit nanoseconds (1e9 for seconds, 1 for
 // nanoseconds), converted exactly: "1234567.123456789" s gives 1234567123456789 ns

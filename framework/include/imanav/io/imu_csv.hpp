@@ -13,8 +13,8 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <yaml-cpp/yaml.h>
 
+#include "imanav/base/config_node.hpp"
 #include "imanav/io/fields.hpp"
 #include "imanav/io/imu_stream.hpp"
 #include "imanav/io/text_table.hpp"
@@ -84,9 +84,9 @@ struct ImuCsvOptions {
   // the interval of the first sample, which is otherwise skipped.
   ValidationOptions validation = ValidationOptions::forImu();
 
-  // Reads the keys documented in docs/data-formats.md; source names the YAML
-  // file in ConfigError messages (SOURCE:LINE:COLUMN). `file` is kept as written.
-  static ImuCsvOptions fromYaml(const YAML::Node& node, const std::string& source = "<yaml>");
+  // Reads the keys documented in docs/data-formats.md; ConfigError messages
+  // name the node's SOURCE:LINE:COLUMN. `file` is kept as written.
+  static ImuCsvOptions fromConfig(const ConfigNodePtr& node);
 };
 
 // Loads a YAML file holding one options map or a list of them (one per IMU

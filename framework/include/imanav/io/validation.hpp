@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "imanav/base/config_reader.hpp"
 #include "imanav/time.hpp"
 
 namespace imanav::io {
@@ -36,6 +37,11 @@ struct ValidationOptions {
     return options;
   }
 };
+
+// ValidationOptions from a YAML map:
+//   { max_gap_factor: 10, nominal_interval_s: 0.005, on_bad_record: error|warn, on_gap: error|warn }
+// Keys left out keep their value from defaults. Throws ConfigError.
+ValidationOptions validationFrom(const ConfigMap& map, ValidationOptions defaults);
 
 // What a reader saw while reading one file: counts, time span and warnings.
 struct ReadReport {

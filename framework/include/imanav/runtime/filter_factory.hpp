@@ -8,7 +8,7 @@
 #include <string>
 
 #include "imanav/filters/filter.hpp"
-#include "imanav/runtime/config_node.hpp"
+#include "imanav/base/config_node.hpp"
 
 namespace imanav {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "imanav/runtime/config_node.hpp"
+#include "imanav/base/config_node.hpp"
 
 namespace imanav {
 

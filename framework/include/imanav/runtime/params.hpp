@@ -9,7 +9,7 @@
 #include <variant>
 #include <vector>
 
-#include "imanav/runtime/config_node.hpp"
+#include "imanav/base/config_node.hpp"
 
 namespace imanav {
 

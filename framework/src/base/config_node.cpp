@@ -1,5 +1,7 @@
-#include "imanav/runtime/config_node.hpp"
+#include "imanav/base/config_node.hpp"
 
+#include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -19,33 +21,56 @@ SourceLocation locate(const std::shared_ptr<const std::string>& file, const YAML
   return loc;
 }
 
-ConfigNodePtr convert(const YAML::Node& node, const std::shared_ptr<const std::string>& file) {
-  const SourceLocation where = locate(file, node.Mark());
-  switch (node.Type()) {
-    case YAML::NodeType::Scalar:
-      return ConfigNode::makeScalar(node.Scalar(), where, node.Tag() == "!");
-    case YAML::NodeType::Sequence: {
-      auto seq = ConfigNode::makeSequence(where);
-      for (const auto& item : node) seq->append(convert(item, file));
-      return seq;
+// Limits that keep a hostile file from exhausting the stack or the memory:
+// yaml-cpp shares the node of an alias, the tree made here copies it, so
+// nested aliases ("billion laughs") would expand exponentially.
+constexpr std::size_t kMaxNodes = 1'000'000;
+constexpr int kMaxDepth = 256;
+constexpr std::uintmax_t kMaxFileBytes = 64u << 20;
+
+class Converter {
+ public:
+  explicit Converter(std::shared_ptr<const std::string> file) : file_(std::move(file)) {}
+
+  ConfigNodePtr convert(const YAML::Node& node, int depth) {
+    const SourceLocation where = locate(file_, node.Mark());
+    if (++nodes_ > kMaxNodes) {
+      throw ConfigError(where, "the YAML document expands to more than " + std::to_string(kMaxNodes) + " nodes",
+                        "aliases (*name) copy what their anchor holds; nest them less");
     }
-    case YAML::NodeType::Map: {
-      auto map = ConfigNode::makeMap(where);
-      for (const auto& kv : node) {
-        if (!kv.first.IsScalar()) {
-          throw ConfigError(locate(file, kv.first.Mark()), "map keys must be plain strings");
-        }
-        // set() appends, so duplicate keys stay visible for validation.
-        map->set(kv.first.Scalar(), convert(kv.second, file), locate(file, kv.first.Mark()));
+    if (depth > kMaxDepth) {
+      throw ConfigError(where, "the YAML document nests deeper than " + std::to_string(kMaxDepth) + " levels");
+    }
+    switch (node.Type()) {
+      case YAML::NodeType::Scalar:
+        return ConfigNode::makeScalar(node.Scalar(), where, node.Tag() == "!");
+      case YAML::NodeType::Sequence: {
+        auto seq = ConfigNode::makeSequence(where);
+        for (const auto& item : node) seq->append(convert(item, depth + 1));
+        return seq;
       }
-      return map;
+      case YAML::NodeType::Map: {
+        auto map = ConfigNode::makeMap(where);
+        for (const auto& kv : node) {
+          if (!kv.first.IsScalar()) {
+            throw ConfigError(locate(file_, kv.first.Mark()), "map keys must be plain strings");
+          }
+          // set() appends, so duplicate keys stay visible for validation.
+          map->set(kv.first.Scalar(), convert(kv.second, depth + 1), locate(file_, kv.first.Mark()));
+        }
+        return map;
+      }
+      case YAML::NodeType::Null:
+      case YAML::NodeType::Undefined:
+      default:
+        return ConfigNode::makeNull(where);
     }
-    case YAML::NodeType::Null:
-    case YAML::NodeType::Undefined:
-    default:
-      return ConfigNode::makeNull(where);
   }
-}
+
+ private:
+  std::shared_ptr<const std::string> file_;
+  std::size_t nodes_ = 0;
+};
 
 ConfigNodePtr parse(const std::string& text, const std::shared_ptr<const std::string>& file) {
   YAML::Node doc;
@@ -55,7 +80,7 @@ ConfigNodePtr parse(const std::string& text, const std::shared_ptr<const std::st
     throw ConfigError(locate(file, e.mark), "YAML syntax error: " + e.msg,
                       "check indentation, colons and quotes around this position");
   }
-  return convert(doc, file);
+  return Converter(file).convert(doc, 0);
 }
 
 }  // namespace
@@ -91,12 +116,20 @@ ConfigNodePtr ConfigNode::makeMap(SourceLocation where) {
 }
 
 ConfigNodePtr ConfigNode::loadFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) {
-    SourceLocation where;
-    where.file = std::make_shared<const std::string>(path);
-    throw ConfigError(where, "cannot open file", "check the path (relative paths are taken from the current directory or the including file)");
+  const SourceLocation where = SourceLocation::in(path);
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    throw ConfigError(where, "file not found",
+                      "check the path (relative paths are taken from the current directory or the including file)");
   }
+  if (!std::filesystem::is_regular_file(path, ec)) throw ConfigError(where, "not a regular file", "name a YAML file");
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxFileBytes) {
+    throw ConfigError(where, "file of " + std::to_string(size) + " bytes is larger than the " +
+                                 std::to_string(kMaxFileBytes) + " bytes accepted for a YAML file");
+  }
+  std::ifstream in(path);
+  if (!in) throw ConfigError(where, "cannot open file", "check the file permissions");
   std::stringstream buf;
   buf << in.rdbuf();
   return parse(buf.str(), std::make_shared<const std::string>(path));
