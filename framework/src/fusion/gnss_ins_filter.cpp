@@ -46,16 +46,21 @@ GnssInsFilter::GnssInsFilter(const GnssInsConfig& config, std::unique_ptr<filter
 }
 
 filters::FilterStatus GnssInsFilter::reset(const Eigen::Vector3d& llh) {
+  return reset(llh, InitialUncertainty{config_.initial_attitude_sigma,
+                                       Eigen::Vector3d::Constant(config_.initial_velocity_sigma),
+                                       config_.initial_position_sigma});
+}
+
+filters::FilterStatus GnssInsFilter::reset(const Eigen::Vector3d& llh, const InitialUncertainty& sigma) {
   consecutive_gated_ = 0;
   const double rm = nav::meridianRadius(llh.x()) + llh.z();
   const double rn = (nav::normalRadius(llh.x()) + llh.z()) * std::cos(llh.x());
-  const Eigen::Vector3d& a = config_.initial_attitude_sigma;
-  const Eigen::Vector3d& p = config_.initial_position_sigma;  // E N U
-  const double v = config_.initial_velocity_sigma;
+  const Eigen::Vector3d& a = sigma.attitude;
+  const Eigen::Vector3d& p = sigma.position;  // E N U
   filters::StateVector d(dim_);
   const int o = dim_ == 9 ? 3 : 0;
   if (dim_ == 9) d.head<3>() = a.cwiseProduct(a);
-  d.segment<3>(o).setConstant(v * v);
+  d.segment<3>(o) = sigma.velocity.cwiseProduct(sigma.velocity);
   d(o + 3) = p.y() * p.y() / (rm * rm);
   d(o + 4) = p.x() * p.x() / (rn * rn);
   d(o + 5) = p.z() * p.z();

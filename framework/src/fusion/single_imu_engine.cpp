@@ -18,19 +18,31 @@ SingleImuConfig prepared(SingleImuConfig c) {
 SingleImuEngine::SingleImuEngine(SingleImuConfig config)
     : config_(prepared(std::move(config))), filter_(config_.filter, config_.filter_factory()) {
   if (config_.calibration) calibrator_.emplace(*config_.calibration);
+  if (config_.alignment) aligner_.emplace(*config_.alignment);
 }
 
-void SingleImuEngine::initialize(const nav::NavState& initial) {
+void SingleImuEngine::initialize(const nav::NavState& initial, const std::optional<InitialUncertainty>& sigma) {
   strapdown_.initialize(initial);
-  filter_.reset(initial.llh);
+  if (sigma) {
+    filter_.reset(initial.llh, *sigma);
+  } else {
+    filter_.reset(initial.llh);
+  }
   prev_ = initial;
   last_gnss_ = GnssDecision{};
   has_pending_ = false;
   primed_ = false;
+  aligner_.reset();
 }
 
 nav::StrapdownStatus SingleImuEngine::addImu(const nav::ImuMeasurement& raw) {
-  const nav::ImuMeasurement m = calibrator_ ? calibrator_->apply(raw) : raw;
+  nav::ImuMeasurement m = calibrator_ ? calibrator_->apply(raw) : raw;
+  if (aligner_) {
+    aligner_->addImu(m);
+    last_sample_ = m;
+    return nav::StrapdownStatus::kNotInitialized;
+  }
+  m.gyro -= gyro_bias_;
   prev_ = strapdown_.state();
   const nav::StrapdownStatus st = strapdown_.update(m);
   if (st == nav::StrapdownStatus::kPrimed) primed_ = true;
@@ -47,6 +59,14 @@ nav::StrapdownStatus SingleImuEngine::addImu(const nav::ImuMeasurement& raw) {
 GnssDecision SingleImuEngine::addGnss(const nav::GnssMeasurement& fix) {
   GnssDecision d;
   d.t = fix.t;
+  if (aligner_) {
+    aligner_->addGnss(fix);
+    d.verdict = GnssVerdict::kNotReady;
+    std::snprintf(d.reason.data(), d.reason.size(), "used by the initial alignment");
+    if (aligner_->done()) startFromAlignment();
+    last_gnss_ = d;
+    return d;
+  }
   if (!primed_) {
     d.verdict = GnssVerdict::kNotReady;
     std::snprintf(d.reason.data(), d.reason.size(), "mechanization not primed");
@@ -62,6 +82,16 @@ GnssDecision SingleImuEngine::addGnss(const nav::GnssMeasurement& fix) {
   }
   processGnss(fix);
   return last_gnss_;
+}
+
+void SingleImuEngine::startFromAlignment() {
+  const nav::AlignmentResult result = aligner_->result();
+  initialize(result.state, InitialUncertainty{result.attitude_sigma, result.velocity_sigma, result.position_sigma});
+  gyro_bias_ = result.gyro_bias;
+  aligned_ = result;
+  nav::ImuMeasurement prime = last_sample_;  // the sample at the initial state's time
+  prime.gyro -= gyro_bias_;
+  if (strapdown_.update(prime) == nav::StrapdownStatus::kPrimed) primed_ = true;
 }
 
 void SingleImuEngine::processGnss(const nav::GnssMeasurement& fix) {

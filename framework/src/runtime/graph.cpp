@@ -308,6 +308,7 @@ void configureNodes(const GraphSpec& spec, PluginRegistry& registry, const Build
     n.context.graph_dir = std::filesystem::absolute(spec.file).parent_path().string();
     n.context.registry = &registry;
     n.context.ports = &n.plugin->ports;
+    n.context.input_channels = &n.input_channels;
     n.context.location = n.spec.where;
     std::string level = n.spec.log_level;
     if (auto it = spec.logging.node_levels.find(n.spec.id); it != spec.logging.node_levels.end()) level = it->second;

@@ -51,6 +51,12 @@ int NodeContext::inputPort(const std::string& name) const {
   return findPort(ports, name, PortDirection::Input, id);
 }
 
+int NodeContext::inputConnections(const std::string& name) const {
+  const int index = inputPort(name);
+  if (!input_channels || index >= static_cast<int>(input_channels->size())) return 0;
+  return (*input_channels)[static_cast<std::size_t>(index)];
+}
+
 int NodeContext::outputPort(const std::string& name) const {
   return findPort(ports, name, PortDirection::Output, id);
 }

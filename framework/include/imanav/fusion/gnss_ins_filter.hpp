@@ -38,6 +38,13 @@ struct GnssInsConfig {
   bool use_velocity = true;  // GNSS velocity rows (if the fix has them)
 };
 
+// 1-sigma uncertainty of an initial state (e.g. of an alignment), E N U.
+struct InitialUncertainty {
+  Eigen::Vector3d attitude = Eigen::Vector3d::Zero();  // rad (tilts about E, N, U)
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // m/s
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // m
+};
+
 class GnssInsFilter {
  public:
   GnssInsFilter(const GnssInsConfig& config, std::unique_ptr<filters::Filter> filter);
@@ -47,6 +54,8 @@ class GnssInsFilter {
 
   // X(0) = 0, P(0) from the config at llh (eq. 8).
   filters::FilterStatus reset(const Eigen::Vector3d& llh);
+  // X(0) = 0, P(0) from the given 1-sigma uncertainty at llh.
+  filters::FilterStatus reset(const Eigen::Vector3d& llh, const InitialUncertainty& sigma);
 
   filters::FilterStatus predict(const nav::ErrorModelContext& start, const nav::ErrorModelContext& end, double dt);
 

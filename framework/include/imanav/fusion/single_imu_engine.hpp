@@ -8,6 +8,7 @@
 
 #include "imanav/fusion/filter_factory.hpp"
 #include "imanav/fusion/gnss_ins_filter.hpp"
+#include "imanav/nav/alignment.hpp"
 #include "imanav/nav/imu_error_model.hpp"
 #include "imanav/nav/imu_noise.hpp"
 #include "imanav/nav/strapdown.hpp"
@@ -21,15 +22,24 @@ struct SingleImuConfig {
   GnssInsConfig filter;          // noise filled in by the engine
   FilterFactory filter_factory;  // must be set
   std::optional<nav::ImuDeterministicErrors> calibration;  // unset: data already calibrated
+  // Set: without initialize(), the engine aligns itself from its samples and
+  // fixes (nav/alignment.hpp) and starts at the end of the alignment with its
+  // uncertainty and gyro bias. Unset: samples before initialize() are ignored.
+  std::optional<nav::AlignmentConfig> alignment;
 };
 
 class SingleImuEngine {
  public:
   explicit SingleImuEngine(SingleImuConfig config);
 
-  void initialize(const nav::NavState& initial);
+  // The initial state; P(0) from the filter config, or from sigma when given.
+  void initialize(const nav::NavState& initial, const std::optional<InitialUncertainty>& sigma = std::nullopt);
   nav::StrapdownStatus addImu(const nav::ImuMeasurement& sample);
   GnssDecision addGnss(const nav::GnssMeasurement& fix);
+
+  bool initialized() const { return strapdown_.initialized(); }
+  // What the alignment did, once it has initialised the engine.
+  const std::optional<nav::AlignmentResult>& alignment() const { return aligned_; }
 
   const nav::NavState& solution() const { return strapdown_.state(); }
   const GnssInsFilter& filter() const { return filter_; }
@@ -37,10 +47,15 @@ class SingleImuEngine {
 
  private:
   void processGnss(const nav::GnssMeasurement& fix);
+  void startFromAlignment();
 
   SingleImuConfig config_;
   nav::Strapdown strapdown_;
   std::optional<nav::ImuCalibrator> calibrator_;
+  std::optional<nav::InitialAlignment> aligner_;
+  std::optional<nav::AlignmentResult> aligned_;
+  nav::ImuMeasurement last_sample_;     // calibrated, for priming after the alignment
+  Eigen::Vector3d gyro_bias_ = Eigen::Vector3d::Zero();  // from the alignment, removed from every sample
   GnssInsFilter filter_;
   nav::NavState prev_;
   GnssDecision last_gnss_;

@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <spdlog/logger.h>
 
@@ -29,6 +30,7 @@ struct NodeContext {
   std::shared_ptr<spdlog::logger> log;
   const PluginRegistry* registry = nullptr;
   const PortList* ports = nullptr;
+  const std::vector<int>* input_channels = nullptr;  // connected channels per input port (during configure)
   SourceLocation location;   // of the node in the graph file
 
   // A path parameter made absolute: relative paths are taken from the graph
@@ -39,6 +41,9 @@ struct NodeContext {
 
   int inputPort(const std::string& name) const;   // throws if unknown
   int outputPort(const std::string& name) const;  // throws if unknown
+  // How many channels are connected to an input port (0: left unconnected),
+  // so that a node can require an optional input its parameters need.
+  int inputConnections(const std::string& name) const;
 
   // Builds a filter plugin instance by name, validating `params` (a YAML
   // map, may be null) against that plugin's schema.

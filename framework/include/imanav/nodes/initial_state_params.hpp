@@ -1,0 +1,31 @@
+#pragma once
+// Node SDK: an initial navigation state given in a node's parameters, in the
+// user's frames (docs/fusion.md, "Initialisation without truth"):
+//   initial_latitude, initial_longitude, initial_height   e.g. "30.52 deg", "25 m"
+//   initial_velocity [3]          in nav_frame (enu: E N U | ned: N E D), m/s
+//   initial_attitude [3]          roll, pitch, yaw: the same numbers in ENU/RFU
+//                                 (eq. 4) and NED/FRD (KF-GINS), yaw clockwise from north
+//   initial_position_sigma [3]    in nav_frame, m
+//   initial_attitude_sigma [3]    roll, pitch, yaw
+// Unit strings are converted once here, e.g. [0.5 deg, -1 deg, 30 deg].
+#include <Eigen/Core>
+
+#include "imanav/nav/attitude.hpp"
+#include "imanav/runtime/params.hpp"
+
+namespace imanav::nodes {
+
+void declareInitialStateParams(ParamSchema& s);
+
+// Euler angles from a [roll, pitch, yaw] parameter.
+nav::EulerAngles eulerParam(const ParamSet& p, const std::string& name);
+// A 3-vector parameter given in nav_frame, as E N U (fallback when unset).
+Eigen::Vector3d navFrameVector(const ParamSet& p, const std::string& name, const Eigen::Vector3d& fallback);
+// A 1-sigma position parameter given in nav_frame, as E N U magnitudes.
+Eigen::Vector3d enuSigmaParam(const ParamSet& p, const std::string& name, const Eigen::Vector3d& fallback);
+// A [roll, pitch, yaw] 1-sigma as the error state's tilts about E, N, U: the
+// horizontal tilts both take the larger of the roll and pitch sigmas (their
+// axes turn with the heading), the vertical one the yaw sigma.
+Eigen::Vector3d eulerSigmaParam(const ParamSet& p, const std::string& name, const Eigen::Vector3d& fallback);
+
+}  // namespace imanav::nodes
