@@ -44,6 +44,27 @@ TEST_CASE("units: random-walk and rate units", "[units]") {
   CHECK(convert(1.0, "", "rad/s") == 1.0);
 }
 
+TEST_CASE("units: gravimetric Gal, mGal, uGal (1 Gal = 0.01 m/s^2)", "[units]") {
+  CHECK(parseQuantity("1 Gal", "m/s^2") == Approx(0.01).epsilon(1e-15));
+  CHECK(parseQuantity("250 mGal", "m/s^2") == Approx(2.5e-3).epsilon(1e-14));
+  CHECK(parseQuantity("30 uGal", "m/s^2") == Approx(3e-7).epsilon(1e-14));
+  CHECK(parseQuantity("30 \u00b5Gal", "m/s^2") == Approx(3e-7).epsilon(1e-14));
+  CHECK(parseQuantity("30 \u03bcGal", "m/s^2") == Approx(3e-7).epsilon(1e-14));
+  CHECK(parseQuantity("100 mGal", "g") == Approx(1e-3 / 9.80665).epsilon(1e-14));
+  CHECK(parseQuantity("50 uGal/sqrt(Hz)", "m/s/sqrt(s)") == Approx(5e-7).epsilon(1e-14));
+  CHECK_THROWS_AS(parseQuantity("1 Gal", "m/s"), UnitError);
+  CHECK_THROWS_AS(parseQuantity("1 gal", "m/s^2"), UnitError);
+}
+
+TEST_CASE("units: IMU data-sheet units (random walks, bias instability, correlation time)", "[units]") {
+  CHECK(parseQuantity("0.15 deg/sqrt(h)", "rad/sqrt(s)") == Approx(0.15 * kDeg / 60).epsilon(1e-14));
+  CHECK(parseQuantity("0.03 m/s/sqrt(h)", "m/s/sqrt(s)") == Approx(0.03 / 60).epsilon(1e-14));
+  CHECK(parseQuantity("2.5 deg/h", "rad/s") == Approx(2.5 * kDeg / 3600).epsilon(1e-14));
+  CHECK(parseQuantity("1 h", "s") == 3600.0);
+  CHECK(parseQuantity("0.5 hr", "s") == 1800.0);
+  CHECK_THROWS_AS(parseQuantity("1 h", "rad/s"), UnitError);
+}
+
 TEST_CASE("units: dimension mismatch and unknown units throw with a helpful message", "[units]") {
   CHECK_THROWS_AS(parseQuantity("10 deg/h", "m/s^2"), UnitError);
   CHECK_THROWS_AS(parseQuantity("100 Hz", "rad/s"), UnitError);

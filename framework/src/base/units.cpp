@@ -80,6 +80,11 @@ constexpr std::array kSymbols{
     Symbol{"ug", 1e-6 * kStandardGravity, kAccel},
     Symbol{"\u00b5g", 1e-6 * kStandardGravity, kAccel},  // micro sign
     Symbol{"\u03bcg", 1e-6 * kStandardGravity, kAccel},  // Greek mu
+    Symbol{"Gal", 1e-2, kAccel},  // gal (CGS): 1 cm/s^2
+    Symbol{"mGal", 1e-5, kAccel},
+    Symbol{"uGal", 1e-8, kAccel},
+    Symbol{"\u00b5Gal", 1e-8, kAccel},  // micro sign
+    Symbol{"\u03bcGal", 1e-8, kAccel},  // Greek mu
     Symbol{"\u00b5rad", 1e-6, kAngle},
     Symbol{"\u00b5s", 1e-6, kTime},
     Symbol{"\u00b0", kDeg, kAngle},  // degree sign
