@@ -36,6 +36,30 @@ TEST_CASE("geodetic: LLH -> ECEF -> LLH round trip", "[geodetic]") {
   }
 }
 
+TEST_CASE("geodetic: a [dL dlambda dh] covariance in ENU metres", "[geodetic]") {
+  const Vector3d llh(60 * kDeg, 10 * kDeg, 1000.0);
+  const double rm = meridianRadius(llh.x()) + llh.z();
+  const double rn_cos = (normalRadius(llh.x()) + llh.z()) * 0.5;  // cos 60 deg
+  // sigma_N 3 m, sigma_E 2 m, sigma_U 5 m, correlation 0.5 between latitude and longitude.
+  const double s_lat = 3.0 / rm, s_lon = 2.0 / rn_cos;
+  Eigen::Matrix3d p;
+  p << s_lat * s_lat, 0.5 * s_lat * s_lon, 0.0,  //
+      0.5 * s_lat * s_lon, s_lon * s_lon, 0.0,    //
+      0.0, 0.0, 25.0;
+  const Eigen::Matrix3d enu = llhCovarianceToEnu(llh, p);
+  CHECK(enu(0, 0) == Approx(4.0).epsilon(1e-12));
+  CHECK(enu(1, 1) == Approx(9.0).epsilon(1e-12));
+  CHECK(enu(2, 2) == Approx(25.0).epsilon(1e-12));
+  CHECK(enu(0, 1) == Approx(3.0).epsilon(1e-12));  // 0.5 * 2 m * 3 m
+  CHECK(enu(1, 0) == enu(0, 1));
+  CHECK(enu(0, 2) == 0.0);
+  // The same as propagating a small difference through llhDeltaToEnu.
+  const Vector3d d(1e-7, -2e-7, 3.0);
+  const Vector3d e = llhDeltaToEnu(llh, d);
+  const Eigen::Matrix3d one = llhCovarianceToEnu(llh, d * d.transpose());
+  CHECK((one - e * e.transpose()).norm() < 1e-9 * (e * e.transpose()).norm());
+}
+
 TEST_CASE("local frame: directions, curvature and round trip", "[geodetic]") {
   const Vector3d origin(31 * kDeg, 121.5 * kDeg, 10.0);
   const LocalFrame frame(origin);

@@ -43,4 +43,12 @@ Eigen::Matrix3d rotationEcefToEnu(double lat, double lon) {
   return c;
 }
 
+Eigen::Matrix3d llhCovarianceToEnu(const Eigen::Vector3d& llh, const Eigen::Matrix3d& p_llh) {
+  Eigen::Matrix3d j = Eigen::Matrix3d::Zero();
+  j(0, 1) = (normalRadius(llh.x()) + llh.z()) * std::cos(llh.x());
+  j(1, 0) = meridianRadius(llh.x()) + llh.z();
+  j(2, 2) = 1.0;
+  return j * p_llh * j.transpose();
+}
+
 }  // namespace imanav::nav

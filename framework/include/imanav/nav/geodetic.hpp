@@ -15,4 +15,9 @@ Eigen::Vector3d ecefToLlh(const Eigen::Vector3d& ecef);
 // C_e^n: rotates ECEF vectors into the ENU frame at (lat, lon).
 Eigen::Matrix3d rotationEcefToEnu(double lat, double lon);
 
+// The covariance of a geodetic difference [dL, dlambda, dh] (rad^2, rad m,
+// m^2) at llh as the covariance of its ENU metres (llhDeltaToEnu of
+// earth.hpp, exact radii): J P J^T, J = d[E N U] / d[L lambda h].
+Eigen::Matrix3d llhCovarianceToEnu(const Eigen::Vector3d& llh, const Eigen::Matrix3d& p_llh);
+
 }  // namespace imanav::nav
