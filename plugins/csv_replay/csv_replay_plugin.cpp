@@ -116,7 +116,9 @@ imanav::PluginDescriptor describe() {
       .help("format of gnss_path; auto: kfgins for format kfgins, dataset for dataset, else rtklib");
   s.integer("imu_count").def(std::int64_t{0}).in(0, 4096).help("dataset: replay the first N IMUs; 0 = meta.yaml's imu_count");
   s.real("kfgins_imu_rate_hz").si("Hz").def(200.0).in(1, 10000).help("KF-GINS nominal IMU rate (imudatarate)");
-  s.real("epoch_s").si("s").def(0.0).help("KF-GINS: GPS seconds of week that become t = 0");
+  s.real("epoch_s").si("s").def(0.0).help("GPS seconds of week that become t = 0: KF-GINS files; RTKLIB files when gps_week is set");
+  s.integer("gps_week").def(std::int64_t{-1}).in(-1, 9999)
+      .help("RTKLIB: GPS week of the time that becomes t = 0 (with epoch_s); -1: t = 0 at the first record");
   d.ports = {
       imanav::PortSpec::outputs("imu", imanav::MessageType::Imu, "recorded samples, channel k = IMU k"),
       imanav::PortSpec::output("gnss", imanav::MessageType::Gnss, "recorded GNSS fixes"),

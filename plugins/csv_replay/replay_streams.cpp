@@ -33,7 +33,11 @@ std::function<std::optional<nav::GnssMeasurement>()> gnssStream(std::shared_ptr<
 std::function<std::optional<nav::GnssMeasurement>()> openGnss(const NodeContext& ctx, const std::string& kind,
                                                               const std::string& file, double nominal_rate) {
   const auto& p = ctx.params;
-  if (kind == "rtklib") return gnssStream(std::make_shared<io::RtklibPosReader>(file));
+  if (kind == "rtklib") {
+    io::RtklibPosOptions o;
+    if (p.integer("gps_week") >= 0) o.epoch_gps = io::gpsTimeFromWeekSeconds(p.integer("gps_week"), fromSeconds(p.real("epoch_s")));
+    return gnssStream(std::make_shared<io::RtklibPosReader>(file, o));
+  }
   if (kind == "kfgins") {
     io::KfGinsGnssOptions o;
     o.epoch_s = p.real("epoch_s");

@@ -1,19 +1,22 @@
-// Sink plugin `nav_writer`: every navigation solution it receives, one CSV
-// per producer, <output_dir>/<producer>.csv. Columns: docs/sources.md.
-#include <charconv>
-#include <cstdio>
+// Sink plugin `nav_writer`: the navigation solutions it receives, in one of
+// three formats (docs/sources.md): csv, one file per producer,
+// <output_dir>/<producer>.csv; kfgins_nav, a KF-GINS navigation result
+// (navresult.nav); rtklib_pos, an RTKLIB .pos file (navresult.pos). The
+// single-file formats take one producer.
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
 
-#include "imanav/io/fields.hpp"
-#include "imanav/nav/attitude.hpp"
+#include "imanav/base/config_error.hpp"
+#include "imanav/io/gps_time.hpp"
 #include "imanav/runtime/plugin.hpp"
+#include "nav_file.hpp"
 
 namespace {
 
-constexpr const char* kHeader =
-    "t_s,lat_rad,lon_rad,h_m,vE,vN,vU,roll_rad,pitch_rad,yaw_rad,qw,qx,qy,qz,flags,imus_used\n";
+namespace fs = std::filesystem;
+namespace nw = imanav::nav_writer;
 
 // Producer names become file names: anything but letters, digits, '_', '-'
 // and '.' is replaced by '_'.
@@ -27,82 +30,70 @@ std::string fileNameOf(const std::string& producer) {
   return out + ".csv";
 }
 
-class CsvFile {
- public:
-  explicit CsvFile(const std::string& path) : path_(path), file_(std::fopen(path.c_str(), "w")) {
-    if (!file_) throw std::runtime_error(path + ": error: cannot create file");
-    line_.reserve(512);
-    put(kHeader);
-  }
-  ~CsvFile() {
-    if (file_) std::fclose(file_);
-  }
-
-  void write(const imanav::NavSolution& n) {
-    line_.clear();
-    imanav::io::appendSeconds(line_, n.header.t);
-    const imanav::nav::EulerAngles e = imanav::nav::eulerFromQuat(n.q_nb);
-    for (double v : {n.llh.x(), n.llh.y(), n.llh.z(), n.vel_enu.x(), n.vel_enu.y(), n.vel_enu.z(), e.roll, e.pitch,
-                     e.yaw, n.q_nb.w(), n.q_nb.x(), n.q_nb.y(), n.q_nb.z()}) {
-      number(v);
-    }
-    unsignedNumber(n.flags);
-    unsignedNumber(n.imus_used);
-    line_ += '\n';
-    put(line_.c_str());
-    ++rows_;
-  }
-
-  void close() {
-    if (!file_) return;
-    const bool ok = std::fflush(file_) == 0 && !std::ferror(file_);
-    const bool closed = std::fclose(file_) == 0;
-    file_ = nullptr;
-    if (!ok || !closed) throw std::runtime_error(path_ + ": error: write failed (disk full?)");
-  }
-
-  std::size_t rows() const { return rows_; }
-
- private:
-  void put(const char* text) { std::fputs(text, file_); }
-  void number(double v) {
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    line_ += ',';
-    line_.append(buf, r.ptr);
-  }
-  void unsignedNumber(std::uint32_t v) {
-    char buf[16];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    line_ += ',';
-    line_.append(buf, r.ptr);
-  }
-
-  std::string path_;
-  std::FILE* file_;
-  std::string line_;
-  std::size_t rows_ = 0;
-};
-
 class NavWriter final : public imanav::Node {
  public:
   void configure(imanav::NodeContext& ctx) override {
-    dir_ = ctx.output_dir;
+    const auto& p = ctx.params;
+    id_ = ctx.id;
     log_ = ctx.log;
-  }
-  void start() override {
-    if (dir_.empty()) log_->warn("no output directory (run with --out DIR): nothing is written");
-  }
-  void process(const imanav::Input& in, imanav::Output&) override {
-    if (dir_.empty()) return;
-    const auto& n = in.as<imanav::NavSolution>();
-    auto it = files_.find(n.producer.view());
-    if (it == files_.end()) {
-      const std::string name(n.producer.view());
-      it = files_.emplace(name, std::make_unique<CsvFile>(dir_ + "/" + fileNameOf(name))).first;
+    dir_ = ctx.output_dir;
+    format_ = p.text("format");
+    producer_ = p.text("producer");
+    const fs::path file = p.text("file");
+    if (format_ == "csv") {
+      if (!file.empty()) {
+        throw imanav::ConfigError(p.where("file"), "node '" + id_ + "': format csv writes one file per producer, <producer>.csv",
+                                  "remove file, or choose format kfgins_nav or rtklib_pos");
+      }
+      return;
     }
-    it->second->write(n);
+    const fs::path name = file.empty() ? fs::path(format_ == "kfgins_nav" ? "navresult.nav" : "navresult.pos") : file;
+    if (name.is_absolute()) path_ = name.string();
+    else if (!dir_.empty()) path_ = (fs::path(dir_) / name).string();
+    epoch_gps_ = imanav::io::gpsTimeFromWeekSeconds(p.integer("gps_week"), imanav::fromSeconds(p.real("epoch_s")));
+    rtklib_.writer.time_format = p.text("pos_time_format") == "week" ? imanav::io::RtklibTimeFormat::WeekSeconds
+                                                                    : imanav::io::RtklibTimeFormat::Calendar;
+    rtklib_.writer.time_decimals = static_cast<int>(p.integer("pos_time_decimals"));
+    rtklib_.writer.velocity = p.flag("pos_velocity");
+    rtklib_.writer.epoch_gps = epoch_gps_;
+    rtklib_.writer.program = "imanav nav_writer (node " + id_ + ")";
+    rtklib_.quality = static_cast<int>(p.integer("pos_quality"));
+    rtklib_.writer.comments = {
+        "Q: " + std::to_string(rtklib_.quality) + " for every solution (parameter pos_quality); ns, age, ratio: 0",
+        "sdn..sdun, sdvn..sdvun: 1-sigma from the solution covariance; 0 for a solution without one"};
   }
+
+  void start() override {
+    if (format_ == "csv" ? dir_.empty() : path_.empty()) {
+      log_->warn("no output directory (run with --out DIR): nothing is written");
+    }
+  }
+
+  void process(const imanav::Input& in, imanav::Output&) override {
+    const auto& n = in.as<imanav::NavSolution>();
+    if (!producer_.empty() && n.producer.view() != producer_) return;
+    if (format_ == "csv") {
+      if (dir_.empty()) return;
+      auto it = files_.find(n.producer.view());
+      if (it == files_.end()) {
+        const std::string name(n.producer.view());
+        it = files_.emplace(name, nw::openCsvFile(dir_ + "/" + fileNameOf(name))).first;
+      }
+      it->second->write(n);
+      return;
+    }
+    if (path_.empty()) return;
+    if (!single_) {
+      owner_ = std::string(n.producer.view());
+      single_ = format_ == "kfgins_nav" ? nw::openKfGinsFile(path_, epoch_gps_) : nw::openRtklibFile(path_, rtklib_);
+    } else if (n.producer.view() != owner_) {
+      throw std::runtime_error("node '" + id_ + "': format " + format_ + " writes the solutions of one producer to " +
+                               path_ + ", got '" + std::string(n.producer.view()) + "' after '" + owner_ +
+                               "'; set producer: NAME, or use one nav_writer per producer");
+    }
+    single_->write(n);
+  }
+
   void finish() override { closeAll(); }
   void stop() override {
     try {
@@ -120,19 +111,52 @@ class NavWriter final : public imanav::Node {
       auto closing = std::move(file);
       closing->close();
     }
+    if (single_) {
+      auto closing = std::move(single_);
+      closing->close();
+      log_->info("{}: {} rows of {} to {}", owner_, closing->rows(), format_, path_);
+      if (closing->replaced() > 0) {
+        log_->info("{}: {} solutions replaced by a later one of the same time (one record per time)", owner_,
+                   closing->replaced());
+      }
+    }
   }
 
+  std::string id_;
   std::string dir_;
+  std::string format_;
+  std::string producer_;
+  std::string path_;
+  std::string owner_;
+  imanav::Timestamp epoch_gps_ = 0;
+  nw::RtklibFileOptions rtklib_;
   std::shared_ptr<spdlog::logger> log_;
-  std::map<std::string, std::unique_ptr<CsvFile>, std::less<>> files_;
+  std::map<std::string, std::unique_ptr<nw::NavFile>, std::less<>> files_;
+  std::unique_ptr<nw::OneRecordPerTime> single_;
 };
 
 imanav::PluginDescriptor describe() {
   imanav::PluginDescriptor d;
   d.name = "nav_writer";
   d.kind = imanav::PluginKind::Sink;
-  d.version = "1.0.0";
-  d.summary = "Writes navigation solutions to <output_dir>/<producer>.csv (round-trip doubles)";
+  d.version = "1.1.0";
+  d.summary = "Writes navigation solutions: CSV per producer (round-trip doubles), KF-GINS navresult.nav or RTKLIB .pos";
+  auto& s = d.params;
+  s.text("format").def(std::string("csv")).oneOf({"csv", "kfgins_nav", "rtklib_pos"})
+      .help("csv: <output_dir>/<producer>.csv per producer; kfgins_nav: KF-GINS navigation result; rtklib_pos: RTKLIB .pos (docs/data-formats.md)");
+  s.text("file").def(std::string())
+      .help("kfgins_nav / rtklib_pos: file, relative to the run's output directory (or absolute); default navresult.nav / navresult.pos");
+  s.text("producer").def(std::string()).help("write only this producer's solutions; empty: all (kfgins_nav / rtklib_pos: exactly one producer)");
+  s.integer("gps_week").def(std::int64_t{0}).in(0, 9999)
+      .help("kfgins_nav / rtklib_pos: GPS week of t = 0 (0 with epoch_s 0: simulated runs, t written as seconds of week 0)");
+  s.real("epoch_s").si("s").def(0.0).in(0, 604800)
+      .help("kfgins_nav / rtklib_pos: GPS seconds of week of t = 0; for a KF-GINS replay csv_replay's epoch_s (one var for both)");
+  s.text("pos_time_format").def(std::string("calendar")).oneOf({"calendar", "week"})
+      .help("rtklib_pos: time as yyyy/mm/dd hh:mm:ss.sss (RTKLIB's default) or GPS week and seconds of week");
+  s.integer("pos_time_decimals").def(std::int64_t{3}).in(0, 9).help("rtklib_pos: decimals of the seconds (RTKLIB timeu)");
+  s.flag("pos_velocity").def(true).help("rtklib_pos: write the velocity columns vn ve vu sdvn ... sdvun (RTKLIB outvel)");
+  s.integer("pos_quality").def(std::int64_t{5}).in(0, 6)
+      .help("rtklib_pos: the Q of every record (1 fix, 2 float, 3 sbas, 4 dgps, 5 single, 6 ppp); solutions carry none");
   d.ports = {imanav::PortSpec::inputs("nav", imanav::MessageType::Nav, "solutions of any number of producers")};
   d.create_node = [] { return std::make_unique<NavWriter>(); };
   return d;

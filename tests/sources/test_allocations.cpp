@@ -1,4 +1,4 @@
-// sim_ima and strapdown allocate nothing per epoch in steady state: global
+// sim_ima, strapdown and nav_writer allocate nothing per epoch in steady state: global
 // operator new is replaced here (the plugins resolve to it too) and counted.
 #include <catch2/catch.hpp>
 
@@ -30,7 +30,7 @@ namespace {
 // A node of a built-in plugin configured by hand; emissions are counted and
 // the last one kept.
 struct Driven : Output {
-  Driven(const std::string& plugin, const std::string& params) {
+  Driven(const std::string& plugin, const std::string& params, const std::string& output_dir = "") {
     const PluginDescriptor* d = builtinPlugins().find(plugin);
     REQUIRE(d);
     node = d->create_node();
@@ -40,6 +40,7 @@ struct Driven : Output {
     REQUIRE(issues.empty());
     ctx.log = logging::get(plugin + "-alloc", "off");
     ctx.ports = &d->ports;
+    ctx.output_dir = output_dir;
     node->configure(ctx);
     node->start();
   }
@@ -77,4 +78,41 @@ TEST_CASE("allocations: sim_ima emits epochs and strapdown navigates without all
   CHECK(sim.emitted == 1010 * (8 + 2) + 101);  // 8 IMUs + truth + truth_imu per epoch, GNSS at 10 Hz
   CHECK(sd.emitted == 1010);
   CHECK(std::get<NavSolution>(sd.last).llh.allFinite());
+}
+
+TEST_CASE("allocations: nav_writer writes csv, kfgins_nav and rtklib_pos without allocating", "[allocations][nav_writer]") {
+  const auto dir = freshDir("navalloc");
+  Driven sim("sim_ima", "{imu_count: 1, duration: 20}");
+  Driven sd("strapdown", "{initial_llh_deg: [31.29, 121.5, 500]}");
+  Driven csv("nav_writer", "{}", dir.string());
+  Driven kf("nav_writer", "{format: kfgins_nav, gps_week: 2086, epoch_s: 259200}", dir.string());
+  Driven pos("nav_writer", "{format: rtklib_pos}", dir.string());
+  auto* source = sim.node->asSource();
+  const int imu = sd.ctx.inputPort("imu");
+  NavSolution with_covariance;
+  auto step = [&] {
+    source->emitNext(sim);
+    sd.node->process(Input{imu, 0, sim.last_imu}, sd);
+    csv.node->process(Input{0, 0, sd.last}, csv);
+    kf.node->process(Input{0, 0, sd.last}, kf);
+    // A solution with a covariance (RTKLIB sigmas from it), in a second CSV file too.
+    with_covariance = std::get<NavSolution>(sd.last);
+    with_covariance.producer = "cov";
+    with_covariance.flags |= kNavHasCovariance;
+    with_covariance.covariance.setIdentity();
+    with_covariance.covariance *= 1e-12;
+    const Message m(with_covariance);
+    csv.node->process(Input{0, 0, m}, csv);
+    pos.node->process(Input{0, 0, m}, pos);
+  };
+  for (int k = 0; k < 10; ++k) step();
+  const long before = g_allocations.load();
+  for (int k = 0; k < 1000; ++k) step();
+  const long allocations = g_allocations.load() - before;
+  CHECK(allocations == 0);
+  for (Driven* w : {&csv, &kf, &pos}) w->node->finish();
+  CHECK(lineCount(dir / "strapdown.csv") == 1 + 1010);
+  CHECK(lineCount(dir / "cov.csv") == 1 + 1010);
+  CHECK(lineCount(dir / "navresult.nav") == 1010);
+  CHECK(lineCount(dir / "navresult.pos") == 5 + 1010);
 }
