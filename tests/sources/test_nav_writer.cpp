@@ -172,3 +172,38 @@ TEST_CASE("nav_writer: one producer per single-file format; what was written sur
     CHECK_THAT(error.what(), Contains("graph.yaml:5:") && Contains("format csv writes one file per producer"));
   }
 }
+
+TEST_CASE("nav_writer: an RTKLIB replay with its epoch in vars is written back at its own GPS times", "[nav_writer][csv_replay]") {
+  const auto d = freshDir("navpos");
+  const std::string yaml =
+      "graph: pos\n"
+      "vars: {week: 2086, sow: 259190}\n"
+      "nodes:\n"
+      "  src: {plugin: csv_replay, params: {format: rtklib, path: \"" + (kReplay / "rtklib_llh_week.pos").string() +
+      "\", gps_week: \"${week}\", epoch_s: \"${sow}\"}}\n"
+      "  gps: {plugin: gps_only}\n"
+      "  pos: {plugin: nav_writer, params: {format: rtklib_pos, pos_time_format: week, pos_velocity: false,\n"
+      "                                     gps_week: \"${week}\", epoch_s: \"${sow}\"}}\n"
+      "connections:\n  - src.gnss -> gps.gnss\n  - gps.nav -> pos.nav\n";
+  runGraph(d, yaml, d);
+  io::RtklibPosReader original(kReplay / "rtklib_llh_week.pos");
+  io::RtklibPosReader written(d / "navresult.pos");
+  const auto a = io::readAll(original);
+  const auto b = io::readAll(written);
+  REQUIRE(a.size() == 28);
+  REQUIRE(b.size() == a.size());
+  CHECK(written.epochGps() == original.epochGps());  // the same absolute time of the first record
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    INFO("fix " << k);
+    CHECK(b[k].t == a[k].t);
+    CHECK(horizontalErrorM(a[k].llh, b[k].llh) < 1e-3);
+    CHECK((b[k].pos_std_enu - a[k].pos_std_enu).cwiseAbs().maxCoeff() < 5.1e-5);
+  }
+  // t = 0 is the vars' epoch, 10 s before the first record: the replay's first fix is stamped 10 s.
+  CHECK_THAT(readFile(d / "navresult.pos"), Contains("\n2086 259200.000 "));
+  const auto rerun = freshDir("navpos0");
+  runGraph(rerun, yaml, rerun, {"nodes.src.params.gps_week=-1"});
+  io::RtklibPosReader shifted(rerun / "navresult.pos");
+  io::readAll(shifted);
+  CHECK(*shifted.epochGps() == *original.epochGps() - 10 * kNanosPerSecond);  // t = 0 at the first record now
+}
