@@ -145,7 +145,7 @@ TEST_CASE("nav_writer: a KF-GINS replay written with the replay's epoch, covaria
   CHECK_THAT(readFile(d / "navresult.pos"), Contains("\n2200 456300.000 "));
 }
 
-TEST_CASE("nav_writer: one producer per single-file format; what was written survives the error", "[nav_writer]") {
+TEST_CASE("nav_writer: one producer per single-file format, and what was written survives an error", "[nav_writer]") {
   const auto d = freshDir("navone");
   const std::string head =
       "graph: one\n"
