@@ -1,6 +1,6 @@
 #pragma once
 // The YAML files of the navigation models, read with the strict YAML reader
-// (yaml_reader.hpp): IMU array calibration and IMU noise model (formats:
+// (base/config_reader.hpp): IMU array calibration and IMU noise model (formats:
 // docs/imu-error-model.md, examples: configs/calibration/), motion definition
 // (configs/motion/paper-flight.yaml) and GNSS simulator settings (keys in
 // nav/gnss_sim.hpp). Every error is a ConfigError naming file:line:column.
