@@ -22,15 +22,21 @@ class CsvReplay final : public imanav::SourceNode {
     truth_port_ = ctx.outputPort("truth");
     truth_imu_port_ = ctx.outputPort("truth_imu");
     streams_ = imanav::sources::openReplayStreams(ctx);
+    if (ctx.params.has("start_s")) start_ = imanav::fromSeconds(ctx.params.real("start_s"));
+    if (ctx.params.has("end_s")) end_ = imanav::fromSeconds(ctx.params.real("end_s"));
+    if (start_ && end_ && *end_ <= *start_) {
+      throw imanav::ConfigError(ctx.params.where("end_s"), "node '" + ctx.id + "': end_s must be after start_s");
+    }
   }
 
   int outputChannels(int port) const override { return port == imu_port_ ? streams_.imu_count : -1; }
 
   void start() override {
-    if (streams_.imu) imu_ = streams_.imu->next();
-    if (streams_.truth) truth_ = streams_.truth();
-    if (streams_.gnss) gnss_ = streams_.gnss();
-    imu_seq_ = truth_seq_ = gnss_seq_ = 0;
+    imu_seq_ = truth_seq_ = gnss_seq_ = skipped_ = 0;
+    if (streams_.imu) nextImu();
+    if (streams_.truth) nextTruth();
+    if (streams_.gnss) nextGnss();
+    if (skipped_ > 0) log_->info("{} records before start_s skipped", skipped_);
   }
 
   std::optional<Timestamp> nextTime() override {
@@ -52,7 +58,7 @@ class CsvReplay final : public imanav::SourceNode {
       s.specific_force = imu_->accel;
       s.angular_rate = imu_->gyro;
       out.emit(imu_port_, imanav::Message(s), imu_->imu_index);
-      imu_ = streams_.imu->next();
+      nextImu();
       if (!imu_ || imu_->t != t) ++imu_seq_;
     }
     if (truth_ && truth_->nav.t == t) {
@@ -70,7 +76,7 @@ class CsvReplay final : public imanav::SourceNode {
       ideal.angular_rate = truth_->w_ib_b;
       out.emit(truth_imu_port_, imanav::Message(ideal));
       ++truth_seq_;
-      truth_ = streams_.truth();
+      nextTruth();
     }
     if (gnss_ && gnss_->t == t) {
       imanav::GnssFix g;
@@ -82,7 +88,7 @@ class CsvReplay final : public imanav::SourceNode {
       g.valid = gnss_->valid;
       g.has_velocity = gnss_->has_velocity;
       out.emit(gnss_port_, imanav::Message(g));
-      gnss_ = streams_.gnss();
+      nextGnss();
     }
   }
 
@@ -92,8 +98,30 @@ class CsvReplay final : public imanav::SourceNode {
   }
 
  private:
+  // The replay window [start_s, end_s]: records before it are read and
+  // skipped, the first record after it ends the stream.
+  bool before(Timestamp t) { return start_ && t < *start_ && ++skipped_ > 0; }
+  bool after(Timestamp t) const { return end_ && t > *end_; }
+  void nextImu() {
+    do imu_ = streams_.imu->next();
+    while (imu_ && before(imu_->t));
+    if (imu_ && after(imu_->t)) imu_.reset();
+  }
+  void nextTruth() {
+    do truth_ = streams_.truth();
+    while (truth_ && before(truth_->nav.t));
+    if (truth_ && after(truth_->nav.t)) truth_.reset();
+  }
+  void nextGnss() {
+    do gnss_ = streams_.gnss();
+    while (gnss_ && before(gnss_->t));
+    if (gnss_ && after(gnss_->t)) gnss_.reset();
+  }
+
   std::shared_ptr<spdlog::logger> log_;
   imanav::sources::ReplayStreams streams_;
+  std::optional<Timestamp> start_, end_;
+  std::uint64_t skipped_ = 0;
   std::optional<nav::ImuMeasurement> imu_;
   std::optional<nav::TruthSample> truth_;
   std::optional<nav::GnssMeasurement> gnss_;
@@ -116,6 +144,8 @@ imanav::PluginDescriptor describe() {
       .help("format of gnss_path; auto: kfgins for format kfgins, dataset for dataset, else rtklib");
   s.integer("imu_count").def(std::int64_t{0}).in(0, 4096).help("dataset: replay the first N IMUs; 0 = meta.yaml's imu_count");
   s.real("kfgins_imu_rate_hz").si("Hz").def(200.0).in(1, 10000).help("KF-GINS nominal IMU rate (imudatarate)");
+  s.real("start_s").si("s").help("replay from this time (after epoch_s); unset: from the first record");
+  s.real("end_s").si("s").help("replay up to this time (after epoch_s); unset: to the end of the files");
   s.real("epoch_s").si("s").def(0.0).help("GPS seconds of week that become t = 0: KF-GINS files; RTKLIB files when gps_week is set");
   s.integer("gps_week").def(std::int64_t{-1}).in(-1, 9999)
       .help("RTKLIB: GPS week of the time that becomes t = 0 (with epoch_s); -1: t = 0 at the first record");
