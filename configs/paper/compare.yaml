@@ -6,19 +6,24 @@
 #   three_layer (layered, closed loop: ins_*, local_*, ima, three_layer),
 #   three_layer_faithful and ima_uncompensated (both on the open-loop
 #   mechanizations ol_ins_* and local filters ol_local_*).
+# GNSS gate (docs/fusion.md): the paper presets keep the gate as it was
+# before issue #15, armed from the first fix and re-opened by raising the
+# measured states' variances (gnss_gate_after_fixes: 0,
+# gnss_gate_inflation: measured_states); the defaults arm it after 20 fixes
+# and scale the whole covariance.
 include: [base.yaml, single_sim.yaml]
 graph: paper-compare
 nodes:
   gps_only: {plugin: gps_only}
   single_imu_gps:
     plugin: single_imu_gps
-    params: {imu_index: 0, noise: "builtin:calibration/mems-noise-fifth.yaml", noise_scale: 1.0}
+    params: {imu_index: 0, noise: "builtin:calibration/mems-noise-fifth.yaml", noise_scale: 1.0, gnss_gate_after_fixes: 0, gnss_gate_inflation: measured_states}
   single_imu_inertial:
     plugin: strapdown
     params: {imu_index: 0, calibration: "builtin:calibration/paper-table1.yaml"}
   virtual_imu:
     plugin: virtual_imu_gps
-    params: {imu_count: "${imus}"}
+    params: {imu_count: "${imus}", gnss_gate_after_fixes: 0, gnss_gate_inflation: measured_states}
   # Three-layer fusion, closed loop (three_layer.yaml).
   ins_{i}:
     plugin: strapdown
@@ -36,7 +41,7 @@ nodes:
     params: {imu_count: "${imus}", switch_reference: true}
   three_layer:
     plugin: joint_filter
-    params: {imu_count: "${imus}", mode: closed_loop}
+    params: {imu_count: "${imus}", mode: closed_loop, gnss_gate_after_fixes: 0, gnss_gate_inflation: measured_states}
   # Open-loop mechanizations and layer 1 (three_layer_faithful.yaml, ima_uncompensated.yaml).
   ol_ins_{i}:
     plugin: strapdown

@@ -9,6 +9,11 @@
 #                re-centres every mechanization and local filter.
 # The same numbers as the single-node engine (three_layer_engine.yaml).
 # Filters: --set "nodes.local_{i+1}.params.filter=ekf" --set nodes.three_layer.params.filter=ekf
+# GNSS gate (docs/fusion.md): the paper presets keep the gate as it was
+# before issue #15, armed from the first fix and re-opened by raising the
+# measured states' variances (gnss_gate_after_fixes: 0,
+# gnss_gate_inflation: measured_states); the defaults arm it after 20 fixes
+# and scale the whole covariance.
 include: base.yaml
 graph: paper-three-layer
 nodes:
@@ -28,7 +33,7 @@ nodes:
     params: {imu_count: "${imus}", switch_reference: true}
   three_layer:
     plugin: joint_filter
-    params: {imu_count: "${imus}", mode: closed_loop}
+    params: {imu_count: "${imus}", mode: closed_loop, gnss_gate_after_fixes: 0, gnss_gate_inflation: measured_states}
 connections:
   - sim.truth -> ins_{i}.init
   - sim.imu[{i}] -> ins_{i}.imu

@@ -1,10 +1,15 @@
 # Array baseline: sensor-level virtual IMU + single GNSS/INS filter.
+# GNSS gate (docs/fusion.md): the paper presets keep the gate as it was
+# before issue #15, armed from the first fix and re-opened by raising the
+# measured states' variances (gnss_gate_after_fixes: 0,
+# gnss_gate_inflation: measured_states); the defaults arm it after 20 fixes
+# and scale the whole covariance.
 include: base.yaml
 graph: paper-virtual-imu
 nodes:
   virtual_imu:
     plugin: virtual_imu_gps
-    params: {imu_count: "${imus}"}
+    params: {imu_count: "${imus}", gnss_gate_after_fixes: 0, gnss_gate_inflation: measured_states}
 connections:
   - sim.truth -> virtual_imu.init
   - sim.gnss -> virtual_imu.gnss

@@ -99,6 +99,7 @@ class JointFilterNode final : public imanav::Node {
       log_->warn("{} GNSS fixes replaced by a newer one before their epoch", layer_->pendingFix().replaced());
     log_->info("{} solutions, GNSS accepted {} rejected {}, {} feedbacks", seq_, layer_->accepted(), layer_->rejected(),
                layer_->recentres());
+    fn::logGnssCounts(*log_, layer_->filter().core().gate().stats());
   }
 
  private:

@@ -55,6 +55,7 @@ class Metrics final : public Node {
     }
     PipelineMetrics& p = pipeline(std::string(n.producer.view()));
     if (n.flags & kNavDegraded) p.countDegraded();
+    p.countGnss(n.header.t, n.flags);
     if (n.header.t < skip_until_ || !inWindows(n.header.t)) return;
     const auto truth = truth_.at(n.header.t);
     if (!truth) {

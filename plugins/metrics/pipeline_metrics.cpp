@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "imanav/runtime/messages.hpp"
+
 namespace imanav::metrics {
 
 namespace {
@@ -61,11 +63,24 @@ void PipelineMetrics::add(Timestamp t, const nav::NavError& e, bool has_attitude
   std::fwrite(line, 1, static_cast<std::size_t>(p - line), series_);
 }
 
+void PipelineMetrics::countGnss(Timestamp t, std::uint32_t flags) {
+  if (flags & kNavGnssAided) ++gnss_aided_;
+  if (flags & kNavGnssGateReopened) ++gnss_reopened_;
+  if (flags & kNavGnssBeforeArmed) ++gnss_before_armed_;
+  if (flags & kNavGnssRejected) {
+    ++gnss_rejected_;
+    if (first_rejected_ < 0) first_rejected_ = t;
+  }
+}
+
 std::string PipelineMetrics::json() const {
   return "{" + channel("attitude", stats_.attitude) + ", " + channel("velocity", stats_.velocity) + ", " +
          channel("position", stats_.position) + ", " + channel("horizontal", stats_.horizontal) +
          ", \"samples\": " + std::to_string(stats_.velocity.count) + ", \"unmatched\": " + std::to_string(unmatched_) +
-         ", \"degraded\": " + std::to_string(degraded_) + "}";
+         ", \"degraded\": " + std::to_string(degraded_) + ", \"gnss_aided\": " + std::to_string(gnss_aided_) +
+         ", \"gnss_rejected\": " + std::to_string(gnss_rejected_) + ", \"gnss_reopened\": " +
+         std::to_string(gnss_reopened_) + ", \"gnss_before_armed\": " + std::to_string(gnss_before_armed_) +
+         ", \"gnss_first_rejected_s\": " + (first_rejected_ < 0 ? "null" : number(toSeconds(first_rejected_))) + "}";
 }
 
 }  // namespace imanav::metrics

@@ -17,6 +17,8 @@ class PipelineMetrics {
   void add(Timestamp t, const nav::NavError& e, bool has_attitude);
   void countUnmatched() { ++unmatched_; }
   void countDegraded() { ++degraded_; }
+  // The GNSS decision flags of a solution (messages.hpp NavFlags).
+  void countGnss(Timestamp t, std::uint32_t flags);
   // The pipeline's entry of summary.json (a JSON object).
   std::string json() const;
   const nav::NavErrorStats& stats() const { return stats_; }
@@ -28,6 +30,8 @@ class PipelineMetrics {
   nav::NavErrorStats stats_;
   std::uint64_t unmatched_ = 0;
   std::uint64_t degraded_ = 0;
+  std::uint64_t gnss_aided_ = 0, gnss_rejected_ = 0, gnss_reopened_ = 0, gnss_before_armed_ = 0;
+  Timestamp first_rejected_ = -1;
 };
 
 }  // namespace imanav::metrics

@@ -59,7 +59,7 @@ class SingleImuGpsNode final : public imanav::Node {
     if (in.port == gnss_port_) {
       // Declared before `imu`: held by the engine until the IMU epoch of the fix.
       const fusion::GnssDecision d = engine_->addGnss(fn::toMeasurement(in.as<imanav::GnssFix>()));
-      if (d.verdict == fusion::GnssVerdict::kGated) log_->warn("{:.3f} s: GNSS fix gated, NIS {:.1f} > {:.1f}", d.t * 1e-9, d.nis, d.threshold);
+      if (d.verdict != fusion::GnssVerdict::kPending) fn::logGnssDecision(*log_, d);
       return;
     }
     const nav::StrapdownStatus st = engine_->addImu(fn::toMeasurement(in.as<imanav::ImuSample>()));
@@ -69,9 +69,7 @@ class SingleImuGpsNode final : public imanav::Node {
       return;
     }
     const fusion::GnssDecision& d = engine_->lastGnssDecision();
-    if (d.t == in.time() && d.verdict == fusion::GnssVerdict::kGated)
-      log_->warn("{:.3f} s: GNSS fix gated, NIS {:.1f} > {:.1f}", d.t * 1e-9, d.nis, d.threshold);
-    if (d.t == in.time() && d.recovered) log_->warn("{:.3f} s: GNSS fix {}", d.t * 1e-9, d.reason.data());
+    if (d.t == in.time()) fn::logGnssDecision(*log_, d);
     imanav::NavSolution sol;
     fn::fillSolution(sol, engine_->solution());
     sol.header.seq = seq_++;
@@ -86,6 +84,7 @@ class SingleImuGpsNode final : public imanav::Node {
     fn::requireInitialized(initialized_, "single_imu_gps", id_);
     if (bad_ > 0) log_->warn("{} IMU samples rejected", bad_);
     log_->info("{} solutions", seq_);
+    fn::logGnssCounts(*log_, engine_->filter().gate().stats());
   }
 
  private:

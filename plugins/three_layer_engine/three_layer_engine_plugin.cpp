@@ -95,6 +95,7 @@ class ThreeLayerNode final : public imanav::Node {
     if (bad_ > 0) log_->warn("{} epochs rejected by the engine", bad_);
     log_->info("{} solutions, GNSS accepted {} rejected {}, reference IMU {}", seq_, engine_->gnssAccepted(),
                engine_->gnssRejected(), engine_->referenceImu());
+    fn::logGnssCounts(*log_, engine_->jointLayer().filter().core().gate().stats());
   }
 
  private:

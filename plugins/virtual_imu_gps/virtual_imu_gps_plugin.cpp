@@ -69,7 +69,8 @@ class VirtualImuGpsNode final : public imanav::Node {
     }
     if (in.port == gnss_port_) {
       // Declared before `imu`: held by the engine until the IMU epoch of the fix.
-      engine_->addGnss(fn::toMeasurement(in.as<imanav::GnssFix>()));
+      const fusion::GnssDecision d = engine_->addGnss(fn::toMeasurement(in.as<imanav::GnssFix>()));
+      if (d.verdict != fusion::GnssVerdict::kPending) fn::logGnssDecision(*log_, d);
       return;
     }
     const auto& s = in.as<imanav::ImuSample>();
@@ -89,9 +90,7 @@ class VirtualImuGpsNode final : public imanav::Node {
       return;
     }
     const fusion::GnssDecision& d = engine_->engine().lastGnssDecision();
-    if (d.t == epoch_t_ && d.verdict == fusion::GnssVerdict::kGated)
-      log_->warn("{:.3f} s: GNSS fix gated, NIS {:.1f} > {:.1f}", d.t * 1e-9, d.nis, d.threshold);
-    if (d.t == epoch_t_ && d.recovered) log_->warn("{:.3f} s: GNSS fix {}", d.t * 1e-9, d.reason.data());
+    if (d.t == epoch_t_) fn::logGnssDecision(*log_, d);
     imanav::NavSolution sol;
     fn::fillSolution(sol, engine_->solution());
     sol.header.seq = seq_++;
@@ -106,6 +105,7 @@ class VirtualImuGpsNode final : public imanav::Node {
     fn::requireInitialized(initialized_, "virtual_imu_gps", id_);
     if (joiner_.incomplete() > 0) log_->warn("{} incomplete IMU epochs dropped", joiner_.incomplete());
     log_->info("{} solutions", seq_);
+    fn::logGnssCounts(*log_, engine_->engine().filter().gate().stats());
   }
 
  private:

@@ -148,3 +148,79 @@ TEST_CASE("three_layer reports gated GNSS fixes", "[layers]") {
   CHECK(log.find("GNSS fix gated: NIS") != std::string::npos);
   CHECK(log.find("GNSS accepted 0") == std::string::npos);
 }
+
+namespace {
+
+// Counts of the GNSS flags in a nav_writer CSV (column `flags`).
+struct FlagCounts {
+  int aided = 0, rejected = 0, reopened = 0, before_armed = 0;
+  double first_rejected_s = -1.0;
+};
+
+FlagCounts flagCounts(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  FlagCounts c;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    REQUIRE(f.size() == 16);
+    const unsigned long flags = std::stoul(f[14]);
+    if (flags & (1u << 3)) ++c.aided;
+    if (flags & (1u << 8)) ++c.reopened;
+    if (flags & (1u << 9)) ++c.before_armed;
+    if (flags & (1u << 4)) {
+      ++c.rejected;
+      if (c.first_rejected_s < 0) c.first_rejected_s = std::stod(f[0]);
+    }
+  }
+  return c;
+}
+
+// "GNSS gate: A fixes accepted, G gated, R re-openings, B above the gate ..." of a node's log.
+std::vector<long> gateLog(const std::string& log, const std::string& node) {
+  const std::regex line("\\[" + node + "\\][^\\n]*GNSS gate: ([0-9]+) fixes accepted, ([0-9]+) gated, ([0-9]+) re-openings, ([0-9]+) above");
+  std::smatch m;
+  if (!std::regex_search(log, m, line)) return {};
+  return {std::stol(m[1]), std::stol(m[2]), std::stol(m[3]), std::stol(m[4])};
+}
+
+}  // namespace
+
+TEST_CASE("summary.json's GNSS counts equal the flags of the written solutions and the node's log", "[layers][gate]") {
+  const fs::path out = freshDir("gate-counts");
+  // A 50 % gate armed after 5 fixes, scaled raises: fixes above the unarmed
+  // gate, gated fixes and re-openings in one minute of flight.
+  for (const auto& [cfg, node] : {std::pair{"single_imu_gps.yaml", "single_imu_gps"}, std::pair{"virtual_imu.yaml", "virtual_imu"},
+                                  std::pair{"three_layer.yaml", "three_layer"}}) {
+    for (const int seed : {1, 2, 3}) {
+      INFO(cfg << " seed " << seed);
+      const std::string p = std::string(" --set nodes.") + node + ".params.";
+      const fs::path dir = out / (std::string(node) + "-" + std::to_string(seed));
+      const std::string json =
+          run(cfg, dir,
+              "--set vars.seed=" + std::to_string(seed) + p + "gnss_gate_probability=0.5" + p +
+                  "gnss_gate_after_fixes=5" + p + "gnss_gate_inflation=scale",
+              60.0);
+      INFO(json);
+      const FlagCounts c = flagCounts(dir / (std::string(node) + ".csv"));
+      CHECK(c.rejected > 0);
+      CHECK(c.before_armed > 0);
+      CHECK(value(json, node, "gnss_aided") == c.aided);
+      CHECK(value(json, node, "gnss_rejected") == c.rejected);
+      CHECK(value(json, node, "gnss_reopened") == c.reopened);
+      CHECK(value(json, node, "gnss_before_armed") == c.before_armed);
+      CHECK(value(json, node, "gnss_first_rejected_s") == Approx(c.first_rejected_s).margin(1e-9));
+      const std::string log = readFile(dir.string() + ".log");
+      INFO(log);
+      const std::vector<long> counted = gateLog(log, node);
+      REQUIRE(counted.size() == 4);
+      CHECK(counted[0] == c.aided);
+      CHECK(counted[1] == c.rejected);
+      CHECK(counted[2] == c.reopened);
+      CHECK(counted[3] == c.before_armed);
+    }
+  }
+}

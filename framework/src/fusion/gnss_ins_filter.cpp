@@ -1,4 +1,3 @@
-#include <algorithm>
 #include "imanav/fusion/gnss_ins_filter.hpp"
 
 #include <Eigen/Cholesky>
@@ -6,7 +5,6 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "imanav/filters/chi_square.hpp"
 #include "imanav/nav/earth.hpp"
 
 namespace imanav::fusion {
@@ -30,10 +28,9 @@ GnssInsFilter::GnssInsFilter(const GnssInsConfig& config, std::unique_ptr<filter
       filter_(std::move(filter)),
       process_(dim_),
       measurement_(filters::MeasJacobian::Zero(6, dim_)),
-      qc_(dim_) {
+      qc_(dim_),
+      gate_(config.gate) {
   if (!filter_) throw std::invalid_argument("GnssInsFilter: null filter");
-  if (!(config.gate_probability > 0.0 && config.gate_probability < 1.0))
-    throw std::invalid_argument("GnssInsConfig: gate_probability must be in (0, 1)");
   const double g = config.noise.gyro_psd, f = config.noise.accel_psd;
   if (dim_ == 9) {
     qc_ << g, g, g, f, f, f, 0.0, 0.0, 0.0;
@@ -41,12 +38,10 @@ GnssInsFilter::GnssInsFilter(const GnssInsConfig& config, std::unique_ptr<filter
     const double fv = f + kGravity * kGravity * g * config.attitude_window;
     qc_ << fv, fv, fv, 0.0, 0.0, 0.0;
   }
-  gate3_ = filters::chiSquareQuantile(config.gate_probability, 3.0);
-  gate6_ = filters::chiSquareQuantile(config.gate_probability, 6.0);
 }
 
 filters::FilterStatus GnssInsFilter::reset(const Eigen::Vector3d& llh) {
-  consecutive_gated_ = 0;
+  gate_.restart();
   const double rm = nav::meridianRadius(llh.x()) + llh.z();
   const double rn = (nav::normalRadius(llh.x()) + llh.z()) * std::cos(llh.x());
   const Eigen::Vector3d& a = config_.initial_attitude_sigma;
@@ -99,60 +94,57 @@ GnssDecision GnssInsFilter::update(const nav::NavState& nominal, const nav::Gnss
   GnssDecision d;
   d.t = fix.t;
   d.dim = m;
-  d.threshold = m == 6 ? gate6_ : gate3_;
+  d.threshold = gate_.threshold(m);
   // Chi-square gate on the predicted innovation, before touching the filter.
   const filters::StateMatrix P = filter_->covariance();
   const filters::MeasVector nu = z - H * filter_->state();
   const filters::MeasMatrix S = H * P * H.transpose() + R;
   const Eigen::LLT<filters::MeasMatrix> llt(S);
   d.nis = llt.info() == Eigen::Success ? nu.dot(llt.solve(nu)) : INFINITY;
-  if (config_.gate && !(d.nis <= d.threshold)) {
-    const bool reopen = config_.gate_reset_after > 0 && consecutive_gated_ >= config_.gate_reset_after &&
-                        std::isfinite(d.nis);
-    if (!reopen) {
-      ++consecutive_gated_;
-      d.verdict = GnssVerdict::kGated;
-      std::snprintf(d.reason.data(), d.reason.size(), "NIS %.2f > chi2(%d, %.6g) gate %.2f", d.nis, m,
-                    config_.gate_probability, d.threshold);
-      return d;
-    }
-    // Re-open the gate: every measured state's variance at least the square
-    // of what this fix says its error is, plus the fix's own variance;
-    // the correlations of those states are dropped.
-    filters::StateMatrix P1 = P;
-    for (int k = 0; k < m; ++k) {
-      const int i = o + first + k;
-      const double hk = H(k, i);
-      const double need = (nu(k) * nu(k) + R(k, k)) / (hk * hk);
-      if (need > P1(i, i)) {
-        const double keep = P1(i, i);
-        P1.row(i).setZero();
-        P1.col(i).setZero();
-        P1(i, i) = std::max(need, keep);
-      }
-    }
-    const filters::FilterStatus rs = filter_->reset(filter_->state(), P1);
-    if (!rs.ok()) {
-      d.verdict = GnssVerdict::kFilterError;
-      std::snprintf(d.reason.data(), d.reason.size(), "gate re-opening failed: %.80s", rs.message());
-      return d;
-    }
-    d.recovered = true;
+  const GateAction action = gate_.check(d.nis, m);
+  d.gate_armed = gate_.armed();
+  if (action == GateAction::kReject) {
+    gate_.gated(fix.t, d.nis, m);
+    d.verdict = GnssVerdict::kGated;
+    std::snprintf(d.reason.data(), d.reason.size(), "NIS %.2f > chi2(%d, %.6g) gate %.2f (%d in a row)", d.nis, m,
+                  config_.gate.probability, d.threshold, gate_.consecutiveGated());
+    return d;
   }
+  if (action == GateAction::kBeforeArmed || action == GateAction::kReopen) {
+    filters::StateMatrix P1;
+    double scale = 1.0;
+    const bool raised = gate_.inflate(P, H, nu, R, P1, scale);
+    const filters::FilterStatus rs = raised ? filter_->reset(filter_->state(), P1) : filters::FilterStatus{};
+    if (!raised || !rs.ok()) {
+      d.verdict = GnssVerdict::kFilterError;
+      std::snprintf(d.reason.data(), d.reason.size(), "raising the covariance to the fix failed: %.60s",
+                    raised ? rs.message() : "no finite covariance scale");
+      return d;
+    }
+    d.covariance_scale = scale;
+    d.recovered = action == GateAction::kReopen;
+    d.before_armed = action == GateAction::kBeforeArmed;
+  }
+  const int gated_before = gate_.consecutiveGated();
   const filters::FilterStatus st = filter_->update(measurement_, z, R);
   if (!st.ok()) {
     d.verdict = GnssVerdict::kFilterError;
     std::snprintf(d.reason.data(), d.reason.size(), "%.24s: %.80s", filters::toString(st.code()), st.message());
     return d;
   }
+  gate_.accepted(action);
   d.verdict = GnssVerdict::kAccepted;
+  const char* how = config_.gate.inflation == GateInflation::kScale ? "P scaled" : "measured variances raised";
   if (d.recovered) {
-    std::snprintf(d.reason.data(), d.reason.size(), "accepted after %d gated fixes, covariance raised (NIS %.2f)",
-                  consecutive_gated_, d.nis);
+    std::snprintf(d.reason.data(), d.reason.size(), "accepted after %d gated fixes, covariance raised (NIS %.2f, %s x%.3g)",
+                  gated_before, d.nis, how, d.covariance_scale);
+  } else if (d.before_armed) {
+    std::snprintf(d.reason.data(), d.reason.size(),
+                  "NIS %.2f > gate %.2f before the gate is armed (fix %d of %d), covariance raised (%s x%.3g)", d.nis,
+                  d.threshold, gate_.acceptedSinceArm(), config_.gate.arm_after, how, d.covariance_scale);
   } else {
     std::snprintf(d.reason.data(), d.reason.size(), "NIS %.2f <= gate %.2f", d.nis, d.threshold);
   }
-  consecutive_gated_ = 0;
   return d;
 }
 

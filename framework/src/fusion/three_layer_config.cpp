@@ -39,7 +39,7 @@ ThreeLayerConfig faithfulConfig(const nav::ImuNoiseModel& noise, int imu_count) 
   // Literally Z' = Y*_IMA - Y_GPS = Y_IMA hat - mean_i Y_IMU_i: the GNSS
   // cancels, so a GNSS innovation gate has nothing to test (it only rejects
   // the growing reference-minus-mean term). Off in the faithful reading.
-  c.joint.gate = false;
+  c.joint.gate.enabled = false;
   return c;
 }
 

@@ -38,13 +38,43 @@ void DecisionReporter::reset() {
   seq_ = 0;
 }
 
-void DecisionReporter::gnss(const fusion::GnssDecision& d, Timestamp t, int used, Output& out) {
-  if (d.verdict != fusion::GnssVerdict::kGated && d.verdict != fusion::GnssVerdict::kInvalid &&
-      d.verdict != fusion::GnssVerdict::kFilterError && !d.recovered)
-    return;
+bool gnssNoteworthy(const fusion::GnssDecision& d) {
+  return d.verdict == fusion::GnssVerdict::kGated || d.verdict == fusion::GnssVerdict::kInvalid ||
+         d.verdict == fusion::GnssVerdict::kFilterError || d.recovered || d.before_armed;
+}
+
+namespace {
+
+std::array<char, 160> gnssText(const fusion::GnssDecision& d) {
   std::array<char, 160> text{};
   std::snprintf(text.data(), text.size(), "GNSS fix %s: %s", fusion::toString(d.verdict), d.reason.data());
-  emit(t, used, text.data(), out);
+  return text;
+}
+
+}  // namespace
+
+void logGnssDecision(spdlog::logger& log, const fusion::GnssDecision& d) {
+  if (gnssNoteworthy(d)) log.warn("{:.3f} s: {}", d.t * 1e-9, gnssText(d).data());
+}
+
+void logGnssCounts(spdlog::logger& log, const fusion::GnssGateStats& s) {
+  const bool notable = s.gated > 0 || s.reopened > 0 || s.before_armed > 0;
+  const auto level = notable ? spdlog::level::warn : spdlog::level::info;
+  if (s.first_gated_t < 0) {
+    log.log(level, "GNSS gate: {} fixes accepted, {} gated, {} re-openings, {} above the gate before it was armed",
+            s.accepted, s.gated, s.reopened, s.before_armed);
+    return;
+  }
+  log.log(level,
+          "GNSS gate: {} fixes accepted, {} gated, {} re-openings, {} above the gate before it was armed; first gated "
+          "fix at {:.3f} s: NIS {:.2f} > gate {:.2f}",
+          s.accepted, s.gated, s.reopened, s.before_armed, s.first_gated_t * 1e-9, s.first_gated_nis,
+          s.first_gated_threshold);
+}
+
+void DecisionReporter::gnss(const fusion::GnssDecision& d, Timestamp t, int used, Output& out) {
+  if (!gnssNoteworthy(d)) return;
+  emit(t, used, gnssText(d).data(), out);
 }
 
 void DecisionReporter::exclusion(Timestamp t, int used, int imu, const fusion::ImuHealth& h, Output& out) {

@@ -23,6 +23,10 @@ void declareGnssParams(ParamSchema& s) {
   s.real("initial_velocity_sigma").si("m/s").atLeast(0).help("P0 of the GNSS filter, velocity; unset: preset (0.1)");
   s.integer("gnss_gate_reset_after").in(0, 1000)
       .help("after this many consecutive gated fixes the gate re-opens with a raised covariance (0: never); unset: preset (5)");
+  s.integer("gnss_gate_after_fixes").in(0, 100000)
+      .help("accepted fixes before the gate may reject one; before, a fix above it raises the covariance (0: armed at once); unset: preset (20)");
+  s.text("gnss_gate_inflation").oneOf({"scale", "measured_states"})
+      .help("how a re-opening (or a fix above the unarmed gate) raises P: scale = whole P x alpha with NIS = m, measured_states = measured variances only; unset: preset (scale)");
 }
 
 void declareCommonParams(ParamSchema& s) {
@@ -70,11 +74,15 @@ fusion::FaultConfig faultConfig(const ParamSet& p) {
 }
 
 void applyGnssParams(const ParamSet& p, fusion::GnssInsConfig& g) {
-  if (p.has("gnss_gate")) g.gate = p.flag("gnss_gate");
-  if (p.has("gnss_gate_probability")) g.gate_probability = p.real("gnss_gate_probability");
+  if (p.has("gnss_gate")) g.gate.enabled = p.flag("gnss_gate");
+  if (p.has("gnss_gate_probability")) g.gate.probability = p.real("gnss_gate_probability");
   if (p.has("gnss_use_velocity")) g.use_velocity = p.flag("gnss_use_velocity");
   if (p.has("initial_velocity_sigma")) g.initial_velocity_sigma = p.real("initial_velocity_sigma");
-  if (p.has("gnss_gate_reset_after")) g.gate_reset_after = static_cast<int>(p.integer("gnss_gate_reset_after"));
+  if (p.has("gnss_gate_reset_after")) g.gate.reopen_after = static_cast<int>(p.integer("gnss_gate_reset_after"));
+  if (p.has("gnss_gate_after_fixes")) g.gate.arm_after = static_cast<int>(p.integer("gnss_gate_after_fixes"));
+  if (p.has("gnss_gate_inflation"))
+    g.gate.inflation =
+        p.text("gnss_gate_inflation") == "scale" ? fusion::GateInflation::kScale : fusion::GateInflation::kMeasuredStates;
 }
 
 fusion::FilterFactory filterFactory(const NodeContext& ctx) {

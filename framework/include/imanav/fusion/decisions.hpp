@@ -31,7 +31,10 @@ struct GnssDecision {
   double nis = 0.0;        // innovation' S^-1 innovation
   double threshold = 0.0;  // chi-square gate for `dim` degrees of freedom
   int dim = 0;             // measurement size (6 with velocity, 3 without)
-  bool recovered = false;  // accepted only after the gate re-opened (GnssInsConfig::gate_reset_after)
+  bool recovered = false;     // accepted only by re-opening the gate (GnssGateConfig::reopen_after), P raised
+  bool before_armed = false;  // NIS above the gate, accepted as the gate was not armed yet (arm_after), P raised
+  bool gate_armed = false;    // the gate could reject this fix
+  double covariance_scale = 1.0;  // alpha of the kScale raise of P before the update (1: none)
   Reason reason{};
 };
 

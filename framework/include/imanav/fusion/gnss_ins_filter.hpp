@@ -4,7 +4,7 @@
 // measurement (eq. 26):
 //   Z = [V_nom - V_gps, (L_nom - L_gps)(R_M+h), (lambda_nom - lambda_gps)(R_N+h)cos L, h_nom - h_gps]
 //   H = [0 | diag(1,1,1,R_M+h,(R_N+h)cos L,1)]  (attitude columns only with 9 states)
-// with a chi-square innovation gate computed before the update. Used as the
+// with the chi-square innovation gate of GnssGate before the update. Used as the
 // joint filter of layer 3 and, with 9 states, as the GPS-aided single-IMU and
 // virtual-IMU baselines. Closed loop: clearError() after feeding the error back.
 #include <memory>
@@ -13,6 +13,7 @@
 #include "imanav/filters/models.hpp"
 #include "imanav/fusion/decisions.hpp"
 #include "imanav/fusion/error_process_model.hpp"
+#include "imanav/fusion/gnss_gate.hpp"
 #include "imanav/fusion/nav_difference.hpp"
 #include "imanav/fusion/process_noise.hpp"
 
@@ -28,13 +29,11 @@ struct GnssInsConfig {
   Eigen::Vector3d initial_attitude_sigma{1.745e-3, 1.745e-3, 8.727e-3};  // rad (0.1, 0.1, 0.5 deg)
   double initial_velocity_sigma = 0.1;                                    // m/s
   Eigen::Vector3d initial_position_sigma{1.0, 1.0, 1.0};                  // m E N U
-  bool gate = true;
-  double gate_probability = 0.9999;
-  // After this many consecutive gated fixes (e.g. after a GNSS outage, when
-  // the filter's covariance has not grown as fast as the real drift) the next
-  // fix re-opens the gate: the velocity and position variances are raised to
-  // cover its innovation and it is used (GnssDecision::recovered). 0: never.
-  int gate_reset_after = 5;
+  // The chi-square innovation gate (gnss_gate.hpp): armed after
+  // gate.arm_after accepted fixes, re-opened after gate.reopen_after
+  // consecutive gated fixes (e.g. after a GNSS outage, when the covariance
+  // has not grown as fast as the real drift) with P raised to the fix.
+  GnssGateConfig gate;
   bool use_velocity = true;  // GNSS velocity rows (if the fix has them)
 };
 
@@ -61,6 +60,7 @@ class GnssInsFilter {
   // Closed-loop reset X = 0 (covariance kept).
   filters::FilterStatus clearError();
   const filters::Filter& filter() const { return *filter_; }
+  const GnssGate& gate() const { return gate_; }
 
  private:
   GnssInsConfig config_;
@@ -69,8 +69,7 @@ class GnssInsFilter {
   ErrorProcessModel process_;
   filters::LinearMeasurementModel measurement_;
   filters::StateVector qc_;
-  double gate3_ = 0.0, gate6_ = 0.0;
-  int consecutive_gated_ = 0;
+  GnssGate gate_;
 };
 
 }  // namespace imanav::fusion

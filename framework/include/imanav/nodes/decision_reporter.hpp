@@ -2,8 +2,8 @@
 // Node SDK: observable decisions of a fusion node (PX4's EKF selector,
 // ArduPilot's lanes): one health message and one warning per IMU newly
 // excluded from the array and per GNSS fix that was not used (or was used
-// only by re-opening the gate), and the end-of-run check that a node was
-// initialised at all.
+// only by raising the covariance), the GNSS gate's counts at the end of a
+// run, and the end-of-run check that a node was initialised at all.
 #include <bitset>
 #include <cstdint>
 #include <memory>
@@ -12,6 +12,7 @@
 #include <spdlog/logger.h>
 
 #include "imanav/fusion/decisions.hpp"
+#include "imanav/fusion/gnss_gate.hpp"
 #include "imanav/runtime/node.hpp"
 
 namespace imanav::nodes {
@@ -19,6 +20,15 @@ namespace imanav::nodes {
 // Without an `init` message the node never produced anything, which is a
 // wiring mistake, not an empty result: throws std::runtime_error.
 void requireInitialized(bool initialized, const char* plugin, const std::string& id);
+
+// A GNSS decision worth a warning: gated, invalid, refused by the filter,
+// or used only by raising the covariance (re-opening, gate not armed).
+bool gnssNoteworthy(const fusion::GnssDecision& d);
+// Logs it at warn ("<t> s: GNSS fix <verdict>: <reason>") if noteworthy.
+void logGnssDecision(spdlog::logger& log, const fusion::GnssDecision& d);
+// End of run: the gate's counts and its first gated fix (NIS, threshold);
+// warn if a fix was gated or the covariance raised, info otherwise.
+void logGnssCounts(spdlog::logger& log, const fusion::GnssGateStats& s);
 
 HealthStatus healthMessage(const ProducerName& node, Timestamp t, std::uint64_t seq, HealthLevel level, int used,
                            int configured, const char* text);
@@ -41,7 +51,7 @@ class DecisionReporter {
   // IMU i is back in the array: a later exclusion is reported again.
   void forget(int i) { reported_.reset(static_cast<std::size_t>(i)); }
   // A fix gated, invalid or refused by the filter, or accepted only by
-  // re-opening the gate; other accepted fixes are not reported.
+  // raising the covariance (gnssNoteworthy); other accepted fixes are not reported.
   void gnss(const fusion::GnssDecision& d, Timestamp t, int used, Output& out);
 
  private:

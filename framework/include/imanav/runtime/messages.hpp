@@ -53,6 +53,8 @@ enum NavFlags : std::uint32_t {
   kNavTruth = 1u << 5,         // ground truth, not an estimate
   kNavOffsetUpdated = 1u << 6, // layer 2: second output of an epoch, after eq. (21) took a fix
   kNavReferenceSwitched = 1u << 7, // layer 1's reference IMU changed (imus_mask: the new one)
+  kNavGnssGateReopened = 1u << 8,  // with kNavGnssAided: the fix re-opened the gate after gated ones, P raised
+  kNavGnssBeforeArmed = 1u << 9,   // with kNavGnssAided: NIS above the gate, used as the gate was not armed, P raised
 };
 
 // A navigation solution: attitude C_b^n, ENU velocity, geodetic position.
