@@ -134,7 +134,7 @@ GnssDecision GnssInsFilter::update(const nav::NavState& nominal, const nav::Gnss
   }
   gate_.accepted(action);
   d.verdict = GnssVerdict::kAccepted;
-  const char* how = config_.gate.inflation == GateInflation::kScale ? "P scaled" : "measured variances raised";
+  const char* how = toString(config_.gate.inflation);
   if (d.recovered) {
     std::snprintf(d.reason.data(), d.reason.size(), "accepted after %d gated fixes, covariance raised (NIS %.2f, %s x%.3g)",
                   gated_before, d.nis, how, d.covariance_scale);

@@ -85,9 +85,9 @@ class GnssGate {
   bool inflate(const filters::StateMatrix& P, const filters::MeasJacobian& H, const filters::MeasVector& nu,
                const filters::MeasMatrix& R, filters::StateMatrix& out, double& scale) const;
 
-  // The smallest alpha >= 1 with nu' (alpha A + R)^-1 nu <= target (A = H P H'),
-  // to a relative 1e-10; 1 if the NIS is already there; a negative value if
-  // no alpha reaches it (the innovation outside the span of A).
+  // The alpha >= 1 with nu' (alpha A + R)^-1 nu = target (A = H P H') to a
+  // relative 1e-10 of the NIS; 1 if the NIS is already below; a negative
+  // value if no alpha reaches it (the innovation outside the span of A).
   static double nisScale(const filters::MeasMatrix& A, const filters::MeasMatrix& R, const filters::MeasVector& nu,
                          double target);
 
