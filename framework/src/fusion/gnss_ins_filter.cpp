@@ -62,6 +62,18 @@ filters::FilterStatus GnssInsFilter::reset(const Eigen::Vector3d& llh, const Ini
   return filter_->reset(filters::StateVector::Zero(dim_), d.asDiagonal());  // eq. (8)
 }
 
+void GnssInsFilter::boundAttitude(const filters::StateMatrix& before, filters::StateMatrix& raised) const {
+  // raised := D raised D with D = diag(d_i), d_i <= 1 on the attitude states:
+  // a congruence, so raised stays positive definite and keeps its correlations.
+  filters::StateVector d = filters::StateVector::Ones(dim_);
+  for (int i = 0; i < 3; ++i) {
+    const double sigma = std::sqrt(raised(i, i));
+    const double bound = std::max(config_.max_raised_attitude_sigma, std::sqrt(before(i, i)));
+    if (sigma > bound) d(i) = bound / sigma;
+  }
+  raised = d.asDiagonal() * raised * d.asDiagonal();
+}
+
 filters::FilterStatus GnssInsFilter::predict(const nav::ErrorModelContext& start, const nav::ErrorModelContext& end,
                                              double dt) {
   process_.setContext(start, end);
@@ -119,6 +131,7 @@ GnssDecision GnssInsFilter::update(const nav::NavState& nominal, const nav::Gnss
     filters::StateMatrix P1;
     double scale = 1.0;
     const bool raised = gate_.inflate(P, H, nu, R, P1, scale);
+    if (raised && dim_ == 9) boundAttitude(P, P1);
     const filters::FilterStatus rs = raised ? filter_->reset(filter_->state(), P1) : filters::FilterStatus{};
     if (!raised || !rs.ok()) {
       d.verdict = GnssVerdict::kFilterError;

@@ -35,6 +35,11 @@ struct GnssInsConfig {
   // has not grown as fast as the real drift) with P raised to the fix.
   GnssGateConfig gate;
   bool use_velocity = true;  // GNSS velocity rows (if the fix has them)
+  // A covariance raised by the gate (scale) keeps every attitude sigma at or
+  // below this bound (or at its value before the raise, if larger): the error
+  // model of eq. 3 is a small-angle one, and a heading sigma of tens of
+  // degrees lets a sigma-point filter turn the heading by whole radians.
+  double max_raised_attitude_sigma = 0.0873;  // rad (5 deg)
 };
 
 // 1-sigma uncertainty of an initial state (e.g. of an alignment), E N U.
@@ -72,6 +77,8 @@ class GnssInsFilter {
   const GnssGate& gate() const { return gate_; }
 
  private:
+  void boundAttitude(const filters::StateMatrix& before, filters::StateMatrix& raised) const;
+
   GnssInsConfig config_;
   int dim_;
   std::unique_ptr<filters::Filter> filter_;

@@ -1,0 +1,154 @@
+// `imanav import kfgins`: a KF-GINS user's files and configuration as they
+// are (a simulated car drive written in KF-GINS's formats: FRD increments,
+// NED, degrees, deg/h, mGal, ppm), imported, run, and the navresult.nav read
+// back against the truth.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <numbers>
+
+#include "imanav/io/kfgins.hpp"
+#include "imanav/nav/attitude.hpp"
+#include "imanav/nav/earth.hpp"
+#include "imanav/nav/imu_noise.hpp"
+#include "imanav/nav/trajectory.hpp"
+#include "sources_fixtures.hpp"
+
+using namespace imanav;
+using namespace imanav::test;
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kSow = 456300.0;
+
+nav::MotionDefinition drive() {
+  nav::MotionDefinition d;
+  d.imu_rate = 100.0;
+  d.initial_llh = Eigen::Vector3d(30.44 * kDeg, 114.47 * kDeg, 20.9);
+  d.initial_attitude = nav::EulerAngles{185.7 * kDeg - 2 * std::numbers::pi, -2.0 * kDeg, 0.85 * kDeg};
+  d.segments.push_back({nav::SegmentType::kStatic, 10.0});
+  nav::MotionSegment go{nav::SegmentType::kAccelerate, 10.0};
+  go.speed_change = 10.0;
+  d.segments.push_back(go);
+  nav::MotionSegment turn{nav::SegmentType::kTurn, 20.0};
+  turn.heading_change = 90.0 * kDeg;
+  d.segments.push_back(turn);
+  d.segments.push_back({nav::SegmentType::kCruise, 20.0});
+  return d;
+}
+
+struct Recording {
+  std::vector<nav::TruthSample> truth;
+};
+
+// KF-GINS files: IMU (time, dtheta FRD rad, dvel FRD m/s) with a 50 deg/h,
+// 2000 mGal bias and 300 ppm scale error; GNSS 7 columns (time, lat, lon deg,
+// h, std N E D) at 1 Hz with 2 cm noise.
+Recording writeKfGinsFiles(const fs::path& dir) {
+  Recording r;
+  r.truth = nav::generateTrajectory(drive());
+  nav::ImuDeterministicErrors errors;
+  const Eigen::Matrix3d frd_to_rfu = io::kfginsFrdToRfu();
+  errors.gyro.bias = frd_to_rfu * Eigen::Vector3d(50.0, -40.0, 30.0) * kDeg / 3600.0;
+  errors.accel.bias = frd_to_rfu * Eigen::Vector3d(2000.0, -1500.0, 1000.0) * 1e-5;
+  errors.gyro.scale = Eigen::Vector3d::Constant(1.0 + 300e-6);
+  nav::ImuNoiseModel noise;
+  noise.gyro.white = 0.1 * kDeg / 60.0;
+  noise.accel.white = 0.1 / 60.0;
+  nav::ImuSimulator imu(errors, noise, 3);
+  GaussianRng rng(5);
+  std::FILE* imu_file = std::fopen((dir / "imu.txt").c_str(), "w");
+  std::FILE* gnss_file = std::fopen((dir / "gnss.txt").c_str(), "w");
+  for (std::size_t k = 1; k < r.truth.size(); ++k) {
+    nav::ImuMeasurement m;
+    m.t = r.truth[k].nav.t;
+    m.gyro = r.truth[k].w_ib_b;
+    m.accel = r.truth[k].f_b;
+    const nav::ImuMeasurement raw = imu.apply(m, 0.01);
+    const Eigen::Vector3d dtheta = frd_to_rfu * raw.gyro * 0.01, dvel = frd_to_rfu * raw.accel * 0.01;
+    const double t = kSow + toSeconds(m.t);
+    std::fprintf(imu_file, "%.9f %.12e %.12e %.12e %.12e %.12e %.12e\n", t, dtheta.x(), dtheta.y(), dtheta.z(), dvel.x(),
+                 dvel.y(), dvel.z());
+    if (k % 100 == 0) {
+      const Eigen::Vector3d llh = r.truth[k].nav.llh + nav::enuToLlhDelta(r.truth[k].nav.llh,
+                                                                         0.02 * Eigen::Vector3d(rng(), rng(), rng()));
+      std::fprintf(gnss_file, "%.3f %.10f %.10f %.4f 0.02 0.02 0.02\n", t, llh.x() / kDeg, llh.y() / kDeg, llh.z());
+    }
+  }
+  std::fclose(imu_file);
+  std::fclose(gnss_file);
+  const nav::EulerAngles a = nav::eulerFromQuat(r.truth[0].nav.q_nb);
+  std::ofstream config(dir / "kf-gins.yaml");
+  config << "# KF-GINS configuration file\nimupath: \"imu.txt\"\ngnsspath: \"gnss.txt\"\noutputpath: \"./results\"\n"
+         << "imudatalen: 7\nimudatarate: 100\nstarttime: " << kSow << "\nendtime: -1\n"
+         << "initpos: [ 30.44, 114.47, 20.9 ]\ninitvel: [ 0.0, 0.0, 0.0 ]\n"
+         << "initatt: [ " << a.roll / kDeg << ", " << a.pitch / kDeg << ", " << a.yaw / kDeg + 360.0 << " ]\n"
+         << "initgyrbias: [ 50, -40, 30 ]\ninitaccbias: [ 2000, -1500, 1000 ]\n"
+         << "initgyrscale: [ 300, 300, 300 ]\ninitaccscale: [ 0, 0, 0 ]\n"
+         << "initposstd: [ 0.05, 0.05, 0.1 ]\ninitvelstd: [ 0.05, 0.05, 0.05 ]\ninitattstd: [ 0.1, 0.1, 0.5 ]\n"
+         << "imunoise:\n  arw: [0.1, 0.1, 0.1]\n  vrw: [0.1, 0.1, 0.1]\n  gbstd: [5.0, 5.0, 5.0]\n"
+         << "  abstd: [50.0, 50.0, 50.0]\n  gsstd: [300.0, 300.0, 300.0]\n  asstd: [300.0, 300.0, 300.0]\n"
+         << "  corrtime: 1.0\n\nantlever: [ 0.0, 0.0, 0.0 ]\n";
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("imanav import kfgins: a KF-GINS configuration runs as it is and writes navresult.nav", "[import]") {
+  const fs::path dir = freshDir("kfgins_import");
+  const Recording rec = writeKfGinsFiles(dir);
+  std::string output;
+  REQUIRE(runImanav("import kfgins " + (dir / "kf-gins.yaml").string() + " --out " + (dir / "pipeline.yaml").string(),
+                    &output) == 0);
+  CHECK_THAT(output, Catch::Contains("pipeline written"));
+  CHECK_THAT(output, Catch::Contains("not modelled: gsstd/asstd"));
+  CHECK(fs::exists(dir / "pipeline-noise.yaml"));
+  CHECK(fs::exists(dir / "pipeline-calibration.yaml"));
+
+  REQUIRE(runImanav("run " + (dir / "pipeline.yaml").string() + " --out " + (dir / "out").string(), &output) == 0);
+  io::KfGinsNavOptions options;
+  options.epoch_s = kSow;
+  io::KfGinsNavReader nav((dir / "out" / "navresult.nav"), options);
+  std::size_t rows = 0, matched = 0;
+  double sum_h2 = 0.0, max_h = 0.0, max_yaw = 0.0;
+  while (const auto state = nav.next()) {
+    ++rows;
+    const std::size_t k = static_cast<std::size_t>(std::llround(toSeconds(state->t) * 100.0));
+    if (k >= rec.truth.size() || rec.truth[k].nav.t != state->t) continue;
+    ++matched;
+    const auto& truth = rec.truth[k].nav;
+    const Eigen::Vector3d d = nav::llhDeltaToEnu(truth.llh, state->llh - truth.llh);
+    sum_h2 += d.head<2>().squaredNorm();
+    max_h = std::max(max_h, d.head<2>().norm());
+    max_yaw = std::max(max_yaw, std::abs(nav::wrapAngle(nav::eulerFromQuat(state->q_nb).yaw - nav::eulerFromQuat(truth.q_nb).yaw)));
+  }
+  const double rmse = std::sqrt(sum_h2 / static_cast<double>(std::max<std::size_t>(matched, 1)));
+  INFO("rows " << rows << ", horizontal RMSE " << rmse << " m, max " << max_h << " m, max yaw error " << max_yaw / kDeg << " deg");
+  CHECK(rows > 5990);
+  CHECK(matched == rows);
+  CHECK(rmse < 0.1);
+  CHECK(max_h < 0.3);
+  CHECK(max_yaw < 0.5 * kDeg);
+  CHECK(fs::exists(dir / "out" / "ins.csv"));
+}
+
+TEST_CASE("imanav import kfgins: a mistyped or unknown key is refused at its line", "[import]") {
+  const fs::path dir = freshDir("kfgins_import_bad");
+  writeFile(dir / "imu.txt", "0 0 0 0 0 0 0\n");
+  writeFile(dir / "gnss.txt", "0 30 114 20 1 1 1\n");
+  const std::string base = "imupath: imu.txt\ngnsspath: gnss.txt\nimudatarate: 200\ninitpos: [30, 114, 20]\ninitatt: [0, 0, 0]\n";
+  writeFile(dir / "typo.yaml", base + "imunoise: {arw: [1, 1, 1], vrw: [1, 1, 1]}\ninitvelstdd: [1, 1, 1]\n");
+  std::string output;
+  CHECK(runImanav("import kfgins " + (dir / "typo.yaml").string() + " --out " + (dir / "p.yaml").string(), &output) == 2);
+  CHECK_THAT(output, Catch::Contains("typo.yaml:7:1: error: KF-GINS configuration: unknown key 'initvelstdd'"));
+  writeFile(dir / "noise.yaml", base + "imunoise: {arw: [1, 1], vrw: [1, 1, 1]}\n");
+  CHECK(runImanav("import kfgins " + (dir / "noise.yaml").string() + " --out " + (dir / "p.yaml").string(), &output) == 2);
+  CHECK_THAT(output, Catch::Contains("noise.yaml:6:17: error: expected a list of 3 numbers"));
+  writeFile(dir / "missing.yaml", "imupath: nowhere.txt\ngnsspath: gnss.txt\nimudatarate: 200\ninitpos: [30, 114, 20]\n"
+                                  "initatt: [0, 0, 0]\nimunoise: {arw: [1, 1, 1], vrw: [1, 1, 1]}\n");
+  CHECK(runImanav("import kfgins " + (dir / "missing.yaml").string() + " --out " + (dir / "p.yaml").string(), &output) == 2);
+  CHECK_THAT(output, Catch::Contains("imupath 'nowhere.txt' not found"));
+}
