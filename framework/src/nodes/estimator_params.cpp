@@ -10,8 +10,9 @@ namespace imanav::nodes {
 void declareEstimatorParams(ParamSchema& s) {
   s.text("filter").def(std::string("ukf")).help("filter plugin of every estimator (ukf, ekf, ckf, srukf, ...)");
   s.map("filter_params").help("parameters of the filter plugin; unset: its defaults");
-  s.text("calibration").def(std::string("builtin:calibration/paper-table1.yaml"))
-      .help("calibration YAML removed from the raw samples (inverse of eq. 1) before the engine; \"\" = none");
+  s.text("calibration").def(std::string())
+      .help("calibration YAML removed from the raw samples (inverse of eq. 1) before the engine; \"\" (default): none, "
+            "the samples are used as recorded (configs/paper name the paper's Table 1 file)");
   s.text("noise").def(std::string("builtin:calibration/mems-noise.yaml"))
       .help("stochastic model of one IMU; the filters' Q derive from it (docs/fusion.md)");
 }
