@@ -143,7 +143,8 @@ imanav::PluginDescriptor describe() {
   s.text("gnss_format").def(std::string("auto")).oneOf({"auto", "dataset", "kfgins", "rtklib"})
       .help("format of gnss_path; auto: kfgins for format kfgins, dataset for dataset, else rtklib");
   s.integer("imu_count").def(std::int64_t{0}).in(0, 4096).help("dataset: replay the first N IMUs; 0 = meta.yaml's imu_count");
-  s.real("kfgins_imu_rate_hz").si("Hz").def(200.0).in(1, 10000).help("KF-GINS nominal IMU rate (imudatarate)");
+  s.real("kfgins_imu_rate_hz").si("Hz").def(0.0).in(0, 10000)
+      .help("KF-GINS nominal IMU rate (imudatarate); 0: from the data's first interval (its first sample only starts the increments)");
   s.real("start_s").si("s").help("replay from this time (after epoch_s); unset: from the first record");
   s.real("end_s").si("s").help("replay up to this time (after epoch_s); unset: to the end of the files");
   s.real("epoch_s").si("s").def(0.0).help("GPS seconds of week that become t = 0: KF-GINS files; RTKLIB files when gps_week is set");

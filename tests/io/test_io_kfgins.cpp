@@ -100,7 +100,7 @@ TEST_CASE("KF-GINS IMU intervals: first sample from the rate, then measured", "[
   const auto eight = folder.write("imu8.txt", "100.00 0.01 0 0 0 0 -0.1 3.0\n");
   KfGinsImuReader odometer(eight);
   CHECK_THROWS_WITH(odometer.next(), Contains("imu8.txt:1: error: expected 7 fields, found 8"));
-  CHECK_THROWS_WITH(KfGinsImuReader(file, KfGinsImuOptions{0.0}), Contains("rate_hz must be positive"));
+  CHECK_THROWS_WITH(KfGinsImuReader(file, KfGinsImuOptions{-1.0}), Contains("rate_hz must not be negative"));
 }
 
 TEST_CASE("KF-GINS GNSS 7-column file", "[io]") {

@@ -111,7 +111,7 @@ TEST_CASE("nav_writer: a KF-GINS replay written with the replay's epoch, covaria
       "vars: {week: 2200, sow: 456300}\n"
       "nodes:\n"
       "  src: {plugin: csv_replay, params: {format: kfgins, path: \"" + r + "kfgins_imu.txt\", gnss_path: \"" + r +
-      "kfgins_gnss_vel.txt\", epoch_s: \"${sow}\"}}\n"
+      "kfgins_gnss_vel.txt\", epoch_s: \"${sow}\", kfgins_imu_rate_hz: 200}}\n"
       "  ins: {plugin: strapdown, params: {initial_llh_deg: [30.4447858054, 114.4718661162, 21.095]}}\n"
       "  gps: {plugin: gps_only}\n"
       "  kf: {plugin: nav_writer, params: {format: kfgins_nav, producer: ins, gps_week: \"${week}\", epoch_s: \"${sow}\"}}\n"

@@ -105,11 +105,18 @@ TEST_CASE("replay: IMU CSV with options, KF-GINS and RTKLIB sample files", "[rep
   CHECK(lineCount(wide / "gnss.csv") > 1);
 
   const auto kf = replay("kf", "format: kfgins, path: \"" + r + "kfgins_imu.txt\", gnss_path: \"" + r +
-                                   "kfgins_gnss_vel.txt\", epoch_s: 456300");
+                                   "kfgins_gnss_vel.txt\", epoch_s: 456300, kfgins_imu_rate_hz: 200");
   CHECK(lineCount(kf / "imu_0.csv") == 1 + lineCount(kReplay / "kfgins_imu.txt"));
   CHECK(lineCount(kf / "gnss.csv") == 1 + lineCount(kReplay / "kfgins_gnss_vel.txt"));
   CHECK(readCsv(kf / "gnss.csv")[0][0] == 0.0);
   CHECK(readCsv(kf / "imu_0.csv")[0][0] == 0.0);
+  // Without imudatarate the rate comes from the data: the first sample only
+  // starts the increments, every later one is the same.
+  const auto from_data = replay("kf_rate", "format: kfgins, path: \"" + r + "kfgins_imu.txt\", epoch_s: 456300");
+  const auto all = readCsv(kf / "imu_0.csv"), later = readCsv(from_data / "imu_0.csv");
+  REQUIRE(later.size() + 1 == all.size());
+  CHECK(later[0] == all[1]);
+  CHECK(later.back() == all.back());
 
   const auto pos = replay("pos", "format: rtklib, path: \"" + r + "rtklib_llh_calendar_vel.pos\"");
   const auto fixes = readCsv(pos / "gnss.csv");

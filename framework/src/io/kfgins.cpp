@@ -20,7 +20,7 @@ Eigen::Matrix3d kfginsFrdToRfu() {
 Eigen::Vector3d nedToEnu(const Eigen::Vector3d& ned) { return {ned.y(), ned.x(), -ned.z()}; }
 
 ImuCsvOptions KfGinsImuReader::equivalentCsvOptions(const std::filesystem::path& file, const KfGinsImuOptions& options) {
-  if (!(options.rate_hz > 0.0)) throw DataError(file.string(), 0, 0, "KF-GINS IMU rate_hz must be positive");
+  if (!(options.rate_hz >= 0.0)) throw DataError(file.string(), 0, 0, "KF-GINS IMU rate_hz must not be negative");
   ImuCsvOptions csv;
   csv.file = file;
   csv.delimiter = Delimiter::Whitespace;
@@ -36,7 +36,8 @@ ImuCsvOptions KfGinsImuReader::equivalentCsvOptions(const std::filesystem::path&
   imu.sensor_to_body = kfginsFrdToRfu();
   csv.imus = {imu};
   csv.validation = options.validation;
-  if (csv.validation.nominal_interval_s <= 0.0) csv.validation.nominal_interval_s = 1.0 / options.rate_hz;
+  // rate_hz 0: the interval comes from the data (the first sample then only starts the increments).
+  if (csv.validation.nominal_interval_s <= 0.0 && options.rate_hz > 0.0) csv.validation.nominal_interval_s = 1.0 / options.rate_hz;
   return csv;
 }
 

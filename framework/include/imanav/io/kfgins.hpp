@@ -53,6 +53,7 @@ Eigen::Quaterniond quatFromKfginsAttitude(const KfGinsAttitude& attitude);
 struct KfGinsImuOptions {
   // Nominal rate (KF-GINS 'imudatarate'): the interval of the first sample and
   // of the sample after an accepted gap; also the gap check's nominal interval.
+  // 0: from the data (the first interval; the first sample only starts the increments).
   double rate_hz = 200.0;
   double epoch_s = 0.0;  // file time (s of week) that becomes t = 0
   int imu_index = 0;
