@@ -1,5 +1,6 @@
 // nav_writer's kfgins_nav format: io::KfGinsNavWriter (navresult.nav).
 #include "imanav/io/kfgins.hpp"
+#include "imanav/nodes/conversions.hpp"
 #include "nav_file.hpp"
 
 namespace imanav::nav_writer {
@@ -11,14 +12,7 @@ class KfGinsFile final : public OneRecordPerTime {
   KfGinsFile(const std::string& path, Timestamp epoch_gps) : writer_(path, io::KfGinsNavWriterOptions{epoch_gps}) {}
 
  protected:
-  void writeRecord(const NavSolution& n) override {
-    nav::NavState s;
-    s.t = n.header.t;
-    s.q_nb = n.q_nb;
-    s.vel_enu = n.vel_enu;
-    s.llh = n.llh;
-    writer_.write(s);
-  }
+  void writeRecord(const NavSolution& n) override { writer_.write(nodes::toState(n)); }
   void closeFile() override { writer_.close(); }
 
  private:
