@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "imanav/nodes/conversions.hpp"
+#include "imanav/nodes/time_windows.hpp"
 #include "imanav/runtime/plugin.hpp"
 #include "pipeline_metrics.hpp"
 #include "truth_buffer.hpp"
@@ -24,19 +25,7 @@ class Metrics final : public Node {
   void configure(NodeContext& ctx) override {
     log_ = ctx.log;
     skip_until_ = fromSeconds(ctx.params.real("skip_initial"));
-    const auto& w = ctx.params.reals("windows");
-    if (w.size() % 2 != 0) {
-      throw ConfigError(ctx.params.where("windows"), "node '" + ctx.id + "': windows needs start, end pairs, got " +
-                                                          std::to_string(w.size()) + " numbers",
-                        "write e.g. windows: [100, 130, 250, 280]");
-    }
-    for (std::size_t k = 0; k < w.size(); k += 2) {
-      if (!(w[k] < w[k + 1])) {
-        throw ConfigError(ctx.params.where("windows"), "node '" + ctx.id + "': window " + std::to_string(k / 2) +
-                                                            " does not end after it starts", "each pair is start < end");
-      }
-      windows_.emplace_back(fromSeconds(w[k]), fromSeconds(w[k + 1]));
-    }
+    windows_ = nodes::timeWindows(ctx);
     if (!ctx.output_dir.empty()) {
       summary_path_ = (std::filesystem::path(ctx.output_dir) / ctx.params.text("summary")).string();
       if (ctx.params.flag("series")) {
@@ -84,8 +73,8 @@ class Metrics final : public Node {
  private:
   bool inWindows(Timestamp t) const {
     if (windows_.empty()) return true;
-    for (const auto& [a, b] : windows_) {
-      if (t >= a && t <= b) return true;
+    for (const auto& w : windows_) {
+      if (t >= w.start && t <= w.end) return true;
     }
     return false;
   }
@@ -105,7 +94,7 @@ class Metrics final : public Node {
   std::string summary_path_;
   std::string series_dir_;
   Timestamp skip_until_ = 0;
-  std::vector<std::pair<Timestamp, Timestamp>> windows_;
+  std::vector<nodes::TimeWindow> windows_;
   int truth_port_ = 0;
 };
 
@@ -116,8 +105,7 @@ PluginDescriptor describe() {
   d.version = "1.0.0";
   d.summary = "Errors against truth per pipeline (eq. 29): RMSE, max, final; writes summary.json and error series";
   d.params.real("skip_initial").si("s").def(0.0).in(0, 1e6).help("errors before this time are left out of the statistics");
-  d.params.reals("windows").si("s").def(std::vector<double>{}).atLeast(0)
-      .help("only score solutions inside these [start, end] pairs (e.g. GNSS outages); empty = all");
+  nodes::declareTimeWindowParams(d.params, "only score solutions inside these windows, ends included (e.g. GNSS outages)");
   d.params.flag("series").def(true).help("write errors/<pipeline>.csv with the error over time");
   d.params.text("summary").def("summary.json").help("file name of the summary in the output folder");
   d.ports = {PortSpec::input("truth", MessageType::Nav, "ground truth at the IMU rate"),
