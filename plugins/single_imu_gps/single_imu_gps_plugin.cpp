@@ -92,7 +92,7 @@ class SingleImuGpsNode final : public imanav::Node {
       return;
     }
     const fusion::GnssDecision& d = engine_->lastGnssDecision();
-    if (d.t == in.time()) fn::logGnssDecision(*log_, d);
+    if (d.epoch_t == in.time()) fn::logGnssDecision(*log_, d);
     imanav::NavSolution sol;
     fn::fillSolution(sol, engine_->solution());
     sol.header.seq = seq_++;

@@ -124,7 +124,7 @@ class ThreeLayerNode final : public imanav::Node {
       return engine_->health(i);
     }, out);
     const fusion::GnssDecision& d = engine_->lastGnssDecision();
-    if (d.t == epoch_t_ && d.t != last_decision_t_) reportGnss(d, out);
+    if (d.epoch_t == epoch_t_ && d.epoch_t != last_decision_t_) reportGnss(d, out);
 
     const fusion::LayerOutputs& l = engine_->layers();
     const auto used = static_cast<std::uint32_t>(l.included_imus);
@@ -150,7 +150,7 @@ class ThreeLayerNode final : public imanav::Node {
   }
 
   void reportGnss(const fusion::GnssDecision& d, imanav::Output& out) {
-    last_decision_t_ = d.t;
+    last_decision_t_ = d.epoch_t;
     reporter_.gnss(d, d.t, engine_->layers().included_imus, out);
   }
 

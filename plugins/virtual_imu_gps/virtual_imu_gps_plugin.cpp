@@ -90,7 +90,7 @@ class VirtualImuGpsNode final : public imanav::Node {
       return;
     }
     const fusion::GnssDecision& d = engine_->engine().lastGnssDecision();
-    if (d.t == epoch_t_) fn::logGnssDecision(*log_, d);
+    if (d.epoch_t == epoch_t_) fn::logGnssDecision(*log_, d);
     imanav::NavSolution sol;
     fn::fillSolution(sol, engine_->solution());
     sol.header.seq = seq_++;

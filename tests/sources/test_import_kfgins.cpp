@@ -14,6 +14,7 @@
 #include "imanav/nav/earth.hpp"
 #include "imanav/nav/imu_noise.hpp"
 #include "imanav/nav/trajectory.hpp"
+#include "imanav/runtime/messages.hpp"
 #include "sources_fixtures.hpp"
 
 using namespace imanav;
@@ -42,6 +43,7 @@ nav::MotionDefinition drive() {
 
 struct Recording {
   std::vector<nav::TruthSample> truth;
+  std::size_t fixes = 0;
 };
 
 // KF-GINS files: IMU (time, dtheta FRD rad, dvel FRD m/s) with a 50 deg/h,
@@ -72,10 +74,14 @@ Recording writeKfGinsFiles(const fs::path& dir) {
     const double t = kSow + toSeconds(m.t);
     std::fprintf(imu_file, "%.9f %.12e %.12e %.12e %.12e %.12e %.12e\n", t, dtheta.x(), dtheta.y(), dtheta.z(), dvel.x(),
                  dvel.y(), dvel.z());
-    if (k % 100 == 0) {
-      const Eigen::Vector3d llh = r.truth[k].nav.llh + nav::enuToLlhDelta(r.truth[k].nav.llh,
-                                                                         0.02 * Eigen::Vector3d(rng(), rng(), rng()));
-      std::fprintf(gnss_file, "%.3f %.10f %.10f %.4f 0.02 0.02 0.02\n", t, llh.x() / kDeg, llh.y() / kDeg, llh.z());
+    if (k % 100 == 0 && k + 1 < r.truth.size()) {
+      // A receiver's own time: 3.7 ms after the IMU epoch, the truth interpolated there.
+      const double a = 0.37;
+      const Eigen::Vector3d at = (1 - a) * r.truth[k].nav.llh + a * r.truth[k + 1].nav.llh;
+      const Eigen::Vector3d llh = at + nav::enuToLlhDelta(at, 0.02 * Eigen::Vector3d(rng(), rng(), rng()));
+      std::fprintf(gnss_file, "%.4f %.10f %.10f %.4f 0.02 0.02 0.02\n", t + 0.0037, llh.x() / kDeg, llh.y() / kDeg,
+                   llh.z());
+      ++r.fixes;
     }
   }
   std::fclose(imu_file);
@@ -132,7 +138,13 @@ TEST_CASE("imanav import kfgins: a KF-GINS configuration runs as it is and write
   CHECK(rmse < 0.1);
   CHECK(max_h < 0.3);
   CHECK(max_yaw < 0.5 * kDeg);
-  CHECK(fs::exists(dir / "out" / "ins.csv"));
+  // Every fix, though stamped between IMU epochs, is used at the epoch after
+  // it and says so in that epoch's flags.
+  const auto solutions = readCsv(dir / "out" / "ins.csv");
+  std::size_t aided = 0;
+  for (const auto& row : solutions) aided += (static_cast<std::uint32_t>(row[14]) & kNavGnssAided) ? 1 : 0;
+  CHECK(aided == rec.fixes);
+  CHECK(rec.fixes >= 59);
 }
 
 TEST_CASE("imanav import kfgins: a mistyped or unknown key is refused at its line", "[import]") {

@@ -132,7 +132,7 @@ bool CompensationLayer::fuseEpoch(Timestamp t) {
 
 const Vector6d& CompensationLayer::applyFix(const nav::GnssMeasurement& fix) {
   nav::NavState gps = compensation_.fused();
-  gps.llh = fix.llh;
+  gps.llh = fixAtEpoch(fix, gps).llh;
   gps.vel_enu = fix.vel_enu;
   return compensation_.updateOffset(nav_.data(), included_.data(), gps);  // eq. (21)
 }

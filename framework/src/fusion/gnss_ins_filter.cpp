@@ -82,6 +82,12 @@ filters::FilterStatus GnssInsFilter::predict(const nav::ErrorModelContext& start
 }
 
 GnssDecision GnssInsFilter::update(const nav::NavState& nominal, const nav::GnssMeasurement& fix) {
+  GnssDecision d = updateAtEpoch(nominal, fixAtEpoch(fix, nominal));
+  d.epoch_t = nominal.t;
+  return d;
+}
+
+GnssDecision GnssInsFilter::updateAtEpoch(const nav::NavState& nominal, const nav::GnssMeasurement& fix) {
   if (!fix.valid || !fix.llh.allFinite() || !fix.pos_std_enu.allFinite() || (fix.pos_std_enu.array() <= 0.0).any())
     return decision(fix, GnssVerdict::kInvalid, "fix invalid, non-finite or without a positive position sigma");
   const bool vel = config_.use_velocity && fix.has_velocity && fix.vel_enu.allFinite() &&

@@ -26,7 +26,8 @@ enum class GnssVerdict {
 const char* toString(GnssVerdict v);
 
 struct GnssDecision {
-  Timestamp t = 0;
+  Timestamp t = 0;         // the fix's time
+  Timestamp epoch_t = -1;  // the IMU epoch at which it was used or refused (-1: at none, e.g. held)
   GnssVerdict verdict = GnssVerdict::kNone;
   double nis = 0.0;        // innovation' S^-1 innovation
   double threshold = 0.0;  // chi-square gate for `dim` degrees of freedom

@@ -15,6 +15,7 @@
 #include "imanav/fusion/error_process_model.hpp"
 #include "imanav/fusion/gnss_gate.hpp"
 #include "imanav/fusion/nav_difference.hpp"
+#include "imanav/fusion/pending_fix.hpp"
 #include "imanav/fusion/process_noise.hpp"
 
 namespace imanav::fusion {
@@ -63,7 +64,8 @@ class GnssInsFilter {
 
   filters::FilterStatus predict(const nav::ErrorModelContext& start, const nav::ErrorModelContext& end, double dt);
 
-  // eq. (26) update about `nominal` (the solution the error refers to).
+  // eq. (26) update about `nominal` (the solution the error refers to), at
+  // its epoch: a fix stamped before it is carried to it (fixAtEpoch).
   GnssDecision update(const nav::NavState& nominal, const nav::GnssMeasurement& fix);
 
   // Error estimate as 9 states (attitude zero with 6 states).
@@ -77,6 +79,7 @@ class GnssInsFilter {
   const GnssGate& gate() const { return gate_; }
 
  private:
+  GnssDecision updateAtEpoch(const nav::NavState& nominal, const nav::GnssMeasurement& fix);
   void boundAttitude(const filters::StateMatrix& before, filters::StateMatrix& raised) const;
 
   GnssInsConfig config_;

@@ -1,15 +1,28 @@
 #pragma once
 // A GNSS fix waiting for its IMU epoch. Layers 2 and 3 process a fix at the
 // first epoch whose time stamp is >= the fix time (docs/fusion.md, "GNSS
-// timing"); until then it is held here. A newer fix that arrives while one is
+// timing"), carried to that epoch by fixAtEpoch; until then it is held here. A newer fix that arrives while one is
 // still held replaces it, and the replaced fix is counted, so that no fix is
 // dropped silently.
 #include <cstdint>
 
+#include "imanav/nav/earth.hpp"
 #include "imanav/nav/types.hpp"
 #include "imanav/time.hpp"
 
 namespace imanav::fusion {
+
+// A fix stamped between IMU epochs, used at the epoch of `nominal` after it:
+// its position carried over the gap (at most one IMU interval) with its own
+// velocity, or the solution's when it has none; the error is a dt^2/2, 0.05 mm
+// for 1 m/s^2 over 10 ms. A fix on the epoch is returned as it is.
+inline nav::GnssMeasurement fixAtEpoch(const nav::GnssMeasurement& fix, const nav::NavState& nominal) {
+  if (fix.t == nominal.t || !fix.valid || !fix.llh.allFinite()) return fix;
+  const bool own = fix.has_velocity && fix.vel_enu.allFinite();
+  nav::GnssMeasurement moved = fix;
+  moved.llh += nav::enuToLlhDelta(fix.llh, (own ? fix.vel_enu : nominal.vel_enu) * toSeconds(nominal.t - fix.t));
+  return moved;
+}
 
 class PendingFix {
  public:

@@ -62,7 +62,7 @@ inline void fillSolution(NavSolution& out, const nav::NavState& x) {
 
 // NavSolution flags for the GNSS decision of the epoch stamped t.
 inline std::uint32_t gnssFlags(const fusion::GnssDecision& d, Timestamp t) {
-  if (d.t != t) return 0;
+  if (d.epoch_t != t) return 0;
   if (d.verdict == fusion::GnssVerdict::kAccepted)
     return kNavGnssAided | (d.recovered ? kNavGnssGateReopened : 0u) | (d.before_armed ? kNavGnssBeforeArmed : 0u);
   if (d.verdict == fusion::GnssVerdict::kGated || d.verdict == fusion::GnssVerdict::kInvalid ||
