@@ -501,8 +501,15 @@ std::optional<ConnectionText> readConnectionText(const ConfigNodePtr& c, const V
   out.text = scalarOf(from, "from", issues) + " -> " + scalarOf(to, "to", issues);
   out.qos = c->get("qos");
   if (auto n = c->get("count")) {
+    const std::string text = scalarOf(n, "count", issues);
     try {
-      out.explicit_count = static_cast<int>(evaluateExpression(scalarOf(n, "count", issues), vars));
+      const double v = evaluateExpression(text, vars);
+      if (v < 1 || v != std::floor(v) || v > 4096) {
+        issues.add(n->location(), "count of connection '" + out.text + "' must be a whole number from 1 to 4096, got " + text,
+                   "as a node's count");
+        return std::nullopt;
+      }
+      out.explicit_count = static_cast<int>(v);
     } catch (const std::invalid_argument& ex) {
       issues.add(n->location(), ex.what());
       return std::nullopt;
