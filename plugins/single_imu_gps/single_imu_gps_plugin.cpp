@@ -39,18 +39,19 @@ class SingleImuGpsNode final : public imanav::Node {
     c.filter_factory = fn::filterFactory(ctx);
     const auto cal = fn::loadArrayCalibration(ctx, index + 1);
     if (!cal.empty()) c.calibration = cal[static_cast<std::size_t>(index)];
-    configureInitialization(ctx, c);
+    init_ = fn::initialization(ctx, c.filter);
+    c.alignment = init_.alignment;
+    aligning_ = init_.alignment.has_value();
     engine_.emplace(std::move(c));
     log_->info("IMU {}, noise variance x {}, filter {}, initial state: {}", index, p.real("noise_scale"),
-               p.text("filter"), initialization_);
+               p.text("filter"), init_.mode);
   }
 
   void start() override {
     initialized_ = false;
     seq_ = before_init_ = bad_ = 0;
-    if (initial_state_) {
-      initial_state_->t = 0;
-      engine_->initialize(*initial_state_, initial_sigma_);
+    if (init_.state) {
+      engine_->initialize(*init_.state, init_.sigma);
       initialized_ = true;
     }
   }
@@ -107,7 +108,7 @@ class SingleImuGpsNode final : public imanav::Node {
     if (!initialized_ && aligning_) {
       throw std::runtime_error("node '" + id_ + "' (single_imu_gps): the initial alignment never completed: it needs "
                                "GNSS fixes at a horizontal speed of at least " +
-                               std::to_string(alignment_speed_) + " m/s (docs/fusion.md, \"Initialisation without truth\")");
+                               std::to_string(init_.alignment->heading_speed) + " m/s (docs/fusion.md, \"Initialisation without truth\")");
     }
     fn::requireInitialized(initialized_, "single_imu_gps", id_);
     if (bad_ > 0) log_->warn("{} IMU samples rejected", bad_);
@@ -123,55 +124,8 @@ class SingleImuGpsNode final : public imanav::Node {
   std::optional<fusion::SingleImuEngine> engine_;
   bool initialized_ = false;
   std::uint64_t seq_ = 0, before_init_ = 0, bad_ = 0;
-  std::string initialization_;
+  fn::Initialization init_;
   bool aligning_ = false;
-  double alignment_speed_ = 0.0;
-  std::optional<nav::NavState> initial_state_;
-  std::optional<fusion::InitialUncertainty> initial_sigma_;
-
-  // Where the initial state comes from (parameter `initialization`): the
-  // `init` input, the initial_* parameters, or the alignment from the data.
-  void configureInitialization(const imanav::NodeContext& ctx, fusion::SingleImuConfig& c) {
-    const auto& p = ctx.params;
-    const bool connected = ctx.inputConnections("init") > 0;
-    const bool given = p.has("initial_latitude") || p.has("initial_longitude") || p.has("initial_height");
-    std::string mode = p.text("initialization");
-    if (mode == "auto") mode = connected ? "input" : given ? "config" : "align";
-    if (mode == "input" && !connected) {
-      throw imanav::ConfigError(p.where("initialization"), "node '" + id_ + "': initialization 'input' needs its init input connected",
-                                "connect e.g. sim.truth -> " + id_ + ".init, or set initialization: config (initial_latitude, ...) or align");
-    }
-    if (mode != "input" && connected) {
-      throw imanav::ConfigError(p.where("initialization"), "node '" + id_ + "': init is connected but initialization is '" + mode + "'",
-                                "remove the connection into " + id_ + ".init or set initialization: input");
-    }
-    if (mode == "config") {
-      for (const char* key : {"initial_latitude", "initial_longitude", "initial_height", "initial_attitude"}) {
-        if (!p.has(key)) {
-          throw imanav::ConfigError(ctx.location, "node '" + id_ + "': initialization 'config' needs " + key,
-                                    "give initial_latitude, initial_longitude, initial_height, initial_attitude [roll, pitch, yaw] "
-                                    "and optionally initial_velocity (in nav_frame)");
-        }
-      }
-      nav::NavState x;
-      x.llh = Eigen::Vector3d(p.real("initial_latitude"), p.real("initial_longitude"), p.real("initial_height"));
-      x.q_nb = nav::quatFromEuler(fn::eulerParam(p, "initial_attitude"));
-      x.vel_enu = fn::navFrameVector(p, "initial_velocity", Eigen::Vector3d::Zero());
-      initial_state_ = x;
-      initial_sigma_ = fusion::InitialUncertainty{fn::eulerSigmaParam(p, "initial_attitude_sigma", c.filter.initial_attitude_sigma),
-                                                  Eigen::Vector3d::Constant(c.filter.initial_velocity_sigma),
-                                                  fn::enuSigmaParam(p, "initial_position_sigma", c.filter.initial_position_sigma)};
-    }
-    if (mode == "align") {
-      nav::AlignmentConfig a;
-      a.heading_speed = p.real("alignment_speed");
-      a.estimate_gyro_bias = p.flag("alignment_gyro_bias");
-      alignment_speed_ = a.heading_speed;
-      c.alignment = a;
-      aligning_ = true;
-    }
-    initialization_ = mode;
-  }
 };
 
 imanav::PluginDescriptor describe() {
@@ -186,12 +140,7 @@ imanav::PluginDescriptor describe() {
   s.real("noise_scale").def(0.2).in(1e-6, 1e6)
       .help("variance factor applied to the noise model for Q; 0.2 = the paper's single IMU (1/5 of an array IMU's variance)");
   s.real("bias_window").si("s").atLeast(0).help("bias window of Q (docs/fusion.md); unset: 10 s");
-  s.text("initialization").def(std::string("auto")).oneOf({"auto", "input", "config", "align"})
-      .help("initial state: the init input | the initial_* parameters | alignment from the data (docs/fusion.md); "
-            "auto: input if connected, else config if initial_latitude is given, else align");
-  fn::declareInitialStateParams(s);
-  s.real("alignment_speed").si("m/s").def(3.0).in(0.5, 100).help("align: GNSS horizontal speed at which the heading is taken from the track");
-  s.flag("alignment_gyro_bias").def(true).help("align: estimate the gyro bias on the static start and remove it from every sample");
+  fn::declareInitializationParams(s);
   d.ports = {
       imanav::PortSpec::input("init", imanav::MessageType::Nav, "first message sets the initial state (e.g. truth); see initialization", false),
       imanav::PortSpec::input("gnss", imanav::MessageType::Gnss, "GNSS fixes"),

@@ -5,11 +5,14 @@
 #include <array>
 #include <optional>
 #include <span>
+#include <stdexcept>
+#include <string>
 
 #include "imanav/nodes/conversions.hpp"
 #include "imanav/nodes/decision_reporter.hpp"
 #include "imanav/nodes/epoch_joiner.hpp"
 #include "imanav/nodes/estimator_params.hpp"
+#include "imanav/nodes/initial_state_params.hpp"
 #include "imanav/nodes/param_files.hpp"
 #include "imanav/runtime/plugin.hpp"
 #include "imanav/fusion/three_layer_config.hpp"
@@ -44,8 +47,11 @@ class VirtualImuGpsNode final : public imanav::Node {
     if (p.has("bias_window")) single.bias_window = p.real("bias_window");
     fn::applyGnssParams(p, single.filter);
     single.filter_factory = fn::filterFactory(ctx);
+    init_ = fn::initialization(ctx, single.filter);
+    single.alignment = init_.alignment;
+    aligning_ = init_.alignment.has_value();
     engine_.emplace(std::move(array), std::move(single));
-    log_->info("{} IMUs, filter {}", n_, p.text("filter"));
+    log_->info("{} IMUs, filter {}, initial state: {}", n_, p.text("filter"), init_.mode);
   }
 
   void start() override {
@@ -53,6 +59,10 @@ class VirtualImuGpsNode final : public imanav::Node {
     joiner_.clear();
     for (int i = 0; i < n_; ++i) joiner_.need(i);
     seq_ = before_init_ = bad_ = 0;
+    if (init_.state) {
+      engine_->initialize(*init_.state, init_.sigma);
+      initialized_ = true;
+    }
   }
 
   void process(const imanav::Input& in, imanav::Output& out) override {
@@ -63,13 +73,21 @@ class VirtualImuGpsNode final : public imanav::Node {
       }
       return;
     }
-    if (!initialized_) {
+    if (!initialized_ && !aligning_) {
       if (before_init_++ == 0) log_->info("inputs before the initial state are skipped (first at {:.3f} s)", in.time() * 1e-9);
       return;
     }
     if (in.port == gnss_port_) {
       // Declared before `imu`: held by the engine until the IMU epoch of the fix.
       const fusion::GnssDecision d = engine_->addGnss(fn::toMeasurement(in.as<imanav::GnssFix>()));
+      if (!initialized_) {
+        // Aligning on the virtual IMU's samples and the fixes.
+        if (engine_->engine().initialized()) {
+          initialized_ = true;
+          log_->info("{}", engine_->engine().alignment()->summary);
+        }
+        return;
+      }
       if (d.verdict != fusion::GnssVerdict::kPending) fn::logGnssDecision(*log_, d);
       return;
     }
@@ -84,6 +102,7 @@ class VirtualImuGpsNode final : public imanav::Node {
     if (!joiner_.add(i)) return;
     const nav::StrapdownStatus st =
         engine_->addImu(std::span<const nav::ImuMeasurement>(epoch_.data(), static_cast<std::size_t>(n_)));
+    if (!initialized_) return;  // the sample went to the alignment
     if (st == nav::StrapdownStatus::kPrimed) return;
     if (st != nav::StrapdownStatus::kUpdated) {
       if (bad_++ < 10) log_->warn("epoch {:.3f} s rejected by the mechanization", epoch_t_ * 1e-9);
@@ -102,6 +121,11 @@ class VirtualImuGpsNode final : public imanav::Node {
   }
 
   void finish() override {
+    if (!initialized_ && aligning_) {
+      throw std::runtime_error("node '" + id_ + "' (virtual_imu_gps): the initial alignment never completed: it needs "
+                               "GNSS fixes at a horizontal speed of at least " +
+                               std::to_string(init_.alignment->heading_speed) + " m/s (docs/fusion.md, \"Initialisation without truth\")");
+    }
     fn::requireInitialized(initialized_, "virtual_imu_gps", id_);
     if (joiner_.incomplete() > 0) log_->warn("{} incomplete IMU epochs dropped", joiner_.incomplete());
     log_->info("{} solutions", seq_);
@@ -121,6 +145,8 @@ class VirtualImuGpsNode final : public imanav::Node {
   imanav::Timestamp epoch_t_ = 0;
   bool initialized_ = false;
   std::uint64_t seq_ = 0, before_init_ = 0, bad_ = 0;
+  fn::Initialization init_;
+  bool aligning_ = false;
 };
 
 imanav::PluginDescriptor describe() {
@@ -133,8 +159,9 @@ imanav::PluginDescriptor describe() {
   s.integer("imu_count").def(std::int64_t{5}).in(1, fusion::kMaxImus).help("IMUs in the array; each epoch waits for all");
   fn::declareCommonParams(s);
   s.real("bias_window").si("s").atLeast(0).help("bias window of Q (docs/fusion.md); unset: 10 s");
+  fn::declareInitializationParams(s);
   d.ports = {
-      imanav::PortSpec::input("init", imanav::MessageType::Nav, "first message sets the initial state (e.g. truth)", false),
+      imanav::PortSpec::input("init", imanav::MessageType::Nav, "first message sets the initial state (e.g. truth); see initialization", false),
       imanav::PortSpec::input("gnss", imanav::MessageType::Gnss, "GNSS fixes"),
       imanav::PortSpec::inputs("imu", imanav::MessageType::Imu, "raw samples of every IMU (fan-in; imu_index selects the IMU)"),
       imanav::PortSpec::output("nav", imanav::MessageType::Nav, "solution at every IMU epoch"),

@@ -110,3 +110,46 @@ TEST_CASE("single_imu_gps: where the initial state comes from is checked when th
   CHECK_NOTHROW(build("", false));  // auto: the alignment
   CHECK_NOTHROW(build("", true));   // auto: the init input
 }
+
+TEST_CASE("virtual_imu_gps aligns itself on an uncalibrated array drive", "[initialization]") {
+  const auto dir = freshDir("init_virtual");
+  writeFile(dir / "car.yaml", kCarDrive);
+  // Five IMUs with their own turn-on biases.
+  std::string errors = "imus:\n";
+  for (int i = 0; i < 5; ++i) {
+    errors += "  - name: imu" + std::to_string(i) + "\n    accel: {bias: {value: [" + std::to_string(2 * i - 4) + ", " +
+              std::to_string(5 - i) + ", " + std::to_string(3 + i) + "], unit: mg}}\n    gyro: {bias: {value: [" +
+              std::to_string(200 + 40 * i) + ", " + std::to_string(-150 + 60 * i) + ", " + std::to_string(100 - 30 * i) +
+              "], unit: deg/h}}\n";
+  }
+  writeFile(dir / "errors.yaml", errors);
+  auto graphFor = [](bool truth_init) {
+    return std::string(R"(graph: array
+nodes:
+  sim:
+    plugin: sim_ima
+    params: {motion: car.yaml, calibration: errors.yaml, imu_count: 5, seed: 4, gnss_rate_hz: 4,
+             gnss_position_sigma: [0.02, 0.02, 0.04], gnss_velocity_sigma: [0.02, 0.02, 0.03]}
+  ins:
+    plugin: virtual_imu_gps
+    params: {imu_count: 5, calibration: "", initialization: )") +
+           (truth_init ? "input" : "align") + R"(}
+  metrics: {plugin: metrics}
+connections:
+  - sim.gnss -> ins.gnss
+  - sim.imu -> ins.imu
+  - sim.truth -> metrics.truth
+  - ins.nav -> metrics.nav
+)" + (truth_init ? "  - sim.truth -> ins.init\n" : "");
+  };
+  runGraph(dir, graphFor(false), dir / "aligned");
+  runGraph(dir, graphFor(true), dir / "truth");
+  const auto aligned = readRunSummary((dir / "aligned" / "summary.json").string()).pipelines.at("ins");
+  const auto truth = readRunSummary((dir / "truth" / "summary.json").string()).pipelines.at("ins");
+  INFO("horizontal RMSE aligned " << aligned.values.at("horizontal_rmse") << " m, from the truth "
+                                  << truth.values.at("horizontal_rmse") << " m; attitude RMSE "
+                                  << aligned.values.at("attitude_rmse") << " / " << truth.values.at("attitude_rmse"));
+  CHECK(aligned.values.at("samples") < truth.values.at("samples") - 2500);
+  CHECK(aligned.values.at("horizontal_rmse") < 0.15);
+  CHECK(aligned.values.at("attitude_rmse") < 0.03);
+}

@@ -69,4 +69,54 @@ Eigen::Vector3d eulerSigmaParam(const ParamSet& p, const std::string& name, cons
   return Eigen::Vector3d(tilt, tilt, v[2]);
 }
 
+void declareInitializationParams(ParamSchema& s) {
+  s.text("initialization").def(std::string("auto")).oneOf({"auto", "input", "config", "align"})
+      .help("initial state: the init input | the initial_* parameters | alignment from the data (docs/fusion.md); "
+            "auto: input if connected, else config if initial_latitude is given, else align");
+  declareInitialStateParams(s);
+  s.real("alignment_speed").si("m/s").def(3.0).in(0.5, 100).help("align: GNSS horizontal speed at which the heading is taken from the track");
+  s.flag("alignment_gyro_bias").def(true).help("align: estimate the gyro bias on the static start and remove it from every sample");
+}
+
+Initialization initialization(const NodeContext& ctx, const fusion::GnssInsConfig& filter) {
+  const auto& p = ctx.params;
+  const bool connected = ctx.inputConnections("init") > 0;
+  const bool given = p.has("initial_latitude") || p.has("initial_longitude") || p.has("initial_height");
+  Initialization out;
+  out.mode = p.text("initialization");
+  if (out.mode == "auto") out.mode = connected ? "input" : given ? "config" : "align";
+  if (out.mode == "input" && !connected) {
+    throw ConfigError(p.where("initialization"), "node '" + ctx.id + "': initialization 'input' needs its init input connected",
+                      "connect e.g. sim.truth -> " + ctx.id + ".init, or set initialization: config (initial_latitude, ...) or align");
+  }
+  if (out.mode != "input" && connected) {
+    throw ConfigError(p.where("initialization"), "node '" + ctx.id + "': init is connected but initialization is '" + out.mode + "'",
+                      "remove the connection into " + ctx.id + ".init or set initialization: input");
+  }
+  if (out.mode == "config") {
+    for (const char* key : {"initial_latitude", "initial_longitude", "initial_height", "initial_attitude"}) {
+      if (!p.has(key)) {
+        throw ConfigError(ctx.location, "node '" + ctx.id + "': initialization 'config' needs " + key,
+                          "give initial_latitude, initial_longitude, initial_height, initial_attitude [roll, pitch, yaw] "
+                          "and optionally initial_velocity (in nav_frame)");
+      }
+    }
+    nav::NavState x;
+    x.llh = Eigen::Vector3d(p.real("initial_latitude"), p.real("initial_longitude"), p.real("initial_height"));
+    x.q_nb = nav::quatFromEuler(eulerParam(p, "initial_attitude"));
+    x.vel_enu = navFrameVector(p, "initial_velocity", Eigen::Vector3d::Zero());
+    out.state = x;
+    out.sigma = fusion::InitialUncertainty{eulerSigmaParam(p, "initial_attitude_sigma", filter.initial_attitude_sigma),
+                                           Eigen::Vector3d::Constant(filter.initial_velocity_sigma),
+                                           enuSigmaParam(p, "initial_position_sigma", filter.initial_position_sigma)};
+  }
+  if (out.mode == "align") {
+    nav::AlignmentConfig a;
+    a.heading_speed = p.real("alignment_speed");
+    a.estimate_gyro_bias = p.flag("alignment_gyro_bias");
+    out.alignment = a;
+  }
+  return out;
+}
+
 }  // namespace imanav::nodes

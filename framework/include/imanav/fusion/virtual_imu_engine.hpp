@@ -14,7 +14,9 @@ class VirtualImuEngine {
   // single.noise_scale is set to 1/imu_count (equal weights).
   VirtualImuEngine(VirtualImuConfig array, SingleImuConfig single);
 
-  void initialize(const nav::NavState& initial) { engine_.initialize(initial); }
+  void initialize(const nav::NavState& initial, const std::optional<InitialUncertainty>& sigma = std::nullopt) {
+    engine_.initialize(initial, sigma);
+  }
   nav::StrapdownStatus addImu(std::span<const nav::ImuMeasurement> samples);
   GnssDecision addGnss(const nav::GnssMeasurement& fix) { return engine_.addGnss(fix); }
 

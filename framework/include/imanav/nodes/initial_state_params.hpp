@@ -8,14 +8,39 @@
 //   initial_position_sigma [3]    in nav_frame, m
 //   initial_attitude_sigma [3]    roll, pitch, yaw
 // Unit strings are converted once here, e.g. [0.5 deg, -1 deg, 30 deg].
+#include <optional>
+#include <string>
+
 #include <Eigen/Core>
 
+#include "imanav/fusion/gnss_ins_filter.hpp"
+#include "imanav/nav/alignment.hpp"
 #include "imanav/nav/attitude.hpp"
+#include "imanav/runtime/node.hpp"
 #include "imanav/runtime/params.hpp"
 
 namespace imanav::nodes {
 
 void declareInitialStateParams(ParamSchema& s);
+
+// Where a GNSS/INS node's initial state comes from (parameter
+// `initialization`, docs/fusion.md "Initialisation without truth"): the
+// `init` input, the initial_* parameters, or the alignment on the data;
+// `auto`: input if init is connected, else config if initial_latitude is
+// given, else align. Declares initialization, alignment_speed,
+// alignment_gyro_bias and the initial_* parameters.
+void declareInitializationParams(ParamSchema& s);
+
+struct Initialization {
+  std::string mode;                                 // input | config | align
+  std::optional<nav::NavState> state;               // config: the state at t = 0
+  std::optional<fusion::InitialUncertainty> sigma;  // config: its 1 sigma
+  std::optional<nav::AlignmentConfig> alignment;    // align
+};
+
+// The node's choice, checked against its wiring (a ConfigError at build time,
+// so `imanav validate` reports it). filter: the preset sigmas for unset ones.
+Initialization initialization(const NodeContext& ctx, const fusion::GnssInsConfig& filter);
 
 // Euler angles from a [roll, pitch, yaw] parameter.
 nav::EulerAngles eulerParam(const ParamSet& p, const std::string& name);
