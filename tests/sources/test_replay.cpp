@@ -118,6 +118,15 @@ TEST_CASE("replay: IMU CSV with options, KF-GINS and RTKLIB sample files", "[rep
   CHECK(later[0] == all[1]);
   CHECK(later.back() == all.back());
 
+  // A replay window: records before start_s skipped, the stream ends after end_s.
+  const auto window = replay("kf_window", "format: kfgins, path: \"" + r + "kfgins_imu.txt\", epoch_s: 456300, "
+                                          "kfgins_imu_rate_hz: 200, start_s: 0.05, end_s: 0.1");
+  const auto cut = readCsv(window / "imu_0.csv");
+  REQUIRE(cut.size() == 11);  // 0.050, 0.055, ..., 0.100 s
+  CHECK(cut.front()[0] == Approx(0.05));
+  CHECK(cut.back()[0] == Approx(0.1));
+  CHECK(cut[3] == all[13]);
+
   const auto pos = replay("pos", "format: rtklib, path: \"" + r + "rtklib_llh_calendar_vel.pos\"");
   const auto fixes = readCsv(pos / "gnss.csv");
   REQUIRE(!fixes.empty());
