@@ -70,11 +70,13 @@ class CsvReplay final : public imanav::SourceNode {
       n.llh = truth_->nav.llh;
       n.flags = imanav::kNavTruth | imanav::kNavHasAttitude;
       out.emit(truth_port_, imanav::Message(n));
-      imanav::ImuSample ideal;
-      ideal.header = {t, truth_seq_};
-      ideal.specific_force = truth_->f_b;
-      ideal.angular_rate = truth_->w_ib_b;
-      out.emit(truth_imu_port_, imanav::Message(ideal));
+      if (streams_.truth_imu) {
+        imanav::ImuSample ideal;
+        ideal.header = {t, truth_seq_};
+        ideal.specific_force = truth_->f_b;
+        ideal.angular_rate = truth_->w_ib_b;
+        out.emit(truth_imu_port_, imanav::Message(ideal));
+      }
       ++truth_seq_;
       nextTruth();
     }
@@ -145,6 +147,8 @@ imanav::PluginDescriptor describe() {
   s.integer("imu_count").def(std::int64_t{0}).in(0, 4096).help("dataset: replay the first N IMUs; 0 = meta.yaml's imu_count");
   s.real("kfgins_imu_rate_hz").si("Hz").def(0.0).in(0, 10000)
       .help("KF-GINS nominal IMU rate (imudatarate); 0: from the data's first interval (its first sample only starts the increments)");
+  s.text("reference_path").def(std::string())
+      .help("a reference trajectory in KF-GINS navresult layout (e.g. an RTK/INS solution) replayed on `truth`, in the replay's time (epoch_s); empty: none");
   s.real("start_s").si("s").help("replay from this time (after epoch_s); unset: from the first record");
   s.real("end_s").si("s").help("replay up to this time (after epoch_s); unset: to the end of the files");
   s.real("epoch_s").si("s").def(0.0).help("GPS seconds of week that become t = 0: KF-GINS files; RTKLIB files when gps_week is set");
@@ -153,7 +157,7 @@ imanav::PluginDescriptor describe() {
   d.ports = {
       imanav::PortSpec::outputs("imu", imanav::MessageType::Imu, "recorded samples, channel k = IMU k"),
       imanav::PortSpec::output("gnss", imanav::MessageType::Gnss, "recorded GNSS fixes"),
-      imanav::PortSpec::output("truth", imanav::MessageType::Nav, "dataset truth.csv states (producer truth), if any"),
+      imanav::PortSpec::output("truth", imanav::MessageType::Nav, "dataset truth.csv states or the reference_path trajectory (producer truth), if any"),
       imanav::PortSpec::output("truth_imu", imanav::MessageType::Imu, "dataset truth.csv f_b and w_ib_b, if any"),
   };
   d.create_node = [] { return std::make_unique<CsvReplay>(); };

@@ -131,6 +131,26 @@ ReplayStreams openReplayStreams(const NodeContext& ctx) {
     }
     s.gnss = openGnss(ctx, gnssKind(ctx), ctx.resolvePath("gnss_path"), 0.0);
   }
+  if (!ctx.params.text("reference_path").empty()) {
+    if (format == "dataset") {
+      throw ConfigError(ctx.params.where("reference_path"), "node '" + ctx.id + "': a dataset has its own truth.csv",
+                        "remove reference_path, or replay the files in their own formats");
+    }
+    // A reference trajectory (e.g. the RTK/INS post-processed solution) on
+    // the truth port, in the replay's time: KF-GINS navresult layout.
+    io::KfGinsNavOptions o;
+    o.epoch_s = ctx.params.real("epoch_s");
+    o.validation = io::ValidationOptions::forGnss();
+    auto reader = std::make_shared<io::KfGinsNavReader>(ctx.resolvePath("reference_path"), o);
+    s.truth = [reader]() -> std::optional<nav::TruthSample> {
+      const auto state = reader->next();
+      if (!state) return std::nullopt;
+      nav::TruthSample sample;
+      sample.nav = *state;
+      return sample;
+    };
+    s.truth_imu = false;
+  }
   return s;
 }
 

@@ -15,6 +15,7 @@
 #include "imanav/nav/imu_noise.hpp"
 #include "imanav/nav/trajectory.hpp"
 #include "imanav/runtime/messages.hpp"
+#include "imanav/runtime/run_summary.hpp"
 #include "sources_fixtures.hpp"
 
 using namespace imanav;
@@ -145,6 +146,32 @@ TEST_CASE("imanav import kfgins: a KF-GINS configuration runs as it is and write
   for (const auto& row : solutions) aided += (static_cast<std::uint32_t>(row[14]) & kNavGnssAided) ? 1 : 0;
   CHECK(aided == rec.fixes);
   CHECK(rec.fixes >= 59);
+
+  // Scored against a reference trajectory file (KF-GINS navresult layout, 10 Hz)
+  // replayed beside the data: no truth input, no script.
+  {
+    io::KfGinsNavWriter reference(dir / "reference.nav", io::KfGinsNavWriterOptions{fromSeconds(kSow)});
+    for (std::size_t k = 10; k < rec.truth.size(); k += 10) reference.write(rec.truth[k].nav);
+    reference.close();
+  }
+  writeFile(dir / "scored.yaml", "include: pipeline.yaml\nnodes:\n"
+                                 "  replay: {params: {reference_path: reference.nav}}\n"
+                                 "  metrics: {plugin: metrics}\n"
+                                 "connections:\n  - replay.truth -> metrics.truth\n  - ins.nav -> metrics.nav\n");
+  REQUIRE(runImanav("run " + (dir / "scored.yaml").string() + " --out " + (dir / "scored").string(), &output) == 0);
+  const auto scored = readRunSummary((dir / "scored" / "summary.json").string()).pipelines.at("ins");
+  double sum10 = 0.0;
+  std::size_t n10 = 0;
+  io::KfGinsNavReader again((dir / "out" / "navresult.nav"), options);
+  while (const auto state = again.next()) {
+    const std::size_t k = static_cast<std::size_t>(std::llround(toSeconds(state->t) * 100.0));
+    if (k % 10 != 0) continue;
+    const auto& truth = rec.truth[k].nav;
+    sum10 += nav::llhDeltaToEnu(truth.llh, state->llh - truth.llh).head<2>().squaredNorm();
+    ++n10;
+  }
+  CHECK(scored.values.at("samples") == Approx(static_cast<double>(n10)));
+  CHECK(scored.values.at("horizontal_rmse") == Approx(std::sqrt(sum10 / static_cast<double>(n10))).epsilon(1e-3));
 }
 
 TEST_CASE("imanav import kfgins: a mistyped or unknown key is refused at its line", "[import]") {
