@@ -1,5 +1,6 @@
 // KF-GINS attitude conventions and the navigation result file (navresult.nav).
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -19,9 +20,16 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 constexpr std::size_t kNavColumns = 11;
 
-// KF-GINS writes every value as "%-15.9f " (left-aligned in 15 characters, one blank after).
+// KF-GINS writes every value as "%-15.9f " (left-aligned in 15 characters,
+// one blank after). std::to_chars with a precision gives exactly printf's
+// digits at a fraction of its cost (printf was a third of an imported run).
 void appendColumn(std::string& line, double value) {
-  appendPrintf(line, "%-15.9f ", value);
+  char digits[400];
+  const auto end = std::to_chars(digits, digits + sizeof digits, value, std::chars_format::fixed, 9).ptr;
+  const auto written = static_cast<std::size_t>(end - digits);
+  line.append(digits, written);
+  if (written < 15) line.append(15 - written, ' ');
+  line += ' ';
 }
 
 // The seconds of week exactly from the integer nanoseconds, padded as "%-15.9f ".
