@@ -137,19 +137,45 @@ ReplayStreams openReplayStreams(const NodeContext& ctx) {
                         "remove reference_path, or replay the files in their own formats");
     }
     // A reference trajectory (e.g. the RTK/INS post-processed solution) on
-    // the truth port, in the replay's time: KF-GINS navresult layout.
-    io::KfGinsNavOptions o;
-    o.epoch_s = ctx.params.real("epoch_s");
-    o.validation = io::ValidationOptions::forGnss();
-    auto reader = std::make_shared<io::KfGinsNavReader>(ctx.resolvePath("reference_path"), o);
-    s.truth = [reader]() -> std::optional<nav::TruthSample> {
-      const auto state = reader->next();
-      if (!state) return std::nullopt;
-      nav::TruthSample sample;
-      sample.nav = *state;
-      return sample;
-    };
+    // the truth port, in the replay's time.
     s.truth_imu = false;
+    if (ctx.params.text("reference_format") == "rtklib") {
+      io::RtklibPosOptions o;
+      o.valid_quality.clear();
+      for (const auto q : ctx.params.integers("reference_quality")) o.valid_quality.push_back(static_cast<int>(q));
+      if (ctx.params.integer("gps_week") >= 0) {
+        o.epoch_gps = io::gpsTimeFromWeekSeconds(ctx.params.integer("gps_week"), fromSeconds(ctx.params.real("epoch_s")));
+      }
+      auto reader = std::make_shared<io::RtklibPosReader>(ctx.resolvePath("reference_path"), o);
+      if (!reader->hasVelocity()) {
+        throw ConfigError(ctx.params.where("reference_path"), "node '" + ctx.id + "': the RTKLIB reference has no velocity columns",
+                          "write it with velocities (RTKLIB outvel) or use a KF-GINS navresult reference");
+      }
+      s.truth_attitude = false;
+      s.truth = [reader]() -> std::optional<nav::TruthSample> {
+        while (const auto fix = reader->next()) {
+          if (!fix->valid) continue;  // a quality not in reference_quality
+          nav::TruthSample sample;
+          sample.nav.t = fix->t;
+          sample.nav.llh = fix->llh;
+          sample.nav.vel_enu = fix->vel_enu;
+          return sample;
+        }
+        return std::nullopt;
+      };
+    } else {
+      io::KfGinsNavOptions o;
+      o.epoch_s = ctx.params.real("epoch_s");
+      o.validation = io::ValidationOptions::forGnss();
+      auto reader = std::make_shared<io::KfGinsNavReader>(ctx.resolvePath("reference_path"), o);
+      s.truth = [reader]() -> std::optional<nav::TruthSample> {
+        const auto state = reader->next();
+        if (!state) return std::nullopt;
+        nav::TruthSample sample;
+        sample.nav = *state;
+        return sample;
+      };
+    }
   }
   return s;
 }

@@ -17,7 +17,8 @@ struct ReplayStreams {
   std::unique_ptr<io::ImuStreamMerger> imu;                        // null: no IMU data
   std::function<std::optional<nav::GnssMeasurement>()> gnss;            // empty: no GNSS
   std::function<std::optional<nav::TruthSample>()> truth;               // empty: no truth
-  bool truth_imu = true;  // the truth carries the ideal IMU sample (a dataset's truth.csv; a reference file does not)
+  bool truth_imu = true;       // the truth carries the ideal IMU sample (a dataset's truth.csv; a reference file does not)
+  bool truth_attitude = true;  // the truth carries an attitude (an RTKLIB reference does not)
 };
 
 // Throws ConfigError located at the offending parameter, or the readers'

@@ -40,6 +40,8 @@ class Metrics final : public Node {
     const auto& n = in.as<NavSolution>();
     if (in.port == truth_port_) {
       truth_.push(toState(n));
+      // A reference without attitude (e.g. an RTK solution) scores none.
+      truth_attitude_ = (n.flags & kNavHasAttitude) != 0;
       return;
     }
     PipelineMetrics& p = pipeline(std::string(n.producer.view()));
@@ -51,7 +53,7 @@ class Metrics final : public Node {
       p.countUnmatched();
       return;
     }
-    p.add(n.header.t, nav::navError(toState(n), *truth), (n.flags & kNavHasAttitude) != 0);
+    p.add(n.header.t, nav::navError(toState(n), *truth), truth_attitude_ && (n.flags & kNavHasAttitude) != 0);
   }
 
   void finish() override {
@@ -90,6 +92,7 @@ class Metrics final : public Node {
 
   std::shared_ptr<spdlog::logger> log_;
   TruthBuffer truth_;
+  bool truth_attitude_ = true;
   std::map<std::string, std::unique_ptr<PipelineMetrics>> pipelines_;
   std::string summary_path_;
   std::string series_dir_;

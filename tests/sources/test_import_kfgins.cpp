@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "imanav/io/kfgins.hpp"
+#include "imanav/io/rtklib.hpp"
 #include "imanav/nav/attitude.hpp"
 #include "imanav/nav/earth.hpp"
 #include "imanav/nav/imu_noise.hpp"
@@ -172,6 +173,42 @@ TEST_CASE("imanav import kfgins: a KF-GINS configuration runs as it is and write
   }
   CHECK(scored.values.at("samples") == Approx(static_cast<double>(n10)));
   CHECK(scored.values.at("horizontal_rmse") == Approx(std::sqrt(sum10 / static_cast<double>(n10))).epsilon(1e-3));
+
+  // The same against an RTKLIB .pos reference (no attitude), keeping its Q = 1 records only.
+  {
+    io::RtklibPosWriterOptions o;
+    o.time_format = io::RtklibTimeFormat::WeekSeconds;
+    o.epoch_gps = fromSeconds(kSow);
+    io::RtklibPosWriter reference(dir / "reference.pos", o);
+    for (std::size_t k = 10; k < rec.truth.size(); k += 10) {
+      io::RtklibSolution fix;
+      fix.t = rec.truth[k].nav.t;
+      fix.llh = rec.truth[k].nav.llh;
+      fix.vel_enu = rec.truth[k].nav.vel_enu;
+      fix.quality = (k / 10) % 7 == 0 ? 2 : 1;
+      reference.write(fix);
+    }
+    reference.close();
+  }
+  writeFile(dir / "scored_pos.yaml", "include: pipeline.yaml\nnodes:\n"
+                                     "  replay: {params: {reference_path: reference.pos, reference_format: rtklib, gps_week: 0}}\n"
+                                     "  metrics: {plugin: metrics}\n"
+                                     "connections:\n  - replay.truth -> metrics.truth\n  - ins.nav -> metrics.nav\n");
+  REQUIRE(runImanav("run " + (dir / "scored_pos.yaml").string() + " --out " + (dir / "scored_pos").string(), &output) == 0);
+  const auto pos = readRunSummary((dir / "scored_pos" / "summary.json").string()).pipelines.at("ins");
+  double sum_q1 = 0.0;
+  std::size_t n_q1 = 0;
+  io::KfGinsNavReader third((dir / "out" / "navresult.nav"), options);
+  while (const auto state = third.next()) {
+    const std::size_t k = static_cast<std::size_t>(std::llround(toSeconds(state->t) * 100.0));
+    if (k % 10 != 0 || (k / 10) % 7 == 0) continue;
+    const auto& truth = rec.truth[k].nav;
+    sum_q1 += nav::llhDeltaToEnu(truth.llh, state->llh - truth.llh).head<2>().squaredNorm();
+    ++n_q1;
+  }
+  CHECK(pos.values.at("samples") == Approx(static_cast<double>(n_q1)));
+  CHECK(pos.values.at("horizontal_rmse") == Approx(std::sqrt(sum_q1 / static_cast<double>(n_q1))).epsilon(0.02));
+  CHECK(pos.values.count("attitude_rmse") == 0);  // an RTKLIB reference has no attitude to score
 }
 
 TEST_CASE("imanav import kfgins: a mistyped or unknown key is refused at its line", "[import]") {
