@@ -104,21 +104,15 @@ class CsvReplay final : public imanav::SourceNode {
   // skipped, the first record after it ends the stream.
   bool before(Timestamp t) { return start_ && t < *start_ && ++skipped_ > 0; }
   bool after(Timestamp t) const { return end_ && t > *end_; }
-  void nextImu() {
-    do imu_ = streams_.imu->next();
-    while (imu_ && before(imu_->t));
-    if (imu_ && after(imu_->t)) imu_.reset();
+  template <class Record, class Read, class TimeOf>
+  void advance(std::optional<Record>& slot, Read&& read, TimeOf&& time_of) {
+    do slot = read();
+    while (slot && before(time_of(*slot)));
+    if (slot && after(time_of(*slot))) slot.reset();
   }
-  void nextTruth() {
-    do truth_ = streams_.truth();
-    while (truth_ && before(truth_->nav.t));
-    if (truth_ && after(truth_->nav.t)) truth_.reset();
-  }
-  void nextGnss() {
-    do gnss_ = streams_.gnss();
-    while (gnss_ && before(gnss_->t));
-    if (gnss_ && after(gnss_->t)) gnss_.reset();
-  }
+  void nextImu() { advance(imu_, [this] { return streams_.imu->next(); }, [](const auto& m) { return m.t; }); }
+  void nextTruth() { advance(truth_, streams_.truth, [](const auto& s) { return s.nav.t; }); }
+  void nextGnss() { advance(gnss_, streams_.gnss, [](const auto& g) { return g.t; }); }
 
   std::shared_ptr<spdlog::logger> log_;
   imanav::sources::ReplayStreams streams_;

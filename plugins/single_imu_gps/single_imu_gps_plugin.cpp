@@ -2,7 +2,6 @@
 // (fusion::SingleImuEngine: 9-state loosely coupled closed-loop GNSS/INS,
 // eqs. 2-3 and 26 with attitude columns) as a node.
 #include <optional>
-#include <stdexcept>
 #include <string>
 
 #include "imanav/nodes/conversions.hpp"
@@ -12,7 +11,6 @@
 #include "imanav/nodes/param_files.hpp"
 #include "imanav/runtime/plugin.hpp"
 #include "imanav/fusion/single_imu_engine.hpp"
-#include "imanav/nav/attitude.hpp"
 
 namespace {
 
@@ -105,12 +103,7 @@ class SingleImuGpsNode final : public imanav::Node {
   }
 
   void finish() override {
-    if (!initialized_ && aligning_) {
-      throw std::runtime_error("node '" + id_ + "' (single_imu_gps): the initial alignment never completed: it needs "
-                               "GNSS fixes at a horizontal speed of at least " +
-                               std::to_string(init_.alignment->heading_speed) + " m/s (docs/fusion.md, \"Initialisation without truth\")");
-    }
-    fn::requireInitialized(initialized_, "single_imu_gps", id_);
+    fn::requireInitialized(initialized_, init_, "single_imu_gps", id_);
     if (bad_ > 0) log_->warn("{} IMU samples rejected", bad_);
     log_->info("{} solutions", seq_);
     fn::logGnssCounts(*log_, engine_->filter().gate().stats());

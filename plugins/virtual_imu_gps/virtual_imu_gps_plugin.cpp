@@ -5,7 +5,6 @@
 #include <array>
 #include <optional>
 #include <span>
-#include <stdexcept>
 #include <string>
 
 #include "imanav/nodes/conversions.hpp"
@@ -121,12 +120,7 @@ class VirtualImuGpsNode final : public imanav::Node {
   }
 
   void finish() override {
-    if (!initialized_ && aligning_) {
-      throw std::runtime_error("node '" + id_ + "' (virtual_imu_gps): the initial alignment never completed: it needs "
-                               "GNSS fixes at a horizontal speed of at least " +
-                               std::to_string(init_.alignment->heading_speed) + " m/s (docs/fusion.md, \"Initialisation without truth\")");
-    }
-    fn::requireInitialized(initialized_, "virtual_imu_gps", id_);
+    fn::requireInitialized(initialized_, init_, "virtual_imu_gps", id_);
     if (joiner_.incomplete() > 0) log_->warn("{} incomplete IMU epochs dropped", joiner_.incomplete());
     log_->info("{} solutions", seq_);
     fn::logGnssCounts(*log_, engine_->engine().filter().gate().stats());

@@ -82,8 +82,8 @@ int importKfgins(const fs::path& config_file, const fs::path& pipeline) {
   const bool has_calibration = !c.gyro_bias_frd.isZero() || !c.accel_bias_frd.isZero() ||
                                !c.gyro_scale_frd.isZero() || !c.accel_scale_frd.isZero();
   if (has_calibration) {
-    const Eigen::Vector3d gyro_scale = (io::kfginsFrdToRfu() * c.gyro_scale_frd).cwiseAbs() + Eigen::Vector3d::Ones();
-    const Eigen::Vector3d accel_scale = (io::kfginsFrdToRfu() * c.accel_scale_frd).cwiseAbs() + Eigen::Vector3d::Ones();
+    const Eigen::Vector3d gyro_scale = rfu(c.gyro_scale_frd).cwiseAbs() + Eigen::Vector3d::Ones();
+    const Eigen::Vector3d accel_scale = rfu(c.accel_scale_frd).cwiseAbs() + Eigen::Vector3d::Ones();
     std::ostringstream cal;
     cal << "# Initial IMU errors imported from " << fs::absolute(config_file).string()
         << " (initgyrbias, initaccbias, initgyrscale, initaccscale), in imanav's RFU body axes; removed from the\n"

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 
 #include "imanav/base/config_error.hpp"
+#include "imanav/nodes/decision_reporter.hpp"
 
 namespace imanav::nodes {
 namespace {
@@ -117,6 +119,15 @@ Initialization initialization(const NodeContext& ctx, const fusion::GnssInsConfi
     out.alignment = a;
   }
   return out;
+}
+
+void requireInitialized(bool initialized, const Initialization& how, const char* plugin, const std::string& id) {
+  if (!initialized && how.alignment) {
+    throw std::runtime_error("node '" + id + "' (" + plugin + "): the initial alignment never completed: it needs GNSS fixes at a "
+                             "horizontal speed of at least " + std::to_string(how.alignment->heading_speed) +
+                             " m/s (docs/fusion.md, \"Initialisation without truth\")");
+  }
+  requireInitialized(initialized, plugin, id);
 }
 
 }  // namespace imanav::nodes

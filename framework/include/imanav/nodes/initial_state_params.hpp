@@ -42,6 +42,10 @@ struct Initialization {
 // so `imanav validate` reports it). filter: the preset sigmas for unset ones.
 Initialization initialization(const NodeContext& ctx, const fusion::GnssInsConfig& filter);
 
+// At finish(): throws unless the node was initialised, saying why for each
+// choice (an alignment that never completed, an init input that sent nothing).
+void requireInitialized(bool initialized, const Initialization& how, const char* plugin, const std::string& id);
+
 // Euler angles from a [roll, pitch, yaw] parameter.
 nav::EulerAngles eulerParam(const ParamSet& p, const std::string& name);
 // A 3-vector parameter given in nav_frame, as E N U (fallback when unset).
