@@ -34,13 +34,16 @@ class SingleImuGpsNode final : public imanav::Node {
     c.noise_scale = p.real("noise_scale");
     if (p.has("bias_window")) c.bias_window = p.real("bias_window");
     fn::applyGnssParams(p, c.filter);
+    fn::applyErrorStateParams(p, c.filter);
     c.filter_factory = fn::filterFactory(ctx);
     const auto cal = fn::loadArrayCalibration(ctx, index + 1);
     if (!cal.empty()) c.calibration = cal[static_cast<std::size_t>(index)];
     init_ = fn::initialization(ctx, c.filter);
     c.alignment = init_.alignment;
     aligning_ = init_.alignment.has_value();
+    const std::string error_state = fn::describeErrorState(c.filter);
     engine_.emplace(std::move(c));
+    log_->info("{}", error_state);
     log_->info("IMU {}, noise variance x {}, filter {}, initial state: {}", index, p.real("noise_scale"),
                p.text("filter"), init_.mode);
   }
@@ -107,6 +110,7 @@ class SingleImuGpsNode final : public imanav::Node {
     if (bad_ > 0) log_->warn("{} IMU samples rejected", bad_);
     log_->info("{} solutions", seq_);
     fn::logGnssCounts(*log_, engine_->filter().gate().stats());
+    if (initialized_) log_->info("{}", fn::describeSensorCorrection(engine_->sensorCorrection()));
   }
 
  private:
@@ -126,13 +130,14 @@ imanav::PluginDescriptor describe() {
   d.name = "single_imu_gps";
   d.kind = imanav::PluginKind::Fusion;
   d.version = "1.0.0";
-  d.summary = "GPS-aided single IMU baseline: 9-state closed-loop GNSS/INS (eqs. 2-3, 26)";
+  d.summary = "GPS-aided single IMU: closed-loop GNSS/INS, 9 states (eqs. 2-3, 26) or 15/21 with sensor biases/scales";
   auto& s = d.params;
   s.integer("imu_index").def(std::int64_t{0}).in(0, 4095).help("which IMU of the calibration file this IMU is");
   fn::declareCommonParams(s);
-  s.real("noise_scale").def(0.2).in(1e-6, 1e6)
-      .help("variance factor applied to the noise model for Q; 0.2 = the paper's single IMU (1/5 of an array IMU's variance)");
-  s.real("bias_window").si("s").atLeast(0).help("bias window of Q (docs/fusion.md); unset: 10 s");
+  fn::declareErrorStateParams(s);
+  s.real("noise_scale").def(1.0).in(1e-6, 1e6)
+      .help("variance factor applied to the noise model for Q (1: the noise file as it is)");
+  s.real("bias_window").si("s").atLeast(0).help("error_states navigation: bias window of Q (docs/fusion.md); unset: 10 s");
   fn::declareInitializationParams(s);
   d.ports = {
       imanav::PortSpec::input("init", imanav::MessageType::Nav, "first message sets the initial state (e.g. truth); see initialization", false),

@@ -45,11 +45,14 @@ class VirtualImuGpsNode final : public imanav::Node {
     single.imu_noise = fn::loadNoise(ctx);
     if (p.has("bias_window")) single.bias_window = p.real("bias_window");
     fn::applyGnssParams(p, single.filter);
+    fn::applyErrorStateParams(p, single.filter);
     single.filter_factory = fn::filterFactory(ctx);
     init_ = fn::initialization(ctx, single.filter);
     single.alignment = init_.alignment;
     aligning_ = init_.alignment.has_value();
+    const std::string error_state = fn::describeErrorState(single.filter);
     engine_.emplace(std::move(array), std::move(single));
+    log_->info("{}", error_state);
     log_->info("{} IMUs, filter {}, initial state: {}", n_, p.text("filter"), init_.mode);
   }
 
@@ -124,6 +127,7 @@ class VirtualImuGpsNode final : public imanav::Node {
     if (joiner_.incomplete() > 0) log_->warn("{} incomplete IMU epochs dropped", joiner_.incomplete());
     log_->info("{} solutions", seq_);
     fn::logGnssCounts(*log_, engine_->engine().filter().gate().stats());
+    if (initialized_) log_->info("{}", fn::describeSensorCorrection(engine_->engine().sensorCorrection()));
   }
 
  private:
@@ -148,11 +152,12 @@ imanav::PluginDescriptor describe() {
   d.name = "virtual_imu_gps";
   d.kind = imanav::PluginKind::Fusion;
   d.version = "1.0.0";
-  d.summary = "Array baseline: sensor-level virtual IMU (weighted least squares) + 9-state GNSS/INS";
+  d.summary = "Array baseline: sensor-level virtual IMU (weighted least squares) + GNSS/INS (9, 15 or 21 states)";
   auto& s = d.params;
   s.integer("imu_count").def(std::int64_t{5}).in(1, fusion::kMaxImus).help("IMUs in the array; each epoch waits for all");
   fn::declareCommonParams(s);
-  s.real("bias_window").si("s").atLeast(0).help("bias window of Q (docs/fusion.md); unset: 10 s");
+  fn::declareErrorStateParams(s);
+  s.real("bias_window").si("s").atLeast(0).help("error_states navigation: bias window of Q (docs/fusion.md); unset: 10 s");
   fn::declareInitializationParams(s);
   d.ports = {
       imanav::PortSpec::input("init", imanav::MessageType::Nav, "first message sets the initial state (e.g. truth); see initialization", false),

@@ -112,7 +112,8 @@ TEST_CASE("imanav import kfgins: a KF-GINS configuration runs as it is and write
   REQUIRE(runImanav("import kfgins " + (dir / "kf-gins.yaml").string() + " --out " + (dir / "pipeline.yaml").string(),
                     &output) == 0);
   CHECK_THAT(output, Catch::Contains("pipeline written"));
-  CHECK_THAT(output, Catch::Contains("not modelled: gsstd/asstd"));
+  // gsstd/asstd given: KF-GINS' 21 states (biases and scale factors).
+  CHECK_THAT(readFile(dir / "pipeline.yaml"), Catch::Contains("error_states: biases_scales"));
   CHECK(fs::exists(dir / "pipeline-noise.yaml"));
   CHECK(fs::exists(dir / "pipeline-calibration.yaml"));
 

@@ -54,6 +54,9 @@ std::string quoted(const fs::path& p) { return "\"" + p.string() + "\""; }
 
 // The FRD vectors of KF-GINS in imanav's RFU body axes.
 Eigen::Vector3d rfu(const Eigen::Vector3d& frd) { return io::kfginsFrdToRfu() * frd; }
+// Per-axis values (scale factors, sigmas) of the FRD axes on the RFU axes:
+// the same axes reordered, no sign (a scale factor is one of a diagonal matrix).
+Eigen::Vector3d rfuAxes(const Eigen::Vector3d& frd) { return Eigen::Vector3d(frd.y(), frd.x(), frd.z()); }
 
 int importKfgins(const fs::path& config_file, const fs::path& pipeline) {
   const io::KfGinsConfig c = io::loadKfGinsConfig(config_file);
@@ -82,8 +85,8 @@ int importKfgins(const fs::path& config_file, const fs::path& pipeline) {
   const bool has_calibration = !c.gyro_bias_frd.isZero() || !c.accel_bias_frd.isZero() ||
                                !c.gyro_scale_frd.isZero() || !c.accel_scale_frd.isZero();
   if (has_calibration) {
-    const Eigen::Vector3d gyro_scale = rfu(c.gyro_scale_frd).cwiseAbs() + Eigen::Vector3d::Ones();
-    const Eigen::Vector3d accel_scale = rfu(c.accel_scale_frd).cwiseAbs() + Eigen::Vector3d::Ones();
+    const Eigen::Vector3d gyro_scale = rfuAxes(c.gyro_scale_frd) + Eigen::Vector3d::Ones();
+    const Eigen::Vector3d accel_scale = rfuAxes(c.accel_scale_frd) + Eigen::Vector3d::Ones();
     std::ostringstream cal;
     cal << "# Initial IMU errors imported from " << fs::absolute(config_file).string()
         << " (initgyrbias, initaccbias, initgyrscale, initaccscale), in imanav's RFU body axes; removed from the\n"
@@ -92,11 +95,9 @@ int importKfgins(const fs::path& config_file, const fs::path& pipeline) {
         << "    gyro: {scale: " << list(gyro_scale) << ", bias: {value: " << list(rfu(c.gyro_bias_frd)) << ", unit: rad/s}}\n";
     writeText(calibration_file, cal.str());
   }
-  if (!c.gsstd.isZero() || !c.asstd.isZero()) notes.push_back("gsstd/asstd: scale-factor states are not estimated yet (issue #15, item 1)");
-  if (!c.gbstd.isZero() || !c.abstd.isZero()) {
-    notes.push_back("gbstd/abstd: the Gauss-Markov biases are not states yet; they raise Q over the bias window (docs/fusion.md)");
-  }
-  if (!c.antenna_lever_frd.isZero()) notes.push_back("antlever " + list(c.antenna_lever_frd, "m") + ": the GNSS lever arm is not applied yet");
+  // The 21 states of KF-GINS when it estimates scale factors, else the 15.
+  const bool scales = !c.gsstd.isZero() || !c.asstd.isZero() || !c.init_gyro_scale_std.isZero() ||
+                      !c.init_accel_scale_std.isZero();
   if (c.imu_columns > 7) notes.push_back("imudatalen " + std::to_string(c.imu_columns) + ": only the first 7 columns are read");
 
   const double vel_sigma = c.vel_std_ned.maxCoeff();
@@ -127,6 +128,19 @@ int importKfgins(const fs::path& config_file, const fs::path& pipeline) {
     << "      initial_position_sigma: " << list(c.pos_std_ned) << "\n"
     << "      initial_velocity_sigma: " << formatDouble(vel_sigma) << "\n"
     << "      initial_attitude_sigma: " << list(c.att_std_rpy) << "\n"
+    << "      error_states: " << (scales ? "biases_scales" : "biases") << "\n"
+    << "      initial_gyro_bias_sigma: " << formatDouble(largest(c.init_gyro_bias_std, "initbgstd")) << "   # rad/s\n"
+    << "      initial_accel_bias_sigma: " << formatDouble(largest(c.init_accel_bias_std, "initbastd")) << "   # m/s^2\n";
+  if (scales) {
+    y << "      initial_gyro_scale_sigma: " << formatDouble(largest(c.init_gyro_scale_std, "initsgstd")) << "\n"
+      << "      initial_accel_scale_sigma: " << formatDouble(largest(c.init_accel_scale_std, "initsastd")) << "\n"
+      << "      gyro_scale_sigma: " << formatDouble(largest(c.gsstd, "gsstd")) << "\n"
+      << "      accel_scale_sigma: " << formatDouble(largest(c.asstd, "asstd")) << "\n";
+  }
+  if (!c.antenna_lever_frd.isZero()) {
+    y << "      lever_arm: " << list(c.antenna_lever_frd) << "   # antlever, F R D\n      body_frame: frd\n";
+  }
+  y
     << "  navresult:\n    plugin: nav_writer\n"
     << "    params: {format: kfgins_nav, producer: ins, epoch_s: \"${starttime}\"}\n"
     << "  solution: {plugin: nav_writer}\n"

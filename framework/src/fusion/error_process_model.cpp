@@ -5,8 +5,9 @@
 
 namespace imanav::fusion {
 
-ErrorProcessModel::ErrorProcessModel(int dim) : dim_(dim) {
-  if (dim != 9 && dim != 6) throw std::invalid_argument("ErrorProcessModel: dim must be 9 or 6");
+ErrorProcessModel::ErrorProcessModel(int dim, const nav::SensorStateModel& sensors) : dim_(dim), sensors_(sensors) {
+  if (dim != 9 && dim != 6 && dim != 15 && dim != 21)
+    throw std::invalid_argument("ErrorProcessModel: dim must be 6, 9, 15 or 21");
 }
 
 void ErrorProcessModel::setContext(const nav::ErrorModelContext& start, const nav::ErrorModelContext& end) {
@@ -16,7 +17,9 @@ void ErrorProcessModel::setContext(const nav::ErrorModelContext& start, const na
 
 void ErrorProcessModel::propagate(const filters::StateVector& x, double dt, filters::StateVector& out) const {
   out.resize(dim_);
-  if (dim_ == 9) {
+  if (dim_ > 9) {
+    nav::sensorErrorPropagateHeunPoints(x.data(), dim_, 1, start_, end_, sensors_, dt, out.data());  // eq. (6)
+  } else if (dim_ == 9) {
     out = nav::errorPropagateHeun(x.head<9>(), start_, end_, dt);  // eq. (6)
   } else {
     out = nav::errorPropagateHeun6(x.head<6>(), start_, end_, dt);  // eq. (25)
@@ -29,7 +32,9 @@ void ErrorProcessModel::propagatePoints(const filters::SigmaMatrix& X, double dt
     return;
   }
   Y.resize(dim_, X.cols());
-  if (dim_ == 9) {
+  if (dim_ > 9) {
+    nav::sensorErrorPropagateHeunPoints(X.data(), dim_, X.cols(), start_, end_, sensors_, dt, Y.data());  // eq. (6)
+  } else if (dim_ == 9) {
     nav::errorPropagateHeunPoints(X.data(), X.cols(), start_, end_, dt, Y.data());  // eq. (6)
   } else {
     nav::errorPropagateHeun6Points(X.data(), X.cols(), start_, end_, dt, Y.data());  // eq. (25)
@@ -38,7 +43,9 @@ void ErrorProcessModel::propagatePoints(const filters::SigmaMatrix& X, double dt
 
 bool ErrorProcessModel::jacobian(const filters::StateVector& x, double dt, filters::StateMatrix& F) const {
   F.resize(dim_, dim_);
-  if (dim_ == 9) {
+  if (dim_ > 9) {
+    F = nav::sensorErrorTransition(x, start_, end_, sensors_, dt);
+  } else if (dim_ == 9) {
     F = nav::errorTransition(x.head<9>(), start_, end_, dt);
   } else {
     F = nav::errorTransition6(x.head<6>(), start_, end_, dt);
@@ -48,7 +55,9 @@ bool ErrorProcessModel::jacobian(const filters::StateVector& x, double dt, filte
 
 filters::StateMatrix ErrorProcessModel::continuousJacobian() const {
   filters::StateMatrix F(dim_, dim_);
-  if (dim_ == 9) {
+  if (dim_ > 9) {
+    F = nav::sensorErrorJacobian(nav::ErrorStateVector::Zero(dim_), start_, sensors_);
+  } else if (dim_ == 9) {
     F = nav::errorJacobian(nav::Vector9d::Zero(), start_);
   } else {
     F = nav::errorJacobian6(nav::Vector6d::Zero(), start_);

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "imanav/nav/attitude.hpp"
 #include "imanav/nav/earth.hpp"
 
 namespace imanav::fusion {
@@ -20,20 +21,63 @@ GnssDecision decision(const nav::GnssMeasurement& fix, GnssVerdict v, const char
   return d;
 }
 
+int stateDim(const GnssInsConfig& c) {
+  if (!c.estimate_attitude) {
+    if (c.sensors.states != SensorStates::kNone)
+      throw std::invalid_argument("GnssInsFilter: sensor error states need the attitude states");
+    return 6;
+  }
+  return 9 + sensorStateCount(c.sensors.states);
+}
+
 }  // namespace
+
+const char* toString(SensorStates s) {
+  switch (s) {
+    case SensorStates::kNone: return "navigation";
+    case SensorStates::kBiases: return "biases";
+    case SensorStates::kBiasesAndScales: return "biases_scales";
+  }
+  return "?";
+}
+
+int sensorStateCount(SensorStates s) {
+  switch (s) {
+    case SensorStates::kNone: return 0;
+    case SensorStates::kBiases: return 6;
+    case SensorStates::kBiasesAndScales: return 12;
+  }
+  return 0;
+}
+
+nav::ImuMeasurement SensorCorrection::apply(const nav::ImuMeasurement& raw) const {
+  nav::ImuMeasurement m = raw;
+  m.gyro = (raw.gyro - gyro_bias).cwiseQuotient(Eigen::Vector3d::Ones() + gyro_scale);
+  m.accel = (raw.accel - accel_bias).cwiseQuotient(Eigen::Vector3d::Ones() + accel_scale);
+  return m;
+}
 
 GnssInsFilter::GnssInsFilter(const GnssInsConfig& config, std::unique_ptr<filters::Filter> filter)
     : config_(config),
-      dim_(config.estimate_attitude ? 9 : 6),
+      dim_(stateDim(config)),
       filter_(std::move(filter)),
-      process_(dim_),
+      process_(dim_, config.sensors.model),
       measurement_(filters::MeasJacobian::Zero(6, dim_)),
       qc_(dim_),
       gate_(config.gate) {
   if (!filter_) throw std::invalid_argument("GnssInsFilter: null filter");
-  const double g = config.noise.gyro_psd, f = config.noise.accel_psd;
-  if (dim_ == 9) {
-    qc_ << g, g, g, f, f, f, 0.0, 0.0, 0.0;
+  const ProcessNoise& q = config.noise;
+  const double g = q.gyro_psd, f = q.accel_psd;
+  if (dim_ >= 9) {
+    qc_.head<9>() << g, g, g, f, f, f, 0.0, 0.0, 0.0;
+    if (dim_ > 9) {
+      qc_.segment<3>(9).setConstant(q.gyro_bias_psd);
+      qc_.segment<3>(12).setConstant(q.accel_bias_psd);
+    }
+    if (dim_ > 15) {
+      qc_.segment<3>(15).setConstant(q.gyro_scale_psd);
+      qc_.segment<3>(18).setConstant(q.accel_scale_psd);
+    }
   } else {
     const double fv = f + kGravity * kGravity * g * config.attitude_window;
     qc_ << fv, fv, fv, 0.0, 0.0, 0.0;
@@ -53,12 +97,22 @@ filters::FilterStatus GnssInsFilter::reset(const Eigen::Vector3d& llh, const Ini
   const Eigen::Vector3d& a = sigma.attitude;
   const Eigen::Vector3d& p = sigma.position;  // E N U
   filters::StateVector d(dim_);
-  const int o = dim_ == 9 ? 3 : 0;
-  if (dim_ == 9) d.head<3>() = a.cwiseProduct(a);
+  const int o = dim_ >= 9 ? 3 : 0;
+  if (dim_ >= 9) d.head<3>() = a.cwiseProduct(a);
   d.segment<3>(o) = sigma.velocity.cwiseProduct(sigma.velocity);
   d(o + 3) = p.y() * p.y() / (rm * rm);
   d(o + 4) = p.x() * p.x() / (rn * rn);
   d(o + 5) = p.z() * p.z();
+  const SensorStateConfig& sc = config_.sensors;
+  auto square = [](double v) { return v * v; };
+  if (dim_ > 9) {
+    d.segment<3>(9).setConstant(square(sc.initial_gyro_bias_sigma));
+    d.segment<3>(12).setConstant(square(sc.initial_accel_bias_sigma));
+  }
+  if (dim_ > 15) {
+    d.segment<3>(15).setConstant(square(sc.initial_gyro_scale_sigma));
+    d.segment<3>(18).setConstant(square(sc.initial_accel_scale_sigma));
+  }
   return filter_->reset(filters::StateVector::Zero(dim_), d.asDiagonal());  // eq. (8)
 }
 
@@ -81,25 +135,38 @@ filters::FilterStatus GnssInsFilter::predict(const nav::ErrorModelContext& start
   return filter_->predict(process_, Q, dt);
 }
 
-GnssDecision GnssInsFilter::update(const nav::NavState& nominal, const nav::GnssMeasurement& fix) {
-  GnssDecision d = updateAtEpoch(nominal, fixAtEpoch(fix, nominal));
+GnssDecision GnssInsFilter::update(const nav::NavState& nominal, const nav::GnssMeasurement& fix,
+                                   const Eigen::Vector3d& w_ib_b) {
+  GnssDecision d = updateAtEpoch(nominal, fixAtEpoch(fix, nominal), w_ib_b);
   d.epoch_t = nominal.t;
   return d;
 }
 
-GnssDecision GnssInsFilter::updateAtEpoch(const nav::NavState& nominal, const nav::GnssMeasurement& fix) {
+GnssDecision GnssInsFilter::updateAtEpoch(const nav::NavState& nominal, const nav::GnssMeasurement& fix,
+                                          const Eigen::Vector3d& w_ib_b) {
   if (!fix.valid || !fix.llh.allFinite() || !fix.pos_std_enu.allFinite() || (fix.pos_std_enu.array() <= 0.0).any())
     return decision(fix, GnssVerdict::kInvalid, "fix invalid, non-finite or without a positive position sigma");
   const bool vel = config_.use_velocity && fix.has_velocity && fix.vel_enu.allFinite() &&
                    fix.vel_std_enu.allFinite() && (fix.vel_std_enu.array() > 0.0).all();
   const int m = vel ? 6 : 3;
-  const int o = dim_ == 9 ? 3 : 0;
+  const int o = dim_ >= 9 ? 3 : 0;
   // eq. (26): Z' rows [V_E V_N V_U] (optional), P_N, P_E, h; H' = diag(1,1,1,R_M+h,(R_N+h)cos L,1).
   const Matrix6d h6 = nav::measurementMatrixGlobal(nominal.llh.x(), nominal.llh.z());
-  nav::NavState gps = nominal;
+  const bool lever = !config_.lever_arm.isZero();
+  nav::NavState antenna = nominal;  // the nominal solution carried to the antenna
+  Eigen::Vector3d r_pos = Eigen::Vector3d::Zero(), r_vel = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d c_bn = Eigen::Matrix3d::Identity();
+  if (lever) {
+    c_bn = nominal.q_nb.toRotationMatrix();
+    r_pos = c_bn * config_.lever_arm;
+    r_vel = c_bn * w_ib_b.cross(config_.lever_arm);
+    antenna.llh += nav::enuToLlhDelta(nominal.llh, r_pos);
+    antenna.vel_enu += r_vel;
+  }
+  nav::NavState gps = antenna;
   gps.llh = fix.llh;
-  gps.vel_enu = vel ? fix.vel_enu : nominal.vel_enu;
-  const Vector6d e = h6 * translational(errorState(nominal, gps));
+  gps.vel_enu = vel ? fix.vel_enu : antenna.vel_enu;
+  const Vector6d e = h6 * translational(errorState(antenna, gps));
   filters::MeasJacobian H = filters::MeasJacobian::Zero(m, dim_);
   filters::MeasVector z(m);
   filters::MeasVector r(m);
@@ -107,6 +174,20 @@ GnssDecision GnssInsFilter::updateAtEpoch(const nav::NavState& nominal, const na
   for (int k = 0; k < m; ++k) {
     H(k, o + first + k) = h6(first + k, first + k);
     z(k) = e(first + k);
+  }
+  if (lever && dim_ >= 9) {
+    // Rows of eq. (26) in E N U order of the lever-arm terms: velocity rows
+    // E N U, position rows N E U.
+    constexpr int kEnuOfRow[6] = {0, 1, 2, 1, 0, 2};
+    const Eigen::Matrix3d att_pos = nav::skew(r_pos), att_vel = nav::skew(r_vel);
+    const Eigen::Matrix3d gyro_vel = -c_bn * nav::skew(config_.lever_arm);
+    for (int k = 0; k < m; ++k) {
+      const int row = first + k, axis = kEnuOfRow[row];
+      const bool is_vel = row < 3;
+      H.block<1, 3>(k, 0) = is_vel ? att_vel.row(axis) : att_pos.row(axis);
+      if (is_vel && dim_ > 9) H.block<1, 3>(k, 9) = gyro_vel.row(axis);
+      if (is_vel && dim_ > 15) H.block<1, 3>(k, 15) = gyro_vel.row(axis) * w_ib_b.asDiagonal();
+    }
   }
   const Eigen::Vector3d& ps = fix.pos_std_enu;
   if (vel) r.head<3>() = fix.vel_std_enu.cwiseProduct(fix.vel_std_enu);
@@ -137,7 +218,7 @@ GnssDecision GnssInsFilter::updateAtEpoch(const nav::NavState& nominal, const na
     filters::StateMatrix P1;
     double scale = 1.0;
     const bool raised = gate_.inflate(P, H, nu, R, P1, scale);
-    if (raised && dim_ == 9) boundAttitude(P, P1);
+    if (raised && dim_ >= 9) boundAttitude(P, P1);
     const filters::FilterStatus rs = raised ? filter_->reset(filter_->state(), P1) : filters::FilterStatus{};
     if (!raised || !rs.ok()) {
       d.verdict = GnssVerdict::kFilterError;
@@ -175,15 +256,29 @@ GnssDecision GnssInsFilter::updateAtEpoch(const nav::NavState& nominal, const na
 Vector9d GnssInsFilter::error() const {
   const filters::StateVector& x = filter_->state();
   Vector9d out = Vector9d::Zero();
-  if (x.size() == 9) out = x.head<9>();
+  if (x.size() >= 9) out = x.head<9>();
   if (x.size() == 6) out.tail<6>() = x.head<6>();
   return out;
+}
+
+SensorCorrection GnssInsFilter::sensorError() const {
+  const filters::StateVector& x = filter_->state();
+  SensorCorrection c;
+  if (dim_ > 9) {
+    c.gyro_bias = x.segment<3>(9);
+    c.accel_bias = x.segment<3>(12);
+  }
+  if (dim_ > 15) {
+    c.gyro_scale = x.segment<3>(15);
+    c.accel_scale = x.segment<3>(18);
+  }
+  return c;
 }
 
 Matrix9d GnssInsFilter::covariance9() const {
   const filters::StateMatrix P = filter_->covariance();
   Matrix9d out = Matrix9d::Zero();
-  if (P.rows() == 9) out = P.topLeftCorner<9, 9>();
+  if (P.rows() >= 9) out = P.topLeftCorner<9, 9>();
   if (P.rows() == 6) out.bottomRightCorner<6, 6>() = P.topLeftCorner<6, 6>();
   return out;
 }

@@ -16,6 +16,34 @@ ProcessNoise processNoiseFrom(const nav::ImuNoiseModel& model, double bias_windo
 
 namespace {
 
+double markovPsd(double sigma, double tau) { return tau > 0.0 ? 2.0 * sigma * sigma / tau : 0.0; }
+double rate(double tau) { return tau > 0.0 ? 1.0 / tau : 0.0; }
+
+}  // namespace
+
+ProcessNoise processNoiseWithSensorStates(const nav::ImuNoiseModel& m, const ScaleFactorNoise& scales,
+                                          double scale) {
+  const nav::TriadNoise& g = m.gyro;
+  const nav::TriadNoise& a = m.accel;
+  ProcessNoise q;
+  q.gyro_psd = scale * g.white * g.white;
+  q.accel_psd = scale * a.white * a.white;
+  q.gyro_bias_psd = scale * (markovPsd(g.bias_instability, g.bias_correlation_time) + g.random_walk * g.random_walk);
+  q.accel_bias_psd = scale * (markovPsd(a.bias_instability, a.bias_correlation_time) + a.random_walk * a.random_walk);
+  q.gyro_scale_psd = scale * markovPsd(scales.gyro_sigma, g.bias_correlation_time);
+  q.accel_scale_psd = scale * markovPsd(scales.accel_sigma, a.bias_correlation_time);
+  return q;
+}
+
+nav::SensorStateModel sensorStateModel(const nav::ImuNoiseModel& m) {
+  nav::SensorStateModel s;
+  s.gyro_bias_rate = s.gyro_scale_rate = rate(m.gyro.bias_correlation_time);
+  s.accel_bias_rate = s.accel_scale_rate = rate(m.accel.bias_correlation_time);
+  return s;
+}
+
+namespace {
+
 // The Q of discreteProcessNoise() on types of compile-time size N (fixed for
 // the 9- and 6-state filters).
 template <int N>
@@ -67,6 +95,8 @@ filters::StateMatrix discreteProcessNoise(const filters::StateMatrix& F, const f
   switch (qc.size()) {
     case 9: return discreteNoiseSized<9>(F, qc, dt);
     case 6: return discreteNoiseSized<6>(F, qc, dt);
+    case 15: return discreteNoiseSized<15>(F, qc, dt);
+    case 21: return discreteNoiseSized<21>(F, qc, dt);
     default: return discreteNoiseSized<Eigen::Dynamic>(F, qc, dt);
   }
 }

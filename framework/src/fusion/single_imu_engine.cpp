@@ -9,7 +9,12 @@ namespace {
 SingleImuConfig prepared(SingleImuConfig c) {
   if (!c.filter_factory) throw std::invalid_argument("SingleImuConfig: filter_factory must be set");
   if (!(c.noise_scale > 0.0)) throw std::invalid_argument("SingleImuConfig: noise_scale must be > 0");
-  c.filter.noise = processNoiseFrom(c.imu_noise, c.bias_window, c.noise_scale);
+  if (c.filter.sensors.states == SensorStates::kNone) {
+    c.filter.noise = processNoiseFrom(c.imu_noise, c.bias_window, c.noise_scale);
+  } else {
+    c.filter.noise = processNoiseWithSensorStates(c.imu_noise, c.filter.sensors.scale_noise, c.noise_scale);
+    c.filter.sensors.model = sensorStateModel(c.imu_noise);
+  }
   return c;
 }
 
@@ -29,6 +34,7 @@ void SingleImuEngine::initialize(const nav::NavState& initial, const std::option
     filter_.reset(initial.llh);
   }
   prev_ = initial;
+  correction_ = SensorCorrection{};
   last_gnss_ = GnssDecision{};
   has_pending_ = false;
   primed_ = false;
@@ -42,7 +48,8 @@ nav::StrapdownStatus SingleImuEngine::addImu(const nav::ImuMeasurement& raw) {
     last_sample_ = m;
     return nav::StrapdownStatus::kNotInitialized;
   }
-  m.gyro -= gyro_bias_;
+  m = correction_.apply(m);
+  last_rate_ = m.gyro;
   prev_ = strapdown_.state();
   const nav::StrapdownStatus st = strapdown_.update(m);
   if (st == nav::StrapdownStatus::kPrimed) primed_ = true;
@@ -87,19 +94,25 @@ GnssDecision SingleImuEngine::addGnss(const nav::GnssMeasurement& fix) {
 void SingleImuEngine::startFromAlignment() {
   const nav::AlignmentResult result = aligner_->result();
   initialize(result.state, InitialUncertainty{result.attitude_sigma, result.velocity_sigma, result.position_sigma});
-  gyro_bias_ = result.gyro_bias;
+  correction_.gyro_bias = result.gyro_bias;
   aligned_ = result;
-  nav::ImuMeasurement prime = last_sample_;  // the sample at the initial state's time
-  prime.gyro -= gyro_bias_;
+  const nav::ImuMeasurement prime = correction_.apply(last_sample_);  // the sample at the initial state's time
   if (strapdown_.update(prime) == nav::StrapdownStatus::kPrimed) primed_ = true;
 }
 
 void SingleImuEngine::processGnss(const nav::GnssMeasurement& fix) {
-  last_gnss_ = filter_.update(strapdown_.state(), fix);
+  last_gnss_ = filter_.update(strapdown_.state(), fix, last_rate_);
   if (last_gnss_.verdict != GnssVerdict::kAccepted) return;
   // Closed loop: feed the error back and zero it.
   const Vector9d x = filter_.error();
   strapdown_.applyCorrection(x.head<3>(), x.segment<3>(3), x.tail<3>());
+  if (filter_.sensorStates() > 0) {
+    const SensorCorrection e = filter_.sensorError();
+    correction_.gyro_bias += e.gyro_bias;
+    correction_.accel_bias += e.accel_bias;
+    correction_.gyro_scale += e.gyro_scale;
+    correction_.accel_scale += e.accel_scale;
+  }
   filter_.clearError();
 }
 

@@ -4,7 +4,7 @@ namespace imanav::fusion {
 namespace {
 
 SingleImuConfig scaled(SingleImuConfig c, int n) {
-  c.noise_scale = 1.0 / n;  // mean of n identical IMUs
+  c.noise_scale = 1.0 / n;  // mean of n identical IMUs (also the variance of their mean bias)
   c.calibration.reset();     // the array data are calibrated upstream
   return c;
 }

@@ -66,8 +66,14 @@ KfGinsConfig loadKfGinsConfig(const std::filesystem::path& file) {
   c.asstd = vectorIn(noise, "asstd", "ppm", "1");
   c.corrtime_s = units::convert(noise.number("corrtime", 1.0), "h", "s");
   if (!(c.corrtime_s > 0.0)) noise.failAtKey("corrtime", "corrtime must be positive (hours)");
+  c.init_gyro_bias_std = vectorIn(root, "initbgstd", "deg/h", "rad/s", c.gbstd);
+  c.init_accel_bias_std = vectorIn(root, "initbastd", "mGal", "m/s^2", c.abstd);
+  c.init_gyro_scale_std = vectorIn(root, "initsgstd", "ppm", "1", c.gsstd);
+  c.init_accel_scale_std = vectorIn(root, "initsastd", "ppm", "1", c.asstd);
   c.antenna_lever_frd = vectorIn(root, "antlever", "m", "m");
-  for (const auto* v : {&c.pos_std_ned, &c.vel_std_ned, &c.att_std_rpy, &c.arw, &c.vrw, &c.gbstd, &c.abstd}) {
+  for (const auto* v : {&c.pos_std_ned, &c.vel_std_ned, &c.att_std_rpy, &c.arw, &c.vrw, &c.gbstd, &c.abstd, &c.gsstd,
+                        &c.asstd, &c.init_gyro_bias_std, &c.init_accel_bias_std, &c.init_gyro_scale_std,
+                        &c.init_accel_scale_std}) {
     if ((v->array() < 0.0).any()) root.fail(nullptr, "standard deviations and noise densities must not be negative");
   }
   return c;

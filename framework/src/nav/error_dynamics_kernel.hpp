@@ -134,18 +134,67 @@ inline void errorDynamicsLanes(const T* x, const ErrorModelContext& c, const Err
   tr[5] = x[o + 2];  // dV_U
 }
 
+// The sensor error states appended to eq. (2) (sensor_error_model.hpp, not in
+// the paper): x[9..11] gyro bias, x[12..14] accelerometer bias and, with
+// kScale, x[15..17] / x[18..20] their scale factors, all residuals of the
+// compensated samples. Adds their effect to the attitude and velocity rows
+// of eq. (3), exactly as SensorErrorResidual enters there (-C_b^n dw,
+// +C_b^n df), and writes their first-order Gauss-Markov derivatives.
+template <class T, bool kScale>
+inline void addSensorErrorLanes(const T* x, const ErrorModelContext& c, const SensorStateModel& m, T* out) {
+  T g[3], a[3];
+  for (int i = 0; i < 3; ++i) {
+    g[i] = x[9 + i];
+    a[i] = x[12 + i];
+    if constexpr (kScale) {
+      g[i] += x[15 + i] * c.w_ib_b(i);
+      a[i] += x[18 + i] * c.f_b(i);
+    }
+  }
+  const Eigen::Matrix3d& C = c.c_bn;
+  for (int r = 0; r < 3; ++r) {
+    out[r] -= (C(r, 0) * g[0] + C(r, 1) * g[1]) + C(r, 2) * g[2];
+    out[3 + r] += (C(r, 0) * a[0] + C(r, 1) * a[1]) + C(r, 2) * a[2];
+  }
+  for (int i = 0; i < 3; ++i) {
+    out[9 + i] = -m.gyro_bias_rate * x[9 + i];
+    out[12 + i] = -m.accel_bias_rate * x[12 + i];
+    if constexpr (kScale) {
+      out[15 + i] = -m.gyro_scale_rate * x[15 + i];
+      out[18 + i] = -m.accel_scale_rate * x[18 + i];
+    }
+  }
+}
+
+// f(X) of a kDim-state error model: 6 (eq. 24), 9 (eq. 2), 15 (with the
+// biases) or 21 (with the biases and scale factors).
+template <class T, int kDim>
+inline void dynamicsLanes(const T* x, const ErrorModelContext& c, const ErrorModelNominal& n,
+                          const SensorStateModel& m, T* out) {
+  static_assert(kDim == 6 || kDim == 9 || kDim == 15 || kDim == 21);
+  errorDynamicsLanes<T, (kDim > 6)>(x, c, n, out);
+  if constexpr (kDim > 9) addSensorErrorLanes<T, (kDim == 21)>(x, c, m, out);
+}
+
 // Heun step of eq. (6) over dt, context ctx0/n0 at the start of the interval
 // and ctx1/n1 at its end.
+template <class T, int kDim>
+inline void heunLanes(const T* x, const ErrorModelContext& ctx0, const ErrorModelNominal& n0,
+                      const ErrorModelContext& ctx1, const ErrorModelNominal& n1, const SensorStateModel& m,
+                      double dt, T* out) {
+  T k1[kDim], x1[kDim], k2[kDim];
+  dynamicsLanes<T, kDim>(x, ctx0, n0, m, k1);
+  for (int i = 0; i < kDim; ++i) x1[i] = x[i] + dt * k1[i];
+  dynamicsLanes<T, kDim>(x1, ctx1, n1, m, k2);
+  const double half_dt = 0.5 * dt;
+  for (int i = 0; i < kDim; ++i) out[i] = x[i] + half_dt * (k1[i] + k2[i]);
+}
+
+// The 9- and 6-state steps (no sensor states).
 template <class T, bool kAttitude>
 inline void errorHeunLanes(const T* x, const ErrorModelContext& ctx0, const ErrorModelNominal& n0,
                            const ErrorModelContext& ctx1, const ErrorModelNominal& n1, double dt, T* out) {
-  constexpr int kDim = kAttitude ? 9 : 6;
-  T k1[kDim], x1[kDim], k2[kDim];
-  errorDynamicsLanes<T, kAttitude>(x, ctx0, n0, k1);
-  for (int i = 0; i < kDim; ++i) x1[i] = x[i] + dt * k1[i];
-  errorDynamicsLanes<T, kAttitude>(x1, ctx1, n1, k2);
-  const double half_dt = 0.5 * dt;
-  for (int i = 0; i < kDim; ++i) out[i] = x[i] + half_dt * (k1[i] + k2[i]);
+  heunLanes<T, kAttitude ? 9 : 6>(x, ctx0, n0, ctx1, n1, SensorStateModel{}, dt, out);
 }
 
 }  // namespace imanav::nav::kernel

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 
 #include "imanav/nav/attitude.hpp"
 #include "imanav/nav/earth.hpp"
@@ -169,10 +170,9 @@ namespace {
 
 // Eq. (6) for the columns of X (kDim x count, column-major) four at a time,
 // one per lane of a Quad, then two in a Pair, then a last one alone.
-template <bool kAttitude>
+template <int kDim>
 void heunPoints(const double* X, Eigen::Index count, const ErrorModelContext& ctx0, const ErrorModelContext& ctx1,
-                double dt, double* Y) {
-  constexpr int kDim = kAttitude ? 9 : 6;
+                const SensorStateModel& m, double dt, double* Y) {
   NominalState scratch0, scratch1;
   const NominalState& n0 = nominalState(ctx0, scratch0);
   const NominalState& n1 = nominalState(ctx1, scratch1);
@@ -186,7 +186,7 @@ void heunPoints(const double* X, Eigen::Index count, const ErrorModelContext& ct
       for (int j = 0; j < kL; ++j) in[j] = X[(k + j) * kDim + i];
       std::memcpy(&x[i], in, sizeof(V));
     }
-    kernel::errorHeunLanes<V, kAttitude>(x, ctx0, n0, ctx1, n1, dt, y);
+    kernel::heunLanes<V, kDim>(x, ctx0, n0, ctx1, n1, m, dt, y);
     for (int i = 0; i < kDim; ++i)
       for (int j = 0; j < kL; ++j) Y[(k + j) * kDim + i] = y[i][j];
   };
@@ -196,19 +196,19 @@ void heunPoints(const double* X, Eigen::Index count, const ErrorModelContext& ct
     lanes(kernel::Pair{}, k);
     k += 2;
   }
-  if (k < count) kernel::errorHeunLanes<double, kAttitude>(X + k * kDim, ctx0, n0, ctx1, n1, dt, Y + k * kDim);
+  if (k < count) kernel::heunLanes<double, kDim>(X + k * kDim, ctx0, n0, ctx1, n1, m, dt, Y + k * kDim);
 }
 
 }  // namespace
 
 void errorPropagateHeunPoints(const double* X, Eigen::Index count, const ErrorModelContext& ctx0,
                               const ErrorModelContext& ctx1, double dt, double* Y) {
-  heunPoints<true>(X, count, ctx0, ctx1, dt, Y);
+  heunPoints<9>(X, count, ctx0, ctx1, SensorStateModel{}, dt, Y);
 }
 
 void errorPropagateHeun6Points(const double* X, Eigen::Index count, const ErrorModelContext& ctx0,
                                const ErrorModelContext& ctx1, double dt, double* Y) {
-  heunPoints<false>(X, count, ctx0, ctx1, dt, Y);
+  heunPoints<6>(X, count, ctx0, ctx1, SensorStateModel{}, dt, Y);
 }
 
 Matrix6d errorTransition6(const Vector6d& x, const ErrorModelContext& ctx0, const ErrorModelContext& ctx1,
@@ -216,6 +216,77 @@ Matrix6d errorTransition6(const Vector6d& x, const ErrorModelContext& ctx0, cons
   const Matrix6d f0 = errorJacobian6(x, ctx0);
   const Matrix6d f1 = errorJacobian6(x + dt * errorDynamics6(x, ctx0), ctx1);
   return Matrix6d::Identity() + 0.5 * dt * (f0 + f1 + dt * f1 * f0);
+}
+
+namespace {
+
+void checkSensorDim(Eigen::Index n) {
+  if (n != 15 && n != 21) throw std::invalid_argument("sensor error model: 15 or 21 states");
+}
+
+}  // namespace
+
+ErrorStateVector sensorErrorDynamics(const ErrorStateVector& x, const ErrorModelContext& c,
+                                     const SensorStateModel& m) {
+  checkSensorDim(x.size());
+  NominalState scratch;
+  const NominalState& n = nominalState(c, scratch);
+  ErrorStateVector out(x.size());
+  if (x.size() == 15) {
+    kernel::dynamicsLanes<double, 15>(x.data(), c, n, m, out.data());
+  } else {
+    kernel::dynamicsLanes<double, 21>(x.data(), c, n, m, out.data());
+  }
+  return out;
+}
+
+ErrorStateMatrix sensorErrorJacobian(const ErrorStateVector& x, const ErrorModelContext& c,
+                                     const SensorStateModel& m) {
+  checkSensorDim(x.size());
+  const Eigen::Index dim = x.size();
+  ErrorStateMatrix F = ErrorStateMatrix::Zero(dim, dim);
+  F.topLeftCorner<9, 9>() = errorJacobian(x.head<9>(), c);
+  const Eigen::Matrix3d& C = c.c_bn;
+  F.block<3, 3>(0, 9) = -C;   // attitude rate: -C_b^n dw
+  F.block<3, 3>(3, 12) = C;   // velocity rate: +C_b^n df
+  F.block<3, 3>(9, 9).diagonal().setConstant(-m.gyro_bias_rate);
+  F.block<3, 3>(12, 12).diagonal().setConstant(-m.accel_bias_rate);
+  if (dim == 21) {
+    F.block<3, 3>(0, 15) = -C * c.w_ib_b.asDiagonal();
+    F.block<3, 3>(3, 18) = C * c.f_b.asDiagonal();
+    F.block<3, 3>(15, 15).diagonal().setConstant(-m.gyro_scale_rate);
+    F.block<3, 3>(18, 18).diagonal().setConstant(-m.accel_scale_rate);
+  }
+  return F;
+}
+
+ErrorStateVector sensorErrorPropagateHeun(const ErrorStateVector& x, const ErrorModelContext& ctx0,
+                                          const ErrorModelContext& ctx1, const SensorStateModel& m, double dt) {
+  checkSensorDim(x.size());
+  ErrorStateVector out(x.size());
+  sensorErrorPropagateHeunPoints(x.data(), static_cast<int>(x.size()), 1, ctx0, ctx1, m, dt, out.data());
+  return out;
+}
+
+ErrorStateMatrix sensorErrorTransition(const ErrorStateVector& x, const ErrorModelContext& ctx0,
+                                       const ErrorModelContext& ctx1, const SensorStateModel& m, double dt) {
+  const ErrorStateMatrix f0 = sensorErrorJacobian(x, ctx0, m);
+  const ErrorStateVector x1 = x + dt * sensorErrorDynamics(x, ctx0, m);
+  const ErrorStateMatrix f1 = sensorErrorJacobian(x1, ctx1, m);
+  ErrorStateMatrix phi = ErrorStateMatrix::Identity(x.size(), x.size());
+  phi += 0.5 * dt * (f0 + f1 + dt * f1 * f0);
+  return phi;
+}
+
+void sensorErrorPropagateHeunPoints(const double* X, int dim, Eigen::Index count, const ErrorModelContext& ctx0,
+                                    const ErrorModelContext& ctx1, const SensorStateModel& m, double dt,
+                                    double* Y) {
+  checkSensorDim(dim);
+  if (dim == 15) {
+    heunPoints<15>(X, count, ctx0, ctx1, m, dt, Y);
+  } else {
+    heunPoints<21>(X, count, ctx0, ctx1, m, dt, Y);
+  }
 }
 
 Vector9d measurementDiagonalLocal(double lat, double height) {

@@ -3,6 +3,8 @@
 #include <memory>
 #include <string>
 
+#include <spdlog/fmt/fmt.h>
+
 #include "imanav/base/config_error.hpp"
 
 namespace imanav::nodes {
@@ -33,6 +35,83 @@ void declareGnssParams(ParamSchema& s) {
 void declareCommonParams(ParamSchema& s) {
   declareEstimatorParams(s);
   declareGnssParams(s);
+}
+
+void declareErrorStateParams(ParamSchema& s) {
+  const fusion::SensorStateConfig d;
+  s.text("error_states").def(std::string("biases")).oneOf({"navigation", "biases", "biases_scales"})
+      .help("error state: navigation = the paper's 9 states (biases folded into Q over bias_window), "
+            "biases = 15 (+ gyro and accelerometer Gauss-Markov biases, tau from the noise model), "
+            "biases_scales = 21 (+ scale factors, KF-GINS' state); configs/paper use navigation");
+  s.real("initial_gyro_bias_sigma").si("rad/s").def(d.initial_gyro_bias_sigma).in(0, 1.0)
+      .help("1 sigma of the gyro bias left after calibration and alignment (e.g. \"100 deg/h\")");
+  s.real("initial_accel_bias_sigma").si("m/s^2").def(d.initial_accel_bias_sigma).in(0, 10.0)
+      .help("1 sigma of the accelerometer bias (e.g. \"10 mg\", \"25000 mGal\")");
+  s.real("initial_gyro_scale_sigma").si("1").def(d.initial_gyro_scale_sigma).in(0, 0.5)
+      .help("biases_scales: 1 sigma of the gyro scale factors (e.g. \"1000 ppm\")");
+  s.real("initial_accel_scale_sigma").si("1").def(d.initial_accel_scale_sigma).in(0, 0.5)
+      .help("biases_scales: 1 sigma of the accelerometer scale factors");
+  s.real("gyro_scale_sigma").si("1").def(d.scale_noise.gyro_sigma).in(0, 0.5)
+      .help("biases_scales: Gauss-Markov sigma of the gyro scale factors (tau: the gyro bias's)");
+  s.real("accel_scale_sigma").si("1").def(d.scale_noise.accel_sigma).in(0, 0.5)
+      .help("biases_scales: Gauss-Markov sigma of the accelerometer scale factors");
+  s.reals("lever_arm").si("m").in(-100, 100).help("IMU to GNSS antenna in body_frame [m]; unset: zero");
+  s.text("body_frame").def(std::string("rfu")).oneOf({"rfu", "frd"})
+      .help("frame of lever_arm: rfu (right, forward, up: the framework's) or frd (forward, right, down: KF-GINS)");
+}
+
+void applyErrorStateParams(const ParamSet& p, fusion::GnssInsConfig& g) {
+  const std::string& e = p.text("error_states");
+  g.sensors.states = e == "navigation" ? fusion::SensorStates::kNone
+                     : e == "biases"   ? fusion::SensorStates::kBiases
+                                       : fusion::SensorStates::kBiasesAndScales;
+  g.sensors.initial_gyro_bias_sigma = p.real("initial_gyro_bias_sigma");
+  g.sensors.initial_accel_bias_sigma = p.real("initial_accel_bias_sigma");
+  g.sensors.initial_gyro_scale_sigma = p.real("initial_gyro_scale_sigma");
+  g.sensors.initial_accel_scale_sigma = p.real("initial_accel_scale_sigma");
+  g.sensors.scale_noise.gyro_sigma = p.real("gyro_scale_sigma");
+  g.sensors.scale_noise.accel_sigma = p.real("accel_scale_sigma");
+  if (p.has("lever_arm")) {
+    const auto& v = threeValues(p, "lever_arm", "write [x, y, z] in body_frame");
+    g.lever_arm = p.text("body_frame") == "frd" ? Eigen::Vector3d(v[1], v[0], -v[2])  // F R D -> R F U
+                                                : Eigen::Vector3d(v[0], v[1], v[2]);
+  }
+}
+
+namespace {
+
+constexpr double kDegPerHour = 180.0 / 3.14159265358979323846 * 3600.0;  // rad/s -> deg/h
+constexpr double kMg = 1000.0 / 9.80665;                                // m/s^2 -> mg
+
+std::string triad(const Eigen::Vector3d& v, double to_unit, const char* unit) {
+  return fmt::format("[{:.3g}, {:.3g}, {:.3g}] {}", v.x() * to_unit, v.y() * to_unit, v.z() * to_unit, unit);
+}
+
+}  // namespace
+
+std::string describeErrorState(const fusion::GnssInsConfig& g) {
+  const fusion::SensorStateConfig& s = g.sensors;
+  const int n = g.estimate_attitude ? 9 + fusion::sensorStateCount(s.states) : 6;
+  std::string out = fmt::format("error state: {} ({} states)", fusion::toString(s.states), n);
+  if (s.states != fusion::SensorStates::kNone) {
+    out += fmt::format(", initial bias sigma {:.3g} deg/h, {:.3g} mg", s.initial_gyro_bias_sigma * kDegPerHour,
+                       s.initial_accel_bias_sigma * kMg);
+  }
+  if (s.states == fusion::SensorStates::kBiasesAndScales) {
+    out += fmt::format(", scale sigma {:.3g} / {:.3g} ppm", s.initial_gyro_scale_sigma * 1e6,
+                       s.initial_accel_scale_sigma * 1e6);
+  }
+  out += g.lever_arm.isZero() ? std::string(", no lever arm") : ", lever arm (R F U) " + triad(g.lever_arm, 1.0, "m");
+  return out;
+}
+
+std::string describeSensorCorrection(const fusion::SensorCorrection& c) {
+  std::string out = "sensor errors removed at the end: gyro bias " + triad(c.gyro_bias, kDegPerHour, "deg/h") +
+                    ", accelerometer bias " + triad(c.accel_bias, kMg, "mg");
+  if (!c.gyro_scale.isZero() || !c.accel_scale.isZero()) {
+    out += ", gyro scale " + triad(c.gyro_scale, 1e6, "ppm") + ", accelerometer scale " + triad(c.accel_scale, 1e6, "ppm");
+  }
+  return out;
 }
 
 void declareFaultParams(ParamSchema& s) {

@@ -13,18 +13,21 @@ namespace imanav::nodes {
 namespace {
 
 const std::vector<double>& triple(const ParamSet& p, const std::string& name) {
-  const std::vector<double>& v = p.reals(name);
-  if (v.size() != 3) {
-    throw ConfigError(p.where(name), "parameter '" + name + "' needs 3 values, got " + std::to_string(v.size()),
-                      name == "initial_attitude" || name == "initial_attitude_sigma" ? "write [roll, pitch, yaw]"
+  return threeValues(p, name,
+                     name == "initial_attitude" || name == "initial_attitude_sigma" ? "write [roll, pitch, yaw]"
                                                                                       : "write [x, y, z] in nav_frame");
-  }
-  return v;
 }
 
 bool ned(const ParamSet& p) { return p.text("nav_frame") == "ned"; }
 
 }  // namespace
+
+const std::vector<double>& threeValues(const ParamSet& p, const std::string& name, const std::string& hint) {
+  const std::vector<double>& v = p.reals(name);
+  if (v.size() != 3)
+    throw ConfigError(p.where(name), "parameter '" + name + "' needs 3 values, got " + std::to_string(v.size()), hint);
+  return v;
+}
 
 void declareInitialStateParams(ParamSchema& s) {
   constexpr double kHalfPi = std::numbers::pi / 2;

@@ -6,7 +6,7 @@
 
 namespace imanav::filters {
 
-inline constexpr int kMaxState = 15;
+inline constexpr int kMaxState = 21;  // the 21-state GNSS/INS (nav/error_model.hpp)
 inline constexpr int kMaxMeas = 9;
 
 using StateVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxState, 1>;

@@ -1,8 +1,9 @@
 #pragma once
 // filters::ProcessModel adapter of the navigation error model: 9 states,
-// eqs. (2)-(3) discretised by Heun's method (eq. 6), or the 6-state reduction
-// of eqs. (24)-(25). The nominal trajectory (start and end of the step) is set
-// before every predict().
+// eqs. (2)-(3) discretised by Heun's method (eq. 6), the 6-state reduction
+// of eqs. (24)-(25), or the 9 states with the sensor error states (15: biases,
+// 21: biases and scale factors; nav/error_model.hpp). The nominal trajectory
+// (start and end of the step) is set before every predict().
 #include "imanav/filters/models.hpp"
 #include "imanav/nav/error_model.hpp"
 #include "imanav/nav/types.hpp"
@@ -11,8 +12,9 @@ namespace imanav::fusion {
 
 class ErrorProcessModel final : public filters::ProcessModel {
  public:
-  // dim: 9 (eq. 2) or 6 (eq. 24). Throws std::invalid_argument otherwise.
-  explicit ErrorProcessModel(int dim);
+  // dim: 9 (eq. 2), 6 (eq. 24), 15 or 21 (with sensor states of `sensors`).
+  // Throws std::invalid_argument otherwise.
+  explicit ErrorProcessModel(int dim, const nav::SensorStateModel& sensors = {});
 
   void setContext(const nav::ErrorModelContext& start, const nav::ErrorModelContext& end);
 
@@ -27,6 +29,7 @@ class ErrorProcessModel final : public filters::ProcessModel {
 
  private:
   int dim_;
+  nav::SensorStateModel sensors_;
   nav::ErrorModelContext start_;
   nav::ErrorModelContext end_;
 };

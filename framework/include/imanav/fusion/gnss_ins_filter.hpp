@@ -1,9 +1,14 @@
 #pragma once
 // Loosely coupled GNSS/INS error-state filter: 9 states (eq. 2, process
-// eq. 3) or 6 states without attitude (eqs. 24-25), GNSS velocity + position
-// measurement (eq. 26):
+// eq. 3), 6 states without attitude (eqs. 24-25), or the 9 with the sensor
+// error states (15: gyro and accelerometer biases; 21: and their scale
+// factors; nav/error_model.hpp), GNSS velocity + position measurement (eq. 26):
 //   Z = [V_nom - V_gps, (L_nom - L_gps)(R_M+h), (lambda_nom - lambda_gps)(R_N+h)cos L, h_nom - h_gps]
 //   H = [0 | diag(1,1,1,R_M+h,(R_N+h)cos L,1)]  (attitude columns only with 9 states)
+// about the antenna: with a lever arm l (body frame) the nominal is moved by
+// C_b^n l (position) and C_b^n (w_ib^b x l) (velocity), and H gains the
+// attitude columns [(C_b^n l) x] (position) and [(C_b^n (w x l)) x]
+// (velocity) and, with sensor states, the gyro columns -C_b^n [l x] (diag w).
 // with the chi-square innovation gate of GnssGate before the update. Used as the
 // joint filter of layer 3 and, with 9 states, as the GPS-aided single-IMU and
 // virtual-IMU baselines. Closed loop: clearError() after feeding the error back.
@@ -20,8 +25,36 @@
 
 namespace imanav::fusion {
 
+// Which sensor error states follow the 9 navigation states.
+enum class SensorStates { kNone, kBiases, kBiasesAndScales };
+const char* toString(SensorStates s);
+int sensorStateCount(SensorStates s);
+
+// The sensor error states' model and initial uncertainty (isotropic, 1 sigma).
+struct SensorStateConfig {
+  SensorStates states = SensorStates::kNone;
+  nav::SensorStateModel model;                    // correlation rates (from the IMU noise model)
+  double initial_gyro_bias_sigma = 4.8481e-4;     // rad/s (100 deg/h)
+  double initial_accel_bias_sigma = 0.0980665;    // m/s^2 (10 mg)
+  double initial_gyro_scale_sigma = 1e-3;         // 1 (1000 ppm)
+  double initial_accel_scale_sigma = 1e-3;        // 1 (1000 ppm)
+  ScaleFactorNoise scale_noise{1e-3, 1e-3};       // Gauss-Markov sigmas of the scale states
+};
+
+// The estimated sensor errors, removed from every sample:
+//   compensated = (raw - bias) / (1 + scale), per axis.
+struct SensorCorrection {
+  Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero();    // rad/s
+  Eigen::Vector3d accel_bias = Eigen::Vector3d::Zero();   // m/s^2
+  Eigen::Vector3d gyro_scale = Eigen::Vector3d::Zero();   // 1
+  Eigen::Vector3d accel_scale = Eigen::Vector3d::Zero();  // 1
+  nav::ImuMeasurement apply(const nav::ImuMeasurement& raw) const;
+};
+
 struct GnssInsConfig {
   bool estimate_attitude = true;  // 9 states (eq. 2) | 6 states (eq. 24)
+  SensorStateConfig sensors;      // with attitude only: 15 or 21 states
+  Eigen::Vector3d lever_arm = Eigen::Vector3d::Zero();  // IMU to GNSS antenna, body frame (R F U) [m]
   ProcessNoise noise;
   // 6 states only: the unestimated attitude error drives the velocity error
   // through -phi x f (eq. 3); it is folded into the velocity PSD as
@@ -57,7 +90,7 @@ class GnssInsFilter {
   const GnssInsConfig& config() const { return config_; }
   int dim() const { return dim_; }
 
-  // X(0) = 0, P(0) from the config at llh (eq. 8).
+  // X(0) = 0, P(0) from the config at llh (eq. 8); the sensor states' from config().sensors.
   filters::FilterStatus reset(const Eigen::Vector3d& llh);
   // X(0) = 0, P(0) from the given 1-sigma uncertainty at llh.
   filters::FilterStatus reset(const Eigen::Vector3d& llh, const InitialUncertainty& sigma);
@@ -66,10 +99,16 @@ class GnssInsFilter {
 
   // eq. (26) update about `nominal` (the solution the error refers to), at
   // its epoch: a fix stamped before it is carried to it (fixAtEpoch).
-  GnssDecision update(const nav::NavState& nominal, const nav::GnssMeasurement& fix);
+  // w_ib_b: the compensated angular rate there (the lever arm's velocity).
+  GnssDecision update(const nav::NavState& nominal, const nav::GnssMeasurement& fix,
+                      const Eigen::Vector3d& w_ib_b = Eigen::Vector3d::Zero());
 
   // Error estimate as 9 states (attitude zero with 6 states).
   Vector9d error() const;
+  // The sensor states' estimate (zero without them), to be added to the
+  // SensorCorrection in use before clearError().
+  SensorCorrection sensorError() const;
+  int sensorStates() const { return dim_ > 9 ? dim_ - 9 : 0; }
   filters::StateMatrix covariance() const { return filter_->covariance(); }
   // Covariance expanded to the 9-state layout (attitude rows zero with 6 states).
   Matrix9d covariance9() const;
@@ -79,7 +118,8 @@ class GnssInsFilter {
   const GnssGate& gate() const { return gate_; }
 
  private:
-  GnssDecision updateAtEpoch(const nav::NavState& nominal, const nav::GnssMeasurement& fix);
+  GnssDecision updateAtEpoch(const nav::NavState& nominal, const nav::GnssMeasurement& fix,
+                             const Eigen::Vector3d& w_ib_b);
   void boundAttitude(const filters::StateMatrix& before, filters::StateMatrix& raised) const;
 
   GnssInsConfig config_;

@@ -1,8 +1,9 @@
 #pragma once
 // Baseline: GPS-aided single IMU, the standard loosely coupled closed-loop
 // error-state GNSS/INS (9 states eq. 2, process eq. 3, GNSS velocity and
-// position measurement as eq. 26 with the attitude columns). After every
-// accepted fix the error is fed back into the mechanization and zeroed.
+// position measurement as eq. 26 with the attitude columns; with sensor
+// states 15 or 21, GnssInsFilter). After every accepted fix the error is fed
+// back into the mechanization and the sensor correction, and zeroed.
 #include <memory>
 #include <optional>
 
@@ -18,8 +19,8 @@ namespace imanav::fusion {
 struct SingleImuConfig {
   nav::ImuNoiseModel imu_noise;  // of this IMU (Q derived from it)
   double noise_scale = 1.0;      // variance scale of imu_noise for Q (1/N for a mean of N IMUs)
-  double bias_window = 10.0;     // s (process_noise.hpp)
-  GnssInsConfig filter;          // noise filled in by the engine
+  double bias_window = 10.0;     // s (process_noise.hpp; without sensor states only)
+  GnssInsConfig filter;          // noise (and the sensor states' rates) filled in by the engine
   FilterFactory filter_factory;  // must be set
   std::optional<nav::ImuDeterministicErrors> calibration;  // unset: data already calibrated
   // Set: without initialize(), the engine aligns itself from its samples and
@@ -44,6 +45,9 @@ class SingleImuEngine {
   const nav::NavState& solution() const { return strapdown_.state(); }
   const GnssInsFilter& filter() const { return filter_; }
   const GnssDecision& lastGnssDecision() const { return last_gnss_; }
+  // The sensor errors removed from every sample (alignment gyro bias, then
+  // the sensor states' estimates).
+  const SensorCorrection& sensorCorrection() const { return correction_; }
 
  private:
   void processGnss(const nav::GnssMeasurement& fix);
@@ -55,7 +59,8 @@ class SingleImuEngine {
   std::optional<nav::InitialAlignment> aligner_;
   std::optional<nav::AlignmentResult> aligned_;
   nav::ImuMeasurement last_sample_;     // calibrated, for priming after the alignment
-  Eigen::Vector3d gyro_bias_ = Eigen::Vector3d::Zero();  // from the alignment, removed from every sample
+  SensorCorrection correction_;         // removed from every calibrated sample
+  Eigen::Vector3d last_rate_ = Eigen::Vector3d::Zero();  // compensated, of the last epoch
   GnssInsFilter filter_;
   nav::NavState prev_;
   GnssDecision last_gnss_;

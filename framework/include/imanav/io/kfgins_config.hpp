@@ -36,6 +36,12 @@ struct KfGinsConfig {
   Eigen::Vector3d gsstd = Eigen::Vector3d::Zero();   // 1
   Eigen::Vector3d asstd = Eigen::Vector3d::Zero();   // 1
   double corrtime_s = 3600.0;
+  // initbgstd, initbastd, initsgstd, initsastd: P(0) of the sensor states
+  // (KF-GINS: the imunoise values when absent).
+  Eigen::Vector3d init_gyro_bias_std = Eigen::Vector3d::Zero();    // rad/s
+  Eigen::Vector3d init_accel_bias_std = Eigen::Vector3d::Zero();   // m/s^2
+  Eigen::Vector3d init_gyro_scale_std = Eigen::Vector3d::Zero();   // 1
+  Eigen::Vector3d init_accel_scale_std = Eigen::Vector3d::Zero();  // 1
   Eigen::Vector3d antenna_lever_frd = Eigen::Vector3d::Zero();  // m
 };
 

@@ -108,6 +108,41 @@ void errorPropagateHeunPoints(const double* X, Eigen::Index count, const ErrorMo
 void errorPropagateHeun6Points(const double* X, Eigen::Index count, const ErrorModelContext& ctx0,
                                const ErrorModelContext& ctx1, double dt, double* Y);
 
+// Sensor error states appended to the 9 of eq. (2) (not in the paper, which
+// assumes an exact calibration; docs/fusion.md "Sensor error states"):
+//   X[9..11]  gyro bias residual [rad/s]     X[12..14] accelerometer bias residual [m/s^2]
+//   X[15..17] gyro scale residual [1]        X[18..20] accelerometer scale residual [1]
+// (15 states: the biases; 21: biases and scale factors, KF-GINS' state).
+// A residual is the error left in the compensated sample (compensated minus
+// true: dw = b_g + diag(w) s_g); each is a first-order Gauss-Markov process
+// dx/dt = -x / tau + w, rate = 1 / tau (0: a random constant or walk).
+struct SensorStateModel {
+  double gyro_bias_rate = 0.0, accel_bias_rate = 0.0;    // 1/s
+  double gyro_scale_rate = 0.0, accel_scale_rate = 0.0;  // 1/s
+};
+
+inline constexpr int kMaxErrorStates = 21;
+using ErrorStateVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxErrorStates, 1>;
+using ErrorStateMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxErrorStates, kMaxErrorStates>;
+
+// dX/dt of the 15- or 21-state model (x.size()): eq. (3) with the sensor
+// residuals of X in place of SensorErrorResidual's (both are added).
+ErrorStateVector sensorErrorDynamics(const ErrorStateVector& x, const ErrorModelContext& ctx,
+                                     const SensorStateModel& model);
+// Its analytic Jacobian at x.
+ErrorStateMatrix sensorErrorJacobian(const ErrorStateVector& x, const ErrorModelContext& ctx,
+                                     const SensorStateModel& model);
+// Heun step (eq. 6) of the 15- or 21-state model.
+ErrorStateVector sensorErrorPropagateHeun(const ErrorStateVector& x, const ErrorModelContext& ctx0,
+                                          const ErrorModelContext& ctx1, const SensorStateModel& model, double dt);
+// Its transition matrix at x.
+ErrorStateMatrix sensorErrorTransition(const ErrorStateVector& x, const ErrorModelContext& ctx0,
+                                       const ErrorModelContext& ctx1, const SensorStateModel& model, double dt);
+// The Heun step for count states of dim (15 or 21) rows, as errorPropagateHeunPoints.
+void sensorErrorPropagateHeunPoints(const double* X, int dim, Eigen::Index count, const ErrorModelContext& ctx0,
+                                    const ErrorModelContext& ctx1, const SensorStateModel& model, double dt,
+                                    double* Y);
+
 // Measurement matrix of eq. (7): diag(1,1,1,1,1,1, R_M, R_N cos L, 1). The
 // paper writes R_M, R_N; the exact metric is R_M + h, R_N + h, used when a
 // height is given (height = 0 reproduces the paper's matrix).

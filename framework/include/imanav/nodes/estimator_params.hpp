@@ -1,4 +1,6 @@
 #pragma once
+#include <string>
+
 // Node SDK: the parameters every estimator node shares, declared once (the
 // schema drives validation, `imanav plugins` and docs/plugins.md) and read
 // into the fusion library's configuration types.
@@ -7,6 +9,7 @@
 #include "imanav/fusion/gnss_ins_filter.hpp"
 #include "imanav/runtime/node.hpp"
 #include "imanav/runtime/params.hpp"
+#include "imanav/nodes/initial_state_params.hpp"
 
 namespace imanav::nodes {
 
@@ -16,6 +19,16 @@ void declareEstimatorParams(ParamSchema& s);
 void declareGnssParams(ParamSchema& s);
 // Both of the above.
 void declareCommonParams(ParamSchema& s);
+// The GNSS/INS error state of the inertial baselines (docs/fusion.md,
+// "Sensor error states"): error_states (navigation | biases | biases_scales),
+// the sensor states' initial sigmas and scale-factor sigmas, and the GNSS
+// antenna lever_arm in body_frame (rfu | frd).
+void declareErrorStateParams(ParamSchema& s);
+void applyErrorStateParams(const ParamSet& p, fusion::GnssInsConfig& g);
+// One line for the log at start: the error state, its sigmas and the lever arm.
+std::string describeErrorState(const fusion::GnssInsConfig& g);
+// One line for the log at finish: the sensor errors removed from the samples.
+std::string describeSensorCorrection(const fusion::SensorCorrection& c);
 // Faulty-IMU detection (fault_detector.hpp): ima_compensation and three_layer.
 void declareFaultParams(ParamSchema& s);
 

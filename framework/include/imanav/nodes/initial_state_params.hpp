@@ -10,6 +10,7 @@
 // Unit strings are converted once here, e.g. [0.5 deg, -1 deg, 30 deg].
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -46,6 +47,8 @@ Initialization initialization(const NodeContext& ctx, const fusion::GnssInsConfi
 // choice (an alignment that never completed, an init input that sent nothing).
 void requireInitialized(bool initialized, const Initialization& how, const char* plugin, const std::string& id);
 
+// A list parameter of exactly 3 values (ConfigError at it with the hint otherwise).
+const std::vector<double>& threeValues(const ParamSet& p, const std::string& name, const std::string& hint);
 // Euler angles from a [roll, pitch, yaw] parameter.
 nav::EulerAngles eulerParam(const ParamSet& p, const std::string& name);
 // A 3-vector parameter given in nav_frame, as E N U (fallback when unset).

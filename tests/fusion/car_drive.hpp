@@ -1,0 +1,41 @@
+#pragma once
+// A simulated car drive as a real recording would give it: a 30 s static
+// start, a road-like course of accelerations and turns, an uncalibrated
+// industrial MEMS IMU (turn-on biases of hundreds of deg/h and milli-g, scale
+// errors of hundreds of ppm, white noise and Gauss-Markov bias drift) and
+// 4 Hz RTK-like fixes of the GNSS antenna (lever arm from the IMU), stamped
+// 3.7 ms after an IMU epoch.
+#include <cstdint>
+#include <vector>
+
+#include "imanav/nav/imu_error_model.hpp"
+#include "imanav/nav/imu_noise.hpp"
+#include "imanav/nav/types.hpp"
+
+namespace fusion_test {
+
+struct CarDriveOptions {
+  std::uint64_t seed = 1;
+  bool scale_errors = true;  // scale-factor errors besides the biases
+  Eigen::Vector3d lever_arm{0.3, 1.2, 1.1};  // IMU to antenna, R F U [m]
+};
+
+struct CarDrive {
+  std::vector<imanav::nav::TruthSample> truth;  // of the IMU, per epoch
+  std::vector<imanav::nav::ImuMeasurement> imu;  // raw, per epoch (imu[0] at truth[0])
+  std::vector<imanav::nav::GnssMeasurement> gnss;
+  imanav::nav::ImuDeterministicErrors errors;   // the true turn-on errors
+  imanav::nav::ImuNoiseModel noise;             // the simulated (and the filters') stochastic model
+  Eigen::Vector3d lever_arm = Eigen::Vector3d::Zero();
+  double static_s = 30.0;
+};
+
+CarDrive makeCarDrive(const CarDriveOptions& o);
+
+// Ten 15 s GNSS outages in the moving part, 15 s apart [s from the start].
+struct Window {
+  double start = 0.0, end = 0.0;
+};
+std::vector<Window> carDriveOutages();
+
+}  // namespace fusion_test
