@@ -47,7 +47,7 @@ imanav_library(fusion fusion PUBLIC imanav_nav imanav_filters Eigen3::Eigen)
 # estimator parameters, decision reporting, epoch joining.
 imanav_library(nodes nodes PUBLIC imanav_core imanav_fusion imanav_nav imanav_io)
 # Plugin conformance kit (docs/conformance.md): checks any plugin library.
-imanav_library(conformance conformance PUBLIC imanav_core imanav_filters PRIVATE imanav_nav)
+imanav_library(conformance conformance PUBLIC imanav_core imanav_filters PRIVATE imanav_nav imanav_fusion)
 # Off-line IMU-array calibration (docs/calibration.md): plain C++ on the navigation maths.
 imanav_library(calibration calibration PUBLIC imanav_nav Eigen3::Eigen PRIVATE imanav_io)
 

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "gnss_ins_check.hpp"
 #include "imanav/filters/chi_square.hpp"
 
 namespace imanav::conformance::detail {
@@ -87,6 +88,7 @@ std::vector<CheckLine> filterChecks(const PluginDescriptor& d, const ParamSet& p
   const filters::FilterFactory make = [&d, &params] { return d.create_filter(params); };
   const filters::ConformanceOptions fo = filterOptions(o);
   for (const auto& r : filters::runConformance(make, fo)) out.push_back(toLine(d, r, fo));
+  out.push_back(gnssInsCheck(d, make, o));
   return out;
 }
 
