@@ -44,16 +44,19 @@ class ThreeLayerNode final : public imanav::Node {
     if (p.has("local_bias_window")) c.local_bias_window = p.real("local_bias_window");
     if (p.has("joint_bias_window")) c.joint_bias_window = p.real("joint_bias_window");
     fn::applyGnssParams(p, c.joint);
+    fn::applyErrorStateParams(p, c.joint);
     c.fault = fn::faultConfig(p);
     c.local_filter = fn::filterFactory(ctx);
     c.joint_filter = fn::filterFactory(ctx);
     c.calibration = fn::loadArrayCalibration(ctx, n_);
     if (const char* why = c.validate(); why[0] != '\0') {
       throw ConfigError(ctx.location, "node '" + id_ + "': engine configuration rejected: " + why,
-                        "check imu_count, reference_imu and the fault parameters");
+                        "check imu_count, reference_imu, mode with error_states and the fault parameters");
     }
+    const std::string error_state = fn::describeErrorState(c.joint);
     engine_ = std::make_unique<fusion::ThreeLayerEngine>(std::move(c));
     log_->info("{} IMUs, {} interpretation, filter {}", n_, p.text("mode"), p.text("filter"));
+    log_->info("layer 3 {}", error_state);
   }
 
   void start() override {
@@ -96,6 +99,8 @@ class ThreeLayerNode final : public imanav::Node {
     log_->info("{} solutions, GNSS accepted {} rejected {}, reference IMU {}", seq_, engine_->gnssAccepted(),
                engine_->gnssRejected(), engine_->referenceImu());
     fn::logGnssCounts(*log_, engine_->jointLayer().filter().core().gate().stats());
+    if (engine_->jointLayer().filter().core().sensorStates() > 0)
+      log_->info("{}", fn::describeSensorCorrection(engine_->sensorCorrection()));
   }
 
  private:
@@ -180,6 +185,7 @@ imanav::PluginDescriptor describe() {
       .help("closed_loop: working interpretation with feedback; faithful: the paper read as printed, open loop (docs/paper-mapping.md)");
   fn::declareReferenceImuParam(s);
   fn::declareCommonParams(s);
+  fn::declareErrorStateParams(s);
   s.real("recentre_period").si("s").atLeast(0.01).help("closed loop: re-centre the IMUs at least this often; unset: preset (1 s)");
   s.real("local_bias_window").si("s").atLeast(0).help("bias window of the layer-1 Q (docs/fusion.md); unset: preset (1 s)");
   s.real("joint_bias_window").si("s").atLeast(0).help("bias window of the layer-3 Q; unset: preset (10 s)");

@@ -57,6 +57,13 @@ nav::ImuMeasurement SensorCorrection::apply(const nav::ImuMeasurement& raw) cons
   return m;
 }
 
+void SensorCorrection::absorb(const SensorCorrection& residual) {
+  gyro_bias += residual.gyro_bias;
+  accel_bias += residual.accel_bias;
+  gyro_scale += residual.gyro_scale;
+  accel_scale += residual.accel_scale;
+}
+
 GnssInsFilter::GnssInsFilter(const GnssInsConfig& config, std::unique_ptr<filters::Filter> filter)
     : config_(config),
       dim_(stateDim(config)),

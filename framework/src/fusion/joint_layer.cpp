@@ -12,7 +12,14 @@ GnssInsConfig withNoise(const JointLayerConfig& c) {
   if (c.imu_count < 1 || c.imu_count > kMaxImus) throw std::invalid_argument("JointLayer: imu_count must be in [1, 64]");
   if (!(c.recentre_period > 0.0)) throw std::invalid_argument("JointLayer: recentre_period must be > 0");
   GnssInsConfig g = c.filter;
-  g.noise = processNoiseFrom(c.imu_noise, c.bias_window, 1.0 / c.imu_count);  // the mean of S + 1 IMUs
+  if (g.sensors.states == SensorStates::kNone) {
+    g.noise = processNoiseFrom(c.imu_noise, c.bias_window, 1.0 / c.imu_count);  // the mean of S + 1 IMUs
+  } else {
+    if (!g.estimate_attitude) throw std::invalid_argument("JointLayer: sensor error states need the 9-state joint filter");
+    if (!c.closed_loop) throw std::invalid_argument("JointLayer: sensor error states need the closed loop");
+    g.noise = processNoiseWithSensorStates(c.imu_noise, g.sensors.scale_noise, 1.0 / c.imu_count);
+    g.sensors.model = sensorStateModel(c.imu_noise);
+  }
   return g;
 }
 
@@ -51,11 +58,12 @@ filters::FilterStatus JointLayer::predict(const nav::NavState& y_star_ima, const
   const filters::FilterStatus s =
       filter_.predict(errorContext(prev_nominal_, mean_sample), errorContext(y_star_ima, mean_sample), dt);  // eq. (25)
   prev_nominal_ = y_star_ima;
+  last_rate_ = mean_sample.gyro;
   return s;
 }
 
 GnssDecision JointLayer::update(const nav::NavState& y_star_ima, const nav::GnssMeasurement& fix) {
-  const GnssDecision d = filter_.update(y_star_ima, fix);  // eq. (26)
+  const GnssDecision d = filter_.update(y_star_ima, fix, last_rate_);  // eq. (26)
   if (d.verdict == GnssVerdict::kAccepted) {
     ++accepted_;
   } else {

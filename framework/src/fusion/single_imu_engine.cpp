@@ -106,13 +106,7 @@ void SingleImuEngine::processGnss(const nav::GnssMeasurement& fix) {
   // Closed loop: feed the error back and zero it.
   const Vector9d x = filter_.error();
   strapdown_.applyCorrection(x.head<3>(), x.segment<3>(3), x.tail<3>());
-  if (filter_.sensorStates() > 0) {
-    const SensorCorrection e = filter_.sensorError();
-    correction_.gyro_bias += e.gyro_bias;
-    correction_.accel_bias += e.accel_bias;
-    correction_.gyro_scale += e.gyro_scale;
-    correction_.accel_scale += e.accel_scale;
-  }
+  if (filter_.sensorStates() > 0) correction_.absorb(filter_.sensorError());
   filter_.clearError();
 }
 

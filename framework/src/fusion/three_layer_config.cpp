@@ -14,6 +14,8 @@ const char* ThreeLayerConfig::validate() const {
   if (!local_filter || !joint_filter) return "filter factories must be set";
   if (!(local_bias_window >= 0.0) || !(joint_bias_window >= 0.0)) return "bias windows must be >= 0";
   if (!(recentre_period > 0.0)) return "recentre_period must be > 0";
+  if (joint.sensors.states != SensorStates::kNone && interpretation != Interpretation::kClosedLoop)
+    return "sensor error states in layer 3 need the closed-loop interpretation (error_states: navigation for faithful)";
   return "";
 }
 

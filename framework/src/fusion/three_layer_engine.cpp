@@ -41,7 +41,8 @@ ThreeLayerEngine::ThreeLayerEngine(ThreeLayerConfig config)
       array_(config_.compensationLayer()),
       joint_(config_.jointLayer(), config_.joint_filter()),
       sample_(static_cast<std::size_t>(n_)),
-      nav_(static_cast<std::size_t>(n_)) {
+      nav_(static_cast<std::size_t>(n_)),
+      sensor_states_(config_.joint.sensors.states != SensorStates::kNone) {
   for (const nav::ImuDeterministicErrors& e : config_.calibration) calibrators_.emplace_back(e);
 }
 
@@ -56,6 +57,7 @@ void ThreeLayerEngine::initialize(const nav::NavState& initial) {
   }
   array_.fuse();
   joint_.initialize(initial);
+  correction_ = SensorCorrection{};
   out_ = LayerOutputs{};
   out_.t = initial.t;
   out_.ima_fused = out_.ima_compensated = out_.solution = initial;
@@ -77,6 +79,7 @@ EngineStatus ThreeLayerEngine::addImu(std::span<const nav::ImuMeasurement> sampl
   for (int i = 0; i < n_; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
     sample_[k] = calibrators_.empty() ? samples[k] : calibrators_[k].apply(samples[k]);
+    if (sensor_states_) sample_[k] = correction_.apply(sample_[k]);
     sample_[k].imu_index = i;
   }
   const double dt = toSeconds(t - t_);
@@ -190,6 +193,7 @@ void ThreeLayerEngine::feedback(const nav::NavState& fused) {
     if (array_.health(i).included) local_[k].recentre(f);
   }
   array_.recentre(fused);
+  if (sensor_states_) correction_.absorb(joint_.sensorError());
   joint_.recentred(fused);
   out_.ima_fused = out_.ima_compensated = out_.solution = fused;
 }

@@ -49,6 +49,9 @@ struct SensorCorrection {
   Eigen::Vector3d gyro_scale = Eigen::Vector3d::Zero();   // 1
   Eigen::Vector3d accel_scale = Eigen::Vector3d::Zero();  // 1
   nav::ImuMeasurement apply(const nav::ImuMeasurement& raw) const;
+  // Closed-loop feedback of the sensor states' estimate (the residual left
+  // in the compensated samples): bias += residual bias, scale += residual scale.
+  void absorb(const SensorCorrection& residual);
 };
 
 struct GnssInsConfig {

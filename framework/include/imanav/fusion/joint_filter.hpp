@@ -21,9 +21,10 @@ class JointFilter {
   filters::FilterStatus predict(const nav::ErrorModelContext& start, const nav::ErrorModelContext& end, double dt) {
     return core_.predict(start, end, dt);
   }
-  // eq. (26).
-  GnssDecision update(const nav::NavState& y_star_ima, const nav::GnssMeasurement& gps) {
-    return core_.update(y_star_ima, gps);
+  // eq. (26); w_ib_b: the mean sample's angular rate (lever arm).
+  GnssDecision update(const nav::NavState& y_star_ima, const nav::GnssMeasurement& gps,
+                      const Eigen::Vector3d& w_ib_b = Eigen::Vector3d::Zero()) {
+    return core_.update(y_star_ima, gps, w_ib_b);
   }
   // eqs. (27)-(28): velocity/position of y_tilde minus X' hat, attitude of
   // y_ima_hat (corrected by phi hat when the attitude is estimated).

@@ -61,8 +61,9 @@ class JointLayer {
   // whether the closed loop re-centres now (then call recentred()).
   JointStep step(const nav::NavState& y_star_ima, const nav::NavState& y_ima_hat,
                  const nav::ImuMeasurement& mean_sample, double dt);
-  // The IMUs were re-centred on `solution`: the joint error is zero again
-  // and the next prediction starts from it.
+  // The IMUs were re-centred on `solution` (and, with sensor states, the
+  // engine took sensorError() into its correction): the joint error is zero
+  // again and the next prediction starts from it.
   void recentred(const nav::NavState& solution);
   // Closed loop: is a re-centring due at t (after a fix, or the period)?
   bool recentreDue(Timestamp t, bool fix_used) const;
@@ -72,6 +73,8 @@ class JointLayer {
 
   const JointFilter& filter() const { return filter_; }
   Vector9d error() const { return filter_.error(); }
+  // The sensor states' estimate for the array's mean sample (zero without them).
+  SensorCorrection sensorError() const { return filter_.core().sensorError(); }
   std::uint64_t accepted() const { return accepted_; }
   std::uint64_t rejected() const { return rejected_; }
   std::uint64_t recentres() const { return recentres_; }
@@ -81,6 +84,7 @@ class JointLayer {
   JointFilter filter_;
   PendingFix pending_;
   nav::NavState prev_nominal_;
+  Eigen::Vector3d last_rate_ = Eigen::Vector3d::Zero();  // of the last mean sample (lever arm)
   Timestamp last_recentre_ = 0;
   std::uint64_t accepted_ = 0, rejected_ = 0, recentres_ = 0;
 };

@@ -73,6 +73,10 @@ class ThreeLayerEngine {
   const LocalLayer& localLayer(int i) const { return local_[static_cast<std::size_t>(i)]; }
   const CompensationLayer& compensationLayer() const { return array_; }
   const JointLayer& jointLayer() const { return joint_; }
+  // With sensor states in layer 3: the common sensor errors removed from
+  // every IMU's calibrated sample (the joint filter estimates them for the
+  // array's mean sample; layer 1 sees only the differences).
+  const SensorCorrection& sensorCorrection() const { return correction_; }
 
  private:
   void runLocalLayer();
@@ -89,6 +93,8 @@ class ThreeLayerEngine {
   CompensationLayer array_;
   JointLayer joint_;
   std::vector<nav::ImuMeasurement> sample_;  // calibrated samples of the epoch
+  SensorCorrection correction_;
+  bool sensor_states_ = false;
   std::vector<nav::NavState> nav_;           // solutions at this epoch
   LayerOutputs out_;
   GnssDecision last_gnss_;
