@@ -11,6 +11,7 @@
 #include "imanav/nodes/decision_reporter.hpp"
 #include "imanav/nodes/epoch_joiner.hpp"
 #include "imanav/nodes/estimator_params.hpp"
+#include "imanav/nodes/initial_state_params.hpp"
 #include "imanav/nodes/param_files.hpp"
 #include "imanav/runtime/plugin.hpp"
 
@@ -49,6 +50,9 @@ class ThreeLayerNode final : public imanav::Node {
     c.local_filter = fn::filterFactory(ctx);
     c.joint_filter = fn::filterFactory(ctx);
     c.calibration = fn::loadArrayCalibration(ctx, n_);
+    init_ = fn::initialization(ctx, c.joint);
+    c.alignment = init_.alignment;
+    aligning_ = init_.alignment.has_value();
     if (const char* why = c.validate(); why[0] != '\0') {
       throw ConfigError(ctx.location, "node '" + id_ + "': engine configuration rejected: " + why,
                         "check imu_count, reference_imu, mode with error_states and the fault parameters");
@@ -57,6 +61,7 @@ class ThreeLayerNode final : public imanav::Node {
     engine_ = std::make_unique<fusion::ThreeLayerEngine>(std::move(c));
     log_->info("{} IMUs, {} interpretation, filter {}", n_, p.text("mode"), p.text("filter"));
     log_->info("layer 3 {}", error_state);
+    log_->info("initial state: {}", init_.mode);
   }
 
   void start() override {
@@ -67,6 +72,10 @@ class ThreeLayerNode final : public imanav::Node {
     last_decision_t_ = -1;
     warned_index_ = false;
     reporter_.reset();
+    if (init_.state) {
+      engine_->initialize(*init_.state, init_.sigma);
+      initialized_ = true;
+    }
   }
 
   void process(const imanav::Input& in, imanav::Output& out) override {
@@ -75,6 +84,18 @@ class ThreeLayerNode final : public imanav::Node {
         engine_->initialize(fn::toState(in.as<imanav::NavSolution>()));
         initialized_ = true;
         log_->info("initialised from '{}' at {:.3f} s", in.as<imanav::NavSolution>().producer.view(), in.time() * 1e-9);
+      }
+      return;
+    }
+    if (!initialized_ && aligning_) {
+      if (in.port == gnss_port_) {
+        engine_->addGnss(fn::toMeasurement(in.as<imanav::GnssFix>()));
+      } else {
+        collect(in.as<imanav::ImuSample>(), out);
+      }
+      if (engine_->initialized()) {
+        initialized_ = true;
+        log_->info("{}", engine_->alignment()->summary);
       }
       return;
     }
@@ -93,7 +114,7 @@ class ThreeLayerNode final : public imanav::Node {
   }
 
   void finish() override {
-    fn::requireInitialized(initialized_, "three_layer_engine", id_);
+    fn::requireInitialized(initialized_, init_, "three_layer_engine", id_);
     if (joiner_.incomplete() > 0) log_->warn("{} incomplete IMU epochs dropped", joiner_.incomplete());
     if (bad_ > 0) log_->warn("{} epochs rejected by the engine", bad_);
     log_->info("{} solutions, GNSS accepted {} rejected {}, reference IMU {}", seq_, engine_->gnssAccepted(),
@@ -121,6 +142,7 @@ class ThreeLayerNode final : public imanav::Node {
     const fusion::EngineStatus st =
         engine_->addImu(std::span<const nav::ImuMeasurement>(epoch_.data(), static_cast<std::size_t>(n_)));
     if (st == fusion::EngineStatus::kPrimed) return;
+    if (st == fusion::EngineStatus::kNotInitialized && aligning_ && !initialized_) return;  // went to the alignment
     if (st != fusion::EngineStatus::kOk) {
       if (bad_++ < 10) log_->warn("epoch {:.3f} s: engine status {}", epoch_t_ * 1e-9, fusion::toString(st));
       return;
@@ -171,6 +193,8 @@ class ThreeLayerNode final : public imanav::Node {
   imanav::Timestamp epoch_t_ = 0, last_decision_t_ = -1;
   bool initialized_ = false, warned_index_ = false;
   std::uint64_t seq_ = 0, before_init_ = 0, bad_ = 0;
+  fn::Initialization init_;
+  bool aligning_ = false;
 };
 
 imanav::PluginDescriptor describe() {
@@ -185,13 +209,14 @@ imanav::PluginDescriptor describe() {
       .help("closed_loop: working interpretation with feedback; faithful: the paper read as printed, open loop (docs/paper-mapping.md)");
   fn::declareReferenceImuParam(s);
   fn::declareCommonParams(s);
+  fn::declareInitializationParams(s);
   fn::declareErrorStateParams(s);
   s.real("recentre_period").si("s").atLeast(0.01).help("closed loop: re-centre the IMUs at least this often; unset: preset (1 s)");
   s.real("local_bias_window").si("s").atLeast(0).help("bias window of the layer-1 Q (docs/fusion.md); unset: preset (1 s)");
   s.real("joint_bias_window").si("s").atLeast(0).help("bias window of the layer-3 Q; unset: preset (10 s)");
   fn::declareFaultParams(s);
   d.ports = {
-      imanav::PortSpec::input("init", imanav::MessageType::Nav, "first message sets the initial state of every IMU (e.g. truth)", false),
+      imanav::PortSpec::input("init", imanav::MessageType::Nav, "first message sets the initial state of every IMU (e.g. truth); see initialization", false),
       imanav::PortSpec::input("gnss", imanav::MessageType::Gnss, "GNSS fixes (eqs. 21, 26)"),
       imanav::PortSpec::inputs("imu", imanav::MessageType::Imu, "raw samples of every IMU (fan-in; imu_index selects the IMU)"),
       imanav::PortSpec::output("nav", imanav::MessageType::Nav, "final solution Y* (eqs. 27-28) at every IMU epoch"),

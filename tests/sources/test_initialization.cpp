@@ -153,3 +153,54 @@ connections:
   CHECK(aligned.values.at("horizontal_rmse") < 0.15);
   CHECK(aligned.values.at("attitude_rmse") < 0.03);
 }
+
+TEST_CASE("three_layer_engine aligns itself on an uncalibrated array drive", "[initialization]") {
+  const auto dir = freshDir("init_three_layer");
+  writeFile(dir / "car.yaml", kCarDrive);
+  std::string errors = "imus:\n";
+  for (int i = 0; i < 5; ++i) {
+    errors += "  - name: imu" + std::to_string(i) + "\n    accel: {bias: {value: [" + std::to_string(2 * i - 4) + ", " +
+              std::to_string(5 - i) + ", " + std::to_string(3 + i) + "], unit: mg}}\n    gyro: {bias: {value: [" +
+              std::to_string(200 + 40 * i) + ", " + std::to_string(-150 + 60 * i) + ", " + std::to_string(100 - 30 * i) +
+              "], unit: deg/h}}\n";
+  }
+  writeFile(dir / "errors.yaml", errors);
+  // Layer 1 has no sensor states: the IMUs' relative turn-on biases would
+  // look like faults (docs/fusion.md, "Sensor error states").
+  auto graphFor = [](const std::string& init) {
+    return std::string(R"(graph: array
+nodes:
+  sim:
+    plugin: sim_ima
+    params: {motion: car.yaml, calibration: errors.yaml, imu_count: 5, seed: 4, gnss_rate_hz: 4,
+             gnss_position_sigma: [0.02, 0.02, 0.04], gnss_velocity_sigma: [0.02, 0.02, 0.03]}
+  ins:
+    plugin: three_layer_engine
+    params: {imu_count: 5, calibration: "", fault_detection: false, )") + init + R"(}
+  metrics: {plugin: metrics}
+connections:
+  - sim.gnss -> ins.gnss
+  - sim.imu -> ins.imu
+  - sim.truth -> metrics.truth
+  - ins.nav -> metrics.nav
+)" + (init.find("input") != std::string::npos ? "  - sim.truth -> ins.init\n" : "");
+  };
+  // As a user runs it (the log is read below).
+  writeFile(dir / "aligned.yaml", graphFor("initialization: align"));
+  REQUIRE(runImanav("run " + (dir / "aligned.yaml").string() + " --out " + (dir / "aligned").string()) == 0);
+  runGraph(dir, graphFor("initialization: input"), dir / "truth");
+  runGraph(dir, graphFor("initialization: align, error_states: navigation"), dir / "nav9");
+  auto summary = [&](const char* run) { return readRunSummary((dir / run / "summary.json").string()).pipelines.at("ins"); };
+  const auto aligned = summary("aligned"), truth = summary("truth"), nav9 = summary("nav9");
+  INFO("horizontal RMSE aligned " << aligned.values.at("horizontal_rmse") << " m, from the truth "
+                                  << truth.values.at("horizontal_rmse") << " m, aligned with 9 states "
+                                  << nav9.values.at("horizontal_rmse") << " m; attitude RMSE "
+                                  << aligned.values.at("attitude_rmse") << " / " << truth.values.at("attitude_rmse")
+                                  << " / " << nav9.values.at("attitude_rmse"));
+  CHECK(aligned.values.at("samples") < truth.values.at("samples") - 2500);
+  CHECK(aligned.values.at("horizontal_rmse") < 0.15);
+  CHECK(aligned.values.at("attitude_rmse") < 0.03);
+  const std::string log = readFile(dir / "aligned" / "log.txt");
+  CHECK_THAT(log, Contains("layer 3 error state: biases (15 states)"));
+  CHECK_THAT(log, Contains("sensor errors removed at the end"));
+}

@@ -45,8 +45,12 @@ nav::ImuMeasurement meanSample(const nav::ImuMeasurement* samples, const bool* u
 JointLayer::JointLayer(const JointLayerConfig& config, std::unique_ptr<filters::Filter> filter)
     : config_(config), filter_(withNoise(config), std::move(filter)) {}
 
-void JointLayer::initialize(const nav::NavState& initial) {
-  filter_.reset(initial.llh);  // eq. (8)
+void JointLayer::initialize(const nav::NavState& initial, const std::optional<InitialUncertainty>& sigma) {
+  if (sigma) {
+    filter_.reset(initial.llh, *sigma);  // eq. (8)
+  } else {
+    filter_.reset(initial.llh);  // eq. (8)
+  }
   prev_nominal_ = initial;
   last_recentre_ = initial.t;
   pending_.clear();

@@ -1,5 +1,6 @@
 #include "imanav/fusion/three_layer_engine.hpp"
 
+#include <array>
 #include <cstdio>
 #include <stdexcept>
 
@@ -42,11 +43,14 @@ ThreeLayerEngine::ThreeLayerEngine(ThreeLayerConfig config)
       joint_(config_.jointLayer(), config_.joint_filter()),
       sample_(static_cast<std::size_t>(n_)),
       nav_(static_cast<std::size_t>(n_)),
-      sensor_states_(config_.joint.sensors.states != SensorStates::kNone) {
+      sensor_states_(config_.joint.sensors.states != SensorStates::kNone),
+      last_raw_(static_cast<std::size_t>(n_)) {
   for (const nav::ImuDeterministicErrors& e : config_.calibration) calibrators_.emplace_back(e);
+  if (config_.alignment) aligner_.emplace(*config_.alignment);
 }
 
-void ThreeLayerEngine::initialize(const nav::NavState& initial) {
+void ThreeLayerEngine::initialize(const nav::NavState& initial, const std::optional<InitialUncertainty>& sigma) {
+  aligner_.reset();
   array_.reset();
   for (int i = 0; i < n_; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
@@ -56,7 +60,7 @@ void ThreeLayerEngine::initialize(const nav::NavState& initial) {
     array_.setSolution(i, initial);
   }
   array_.fuse();
-  joint_.initialize(initial);
+  joint_.initialize(initial, sigma);
   correction_ = SensorCorrection{};
   out_ = LayerOutputs{};
   out_.t = initial.t;
@@ -70,16 +74,26 @@ void ThreeLayerEngine::initialize(const nav::NavState& initial) {
 }
 
 EngineStatus ThreeLayerEngine::addImu(std::span<const nav::ImuMeasurement> samples) {
-  if (!initialized_) return EngineStatus::kNotInitialized;
+  if (!initialized_ && !aligner_) return EngineStatus::kNotInitialized;
   if (static_cast<int>(samples.size()) != n_) return EngineStatus::kBadInput;
   const Timestamp t = samples[0].t;
   for (const nav::ImuMeasurement& m : samples)
     if (m.t != t) return EngineStatus::kBadInput;
+  if (!initialized_) {  // aligning on the array's mean calibrated sample
+    for (int i = 0; i < n_; ++i) {
+      const std::size_t k = static_cast<std::size_t>(i);
+      last_raw_[k] = samples[k];
+      sample_[k] = calibrators_.empty() ? samples[k] : calibrators_[k].apply(samples[k]);
+    }
+    std::array<bool, kMaxImus> all;
+    all.fill(true);
+    aligner_->addImu(meanSample(sample_.data(), all.data(), n_, 0));
+    return EngineStatus::kNotInitialized;
+  }
   if (primed_ && t <= t_) return EngineStatus::kBadInput;
   for (int i = 0; i < n_; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
-    sample_[k] = calibrators_.empty() ? samples[k] : calibrators_[k].apply(samples[k]);
-    if (sensor_states_) sample_[k] = correction_.apply(sample_[k]);
+    sample_[k] = correction_.apply(calibrators_.empty() ? samples[k] : calibrators_[k].apply(samples[k]));
     sample_[k].imu_index = i;
   }
   const double dt = toSeconds(t - t_);
@@ -153,6 +167,16 @@ void ThreeLayerEngine::fuseAndPredict(double dt) {
 }
 
 GnssDecision ThreeLayerEngine::addGnss(const nav::GnssMeasurement& fix) {
+  if (!initialized_ && aligner_) {
+    aligner_->addGnss(fix);
+    GnssDecision d;
+    d.t = fix.t;
+    d.verdict = GnssVerdict::kNotReady;
+    std::snprintf(d.reason.data(), d.reason.size(), "used by the initial alignment");
+    last_gnss_ = d;
+    if (aligner_->done()) startFromAlignment();
+    return d;
+  }
   if (!initialized_ || !primed_) {
     GnssDecision d;
     d.t = fix.t;
@@ -179,6 +203,14 @@ GnssDecision ThreeLayerEngine::addGnss(const nav::GnssMeasurement& fix) {
   out_.solution = joint_.output(y_star_ima, out_.ima_fused, t_);  // eqs. (27)-(28)
   if (joint_.recentreDue(t_, true)) feedback(out_.solution);
   return last_gnss_;
+}
+
+void ThreeLayerEngine::startFromAlignment() {
+  const nav::AlignmentResult result = aligner_->result();
+  initialize(result.state, InitialUncertainty{result.attitude_sigma, result.velocity_sigma, result.position_sigma});
+  correction_.gyro_bias = result.gyro_bias;
+  aligned_ = result;
+  addImu(std::span<const nav::ImuMeasurement>(last_raw_.data(), last_raw_.size()));  // primes at the initial state's time
 }
 
 void ThreeLayerEngine::feedback(const nav::NavState& fused) {

@@ -17,6 +17,9 @@ class JointFilter {
   JointFilter(const GnssInsConfig& config, std::unique_ptr<filters::Filter> filter);
 
   filters::FilterStatus reset(const Eigen::Vector3d& llh) { return core_.reset(llh); }
+  filters::FilterStatus reset(const Eigen::Vector3d& llh, const InitialUncertainty& sigma) {
+    return core_.reset(llh, sigma);
+  }
   // eq. (25) (or eq. 3 with 9 states) about the layer-2 output.
   filters::FilterStatus predict(const nav::ErrorModelContext& start, const nav::ErrorModelContext& end, double dt) {
     return core_.predict(start, end, dt);

@@ -9,6 +9,7 @@
 // node plugin and ThreeLayerEngine both run it.
 #include <cstdint>
 #include <memory>
+#include <optional>
 
 #include "imanav/fusion/joint_filter.hpp"
 #include "imanav/fusion/pending_fix.hpp"
@@ -46,8 +47,9 @@ class JointLayer {
 
   const JointLayerConfig& config() const { return config_; }
 
-  // X'(0) = 0, P'(0) at the initial position (eq. 8); no fix held.
-  void initialize(const nav::NavState& initial);
+  // X'(0) = 0, P'(0) at the initial position (eq. 8), from the filter
+  // config or from sigma when given; no fix held.
+  void initialize(const nav::NavState& initial, const std::optional<InitialUncertainty>& sigma = std::nullopt);
 
   // eq. (25) (eq. 3 with 9 states) from the previous epoch's Y*_IMA to
   // y_star_ima with the epoch's mean sample over dt.

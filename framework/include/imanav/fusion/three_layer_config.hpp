@@ -13,7 +13,10 @@
 
 #include "imanav/fusion/compensation_layer.hpp"
 #include "imanav/fusion/filter_factory.hpp"
+#include <optional>
+
 #include "imanav/fusion/joint_layer.hpp"
+#include "imanav/nav/alignment.hpp"
 #include "imanav/fusion/local_layer.hpp"
 #include "imanav/nav/imu_error_model.hpp"
 #include "imanav/nav/imu_noise.hpp"
@@ -45,6 +48,10 @@ struct ThreeLayerConfig {
   // Optional calibration (eq. 1 parameters per IMU): if not empty, raw data
   // are calibrated with nav::ImuCalibrator; empty: data already calibrated.
   std::vector<nav::ImuDeterministicErrors> calibration;
+  // Set: without initialize(), the engine aligns itself on the mean sample
+  // of the array and the fixes (nav/alignment.hpp) and starts every IMU at
+  // the end of the alignment, its gyro bias removed from every sample.
+  std::optional<nav::AlignmentConfig> alignment;
 
   // "" if usable, else the reason.
   const char* validate() const;

@@ -47,8 +47,12 @@ class ThreeLayerEngine {
 
   const ThreeLayerConfig& config() const { return config_; }
 
-  // All IMUs and filters start from `initial` (aligned array, eq. 8).
-  void initialize(const nav::NavState& initial);
+  // All IMUs and filters start from `initial` (aligned array, eq. 8); the
+  // joint filter's P'(0) from its config, or from sigma when given.
+  void initialize(const nav::NavState& initial, const std::optional<InitialUncertainty>& sigma = std::nullopt);
+  bool initialized() const { return initialized_; }
+  // What the alignment did (config.alignment), once it has initialised the engine.
+  const std::optional<nav::AlignmentResult>& alignment() const { return aligned_; }
 
   // One sample per IMU, all with the same time stamp, samples[i].imu_index
   // ignored (position in the span is the IMU index).
@@ -84,6 +88,7 @@ class ThreeLayerEngine {
   void fuseAndPredict(double dt);
   void finishUpdate(const nav::NavState& y_star_ima, const GnssDecision& d);
   void feedback(const nav::NavState& fused);
+  void startFromAlignment();
 
   ThreeLayerConfig config_;
   int n_;
@@ -93,8 +98,11 @@ class ThreeLayerEngine {
   CompensationLayer array_;
   JointLayer joint_;
   std::vector<nav::ImuMeasurement> sample_;  // calibrated samples of the epoch
-  SensorCorrection correction_;
+  SensorCorrection correction_;  // alignment gyro bias, then layer 3's sensor states
   bool sensor_states_ = false;
+  std::optional<nav::InitialAlignment> aligner_;
+  std::optional<nav::AlignmentResult> aligned_;
+  std::vector<nav::ImuMeasurement> last_raw_;  // the epoch the alignment ended on, for priming
   std::vector<nav::NavState> nav_;           // solutions at this epoch
   LayerOutputs out_;
   GnssDecision last_gnss_;
