@@ -68,7 +68,8 @@ class CsvReplay final : public imanav::SourceNode {
       n.q_nb = truth_->nav.q_nb;
       n.vel_enu = truth_->nav.vel_enu;
       n.llh = truth_->nav.llh;
-      n.flags = imanav::kNavTruth | (streams_.truth_attitude ? imanav::kNavHasAttitude : 0u);
+      n.flags = imanav::kNavTruth | (streams_.truth_attitude ? imanav::kNavHasAttitude : 0u) |
+                (streams_.truth_velocity ? 0u : imanav::kNavNoVelocity);
       out.emit(truth_port_, imanav::Message(n));
       if (streams_.truth_imu) {
         imanav::ImuSample ideal;
@@ -142,9 +143,10 @@ imanav::PluginDescriptor describe() {
   s.real("kfgins_imu_rate_hz").si("Hz").def(0.0).in(0, 10000)
       .help("KF-GINS nominal IMU rate (imudatarate); 0: from the data's first interval (its first sample only starts the increments)");
   s.text("reference_path").def(std::string())
-      .help("a reference trajectory replayed on `truth`, in the replay's time: KF-GINS navresult (epoch_s) or RTKLIB .pos with velocity (gps_week, epoch_s); empty: none");
-  s.text("reference_format").def(std::string("kfgins_nav")).oneOf({"kfgins_nav", "rtklib"})
-      .help("format of reference_path; rtklib: no attitude (not scored), velocity columns required");
+      .help("a reference trajectory replayed on `truth`, in the replay's time: KF-GINS navresult (epoch_s), RTKLIB .pos (gps_week, epoch_s) or an imanav truth.csv; empty: none");
+  s.text("reference_format").def(std::string("kfgins_nav")).oneOf({"kfgins_nav", "rtklib", "imanav_truth"})
+      .help("format of reference_path; rtklib: no attitude (not scored), velocity scored only if the file has its columns; "
+            "imanav_truth: a dataset's truth.csv (docs/data-formats.md)");
   s.integers("reference_quality").def(std::vector<std::int64_t>{1}).in(1, 6)
       .help("rtklib reference: the Q flags kept (1 fix, 2 float, ..., 6 ppp); other records are skipped");
   s.real("start_s").si("s").help("replay from this time (after epoch_s); unset: from the first record");

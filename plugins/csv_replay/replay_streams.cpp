@@ -147,11 +147,8 @@ ReplayStreams openReplayStreams(const NodeContext& ctx) {
         o.epoch_gps = io::gpsTimeFromWeekSeconds(ctx.params.integer("gps_week"), fromSeconds(ctx.params.real("epoch_s")));
       }
       auto reader = std::make_shared<io::RtklibPosReader>(ctx.resolvePath("reference_path"), o);
-      if (!reader->hasVelocity()) {
-        throw ConfigError(ctx.params.where("reference_path"), "node '" + ctx.id + "': the RTKLIB reference has no velocity columns",
-                          "write it with velocities (RTKLIB outvel) or use a KF-GINS navresult reference");
-      }
       s.truth_attitude = false;
+      s.truth_velocity = reader->hasVelocity();  // without velocity columns: position scored only
       s.truth = [reader]() -> std::optional<nav::TruthSample> {
         while (const auto fix = reader->next()) {
           if (!fix->valid) continue;  // a quality not in reference_quality
@@ -163,6 +160,9 @@ ReplayStreams openReplayStreams(const NodeContext& ctx) {
         }
         return std::nullopt;
       };
+    } else if (ctx.params.text("reference_format") == "imanav_truth") {
+      auto reader = std::make_shared<io::DatasetTruthFileReader>(ctx.resolvePath("reference_path"));
+      s.truth = [reader]() { return reader->next(); };
     } else {
       io::KfGinsNavOptions o;
       o.epoch_s = ctx.params.real("epoch_s");

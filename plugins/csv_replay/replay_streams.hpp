@@ -19,6 +19,7 @@ struct ReplayStreams {
   std::function<std::optional<nav::TruthSample>()> truth;               // empty: no truth
   bool truth_imu = true;       // the truth carries the ideal IMU sample (a dataset's truth.csv; a reference file does not)
   bool truth_attitude = true;  // the truth carries an attitude (an RTKLIB reference does not)
+  bool truth_velocity = true;  // ... and a velocity (an RTKLIB .pos without velocity columns does not)
 };
 
 // Throws ConfigError located at the offending parameter, or the readers'

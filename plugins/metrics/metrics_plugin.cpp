@@ -8,7 +8,9 @@
 #include <utility>
 #include <vector>
 
+#include "imanav/nav/earth.hpp"
 #include "imanav/nodes/conversions.hpp"
+#include "imanav/nodes/initial_state_params.hpp"
 #include "imanav/nodes/time_windows.hpp"
 #include "imanav/runtime/plugin.hpp"
 #include "pipeline_metrics.hpp"
@@ -34,14 +36,23 @@ class Metrics final : public Node {
       }
     }
     truth_port_ = ctx.inputPort("truth");
+    if (ctx.params.has("reference_lever_arm")) {
+      const auto& v = nodes::threeValues(ctx.params, "reference_lever_arm", "write [x, y, z] in reference_body_frame");
+      lever_arm_ = ctx.params.text("reference_body_frame") == "frd" ? Eigen::Vector3d(v[1], v[0], -v[2])  // F R D -> R F U
+                                                                    : Eigen::Vector3d(v[0], v[1], v[2]);
+      log_->info("solutions moved by the lever arm (R F U) [{}, {}, {}] m to the reference point", lever_arm_.x(),
+                 lever_arm_.y(), lever_arm_.z());
+    }
   }
 
   void process(const Input& in, Output&) override {
     const auto& n = in.as<NavSolution>();
     if (in.port == truth_port_) {
       truth_.push(toState(n));
-      // A reference without attitude (e.g. an RTK solution) scores none.
+      // A reference without attitude (e.g. an RTK solution) scores none, one
+      // without velocity (an RTKLIB .pos without velocity columns) no velocity.
       truth_attitude_ = (n.flags & kNavHasAttitude) != 0;
+      truth_velocity_ = (n.flags & kNavNoVelocity) == 0;
       return;
     }
     PipelineMetrics& p = pipeline(std::string(n.producer.view()));
@@ -53,7 +64,13 @@ class Metrics final : public Node {
       p.countUnmatched();
       return;
     }
-    p.add(n.header.t, nav::navError(toState(n), *truth), truth_attitude_ && (n.flags & kNavHasAttitude) != 0);
+    nav::NavState solution = toState(n);
+    // The solution at the point the reference describes (its position only:
+    // the velocity of that point would need the angular rate).
+    if (!lever_arm_.isZero())
+      solution.llh += nav::enuToLlhDelta(solution.llh, solution.q_nb.toRotationMatrix() * lever_arm_);
+    p.add(n.header.t, nav::navError(solution, *truth), truth_attitude_ && (n.flags & kNavHasAttitude) != 0,
+          truth_velocity_ && (n.flags & kNavNoVelocity) == 0);
   }
 
   void finish() override {
@@ -93,6 +110,8 @@ class Metrics final : public Node {
   std::shared_ptr<spdlog::logger> log_;
   TruthBuffer truth_;
   bool truth_attitude_ = true;
+  bool truth_velocity_ = true;
+  Eigen::Vector3d lever_arm_ = Eigen::Vector3d::Zero();
   std::map<std::string, std::unique_ptr<PipelineMetrics>> pipelines_;
   std::string summary_path_;
   std::string series_dir_;
@@ -111,6 +130,11 @@ PluginDescriptor describe() {
   nodes::declareTimeWindowParams(d.params, "only score solutions inside these windows, ends included (e.g. GNSS outages)");
   d.params.flag("series").def(true).help("write errors/<pipeline>.csv with the error over time");
   d.params.text("summary").def("summary.json").help("file name of the summary in the output folder");
+  d.params.reals("reference_lever_arm").si("m").in(-100, 100)
+      .help("the point the truth/reference describes, from the IMU, in reference_body_frame (e.g. the GNSS antenna of an "
+            "RTK .pos); the solutions' position is moved there before scoring; unset: the IMU");
+  d.params.text("reference_body_frame").def(std::string("rfu")).oneOf({"rfu", "frd"})
+      .help("frame of reference_lever_arm: rfu (right, forward, up) or frd (forward, right, down)");
   d.ports = {PortSpec::input("truth", MessageType::Nav, "ground truth at the IMU rate"),
              PortSpec::inputs("nav", MessageType::Nav, "solutions to score; the producer names the pipeline")};
   d.create_node = [] { return std::make_unique<Metrics>(); };

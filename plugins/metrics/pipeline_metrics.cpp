@@ -40,17 +40,18 @@ void PipelineMetrics::close() {
   series_ = nullptr;
 }
 
-void PipelineMetrics::add(Timestamp t, const nav::NavError& e, bool has_attitude) {
-  stats_.add(e, has_attitude);
+void PipelineMetrics::add(Timestamp t, const nav::NavError& e, bool has_attitude, bool has_velocity) {
+  stats_.add(e, has_attitude, has_velocity);
   if (!series_) return;
   // A solution without attitude (gps_only) has no attitude error: NaN, not 0.
   const Eigen::Vector3d a = has_attitude ? e.attitude : Eigen::Vector3d::Constant(std::nan(""));
   const double att = has_attitude ? e.attitude.norm() : std::nan("");
+  const Eigen::Vector3d v = has_velocity ? e.velocity : Eigen::Vector3d::Constant(std::nan(""));
   // The text of printf's "%.9f" (time) and "%.9g" (values): std::to_chars
   // with a precision formats exactly as printf does, at a fraction of the cost
   // (this runs at the IMU rate for every pipeline).
-  const double values[] = {a.x(), a.y(), a.z(), e.velocity.x(), e.velocity.y(), e.velocity.z(),
-                           e.position.x(), e.position.y(), e.position.z(), att, e.velocity.norm(),
+  const double values[] = {a.x(), a.y(), a.z(), v.x(), v.y(), v.z(),
+                           e.position.x(), e.position.y(), e.position.z(), att, v.norm(),
                            e.position.norm(), e.position.head<2>().norm()};
   char line[512];
   char* const end = line + sizeof line - 1;
@@ -76,7 +77,7 @@ void PipelineMetrics::countGnss(Timestamp t, std::uint32_t flags) {
 std::string PipelineMetrics::json() const {
   return "{" + channel("attitude", stats_.attitude) + ", " + channel("velocity", stats_.velocity) + ", " +
          channel("position", stats_.position) + ", " + channel("horizontal", stats_.horizontal) +
-         ", \"samples\": " + std::to_string(stats_.velocity.count) + ", \"unmatched\": " + std::to_string(unmatched_) +
+         ", \"samples\": " + std::to_string(stats_.position.count) + ", \"unmatched\": " + std::to_string(unmatched_) +
          ", \"degraded\": " + std::to_string(degraded_) + ", \"gnss_aided\": " + std::to_string(gnss_aided_) +
          ", \"gnss_rejected\": " + std::to_string(gnss_rejected_) + ", \"gnss_reopened\": " +
          std::to_string(gnss_reopened_) + ", \"gnss_before_armed\": " + std::to_string(gnss_before_armed_) +

@@ -14,7 +14,9 @@ class PipelineMetrics {
   PipelineMetrics(const PipelineMetrics&) = delete;
   PipelineMetrics& operator=(const PipelineMetrics&) = delete;
 
-  void add(Timestamp t, const nav::NavError& e, bool has_attitude);
+  // Without attitude or velocity (in the solution or the reference) that
+  // channel is not scored and its series columns are NaN.
+  void add(Timestamp t, const nav::NavError& e, bool has_attitude, bool has_velocity = true);
   void countUnmatched() { ++unmatched_; }
   void countDegraded() { ++degraded_; }
   // The GNSS decision flags of a solution (messages.hpp NavFlags).

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <numbers>
 
+#include "imanav/io/dataset.hpp"
 #include "imanav/io/kfgins.hpp"
 #include "imanav/io/rtklib.hpp"
 #include "imanav/nav/attitude.hpp"
@@ -228,4 +229,59 @@ TEST_CASE("imanav import kfgins: a mistyped or unknown key is refused at its lin
                                   "initatt: [0, 0, 0]\nimunoise: {arw: [1, 1, 1], vrw: [1, 1, 1]}\n");
   CHECK(runImanav("import kfgins " + (dir / "missing.yaml").string() + " --out " + (dir / "p.yaml").string(), &output) == 2);
   CHECK_THAT(output, Catch::Contains("imupath 'nowhere.txt' not found"));
+}
+
+TEST_CASE("reference scoring: a .pos of the antenna without velocity, and an imanav truth.csv", "[import][reference]") {
+  const fs::path dir = freshDir("reference_scoring");
+  const Recording rec = writeKfGinsFiles(dir);
+  std::string output;
+  REQUIRE(runImanav("import kfgins " + (dir / "kf-gins.yaml").string() + " --out " + (dir / "pipeline.yaml").string(),
+                    &output) == 0);
+  // The antenna 0.5 m forward, 0.2 m right and 0.8 m above the IMU (F R D:
+  // [0.5, 0.2, -0.8]), every 0.1 s, in a .pos without velocity columns; the
+  // IMU's truth in an imanav truth.csv.
+  const Eigen::Vector3d lever_rfu(0.2, 0.5, 0.8);
+  {
+    io::RtklibPosWriterOptions o;
+    o.time_format = io::RtklibTimeFormat::WeekSeconds;
+    o.epoch_gps = fromSeconds(kSow);
+    o.velocity = false;
+    io::RtklibPosWriter antenna(dir / "antenna.pos", o);
+    io::DatasetMeta meta;
+    io::DatasetWriter truth(dir / "reference", meta);
+    for (std::size_t k = 10; k < rec.truth.size(); k += 10) {
+      const nav::NavState& s = rec.truth[k].nav;
+      io::RtklibSolution fix;
+      fix.t = s.t;
+      fix.llh = s.llh + nav::enuToLlhDelta(s.llh, s.q_nb.toRotationMatrix() * lever_rfu);
+      fix.quality = 1;
+      antenna.write(fix);
+      truth.write(rec.truth[k]);
+    }
+    antenna.close();
+    truth.close();
+  }
+  auto score = [&](const std::string& name, const std::string& replay, const std::string& metrics) {
+    writeFile(dir / (name + ".yaml"), "include: pipeline.yaml\nnodes:\n  replay: {params: {" + replay +
+                                          "}}\n  metrics: {plugin: metrics, params: {" + metrics +
+                                          "}}\nconnections:\n  - replay.truth -> metrics.truth\n  - ins.nav -> metrics.nav\n");
+    REQUIRE(runImanav("run " + (dir / (name + ".yaml")).string() + " --out " + (dir / name).string(), &output) == 0);
+    return readRunSummary((dir / name / "summary.json").string()).pipelines.at("ins");
+  };
+  const std::string pos = "reference_path: antenna.pos, reference_format: rtklib, gps_week: 0";
+  const auto with_lever = score("with_lever", pos, "reference_lever_arm: [0.5, 0.2, -0.8], reference_body_frame: frd");
+  const auto without = score("without_lever", pos, "");
+  const auto truth_csv = score("truth_csv", "reference_path: reference/truth.csv, reference_format: imanav_truth", "");
+  INFO("horizontal RMSE against the antenna .pos with the lever arm " << with_lever.values.at("horizontal_rmse")
+       << " m, without " << without.values.at("horizontal_rmse") << " m; against truth.csv "
+       << truth_csv.values.at("horizontal_rmse") << " m");
+  // The lever arm moves the solution onto the antenna: the same score as the IMU against its own truth.
+  CHECK(with_lever.values.at("horizontal_rmse") == Approx(truth_csv.values.at("horizontal_rmse")).epsilon(0.05));
+  CHECK(without.values.at("horizontal_rmse") > 0.4);  // the 0.54 m horizontal offset
+  CHECK(with_lever.values.at("samples") == truth_csv.values.at("samples"));
+  CHECK(with_lever.values.count("velocity_rmse") == 0);  // no velocity in the .pos: not scored
+  CHECK(with_lever.values.count("attitude_rmse") == 0);
+  CHECK(truth_csv.values.count("velocity_rmse") == 1);
+  CHECK(truth_csv.values.count("attitude_rmse") == 1);
+  CHECK(truth_csv.values.at("horizontal_rmse") < 0.1);
 }

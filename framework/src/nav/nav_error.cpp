@@ -33,9 +33,9 @@ std::optional<double> ErrorChannelStats::rmse() const {
   return std::sqrt(sum_sq / static_cast<double>(count));
 }
 
-void NavErrorStats::add(const NavError& e, bool has_attitude) {
+void NavErrorStats::add(const NavError& e, bool has_attitude, bool has_velocity) {
   if (has_attitude) attitude.add(e.attitude.norm());  // eq. (29)
-  velocity.add(e.velocity.norm());
+  if (has_velocity) velocity.add(e.velocity.norm());
   position.add(e.position.norm());
   horizontal.add(e.position.head<2>().norm());
 }

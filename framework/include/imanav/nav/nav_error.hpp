@@ -35,7 +35,8 @@ struct ErrorChannelStats {
 // Statistics of eq. (29) magnitudes over a run.
 struct NavErrorStats {
   ErrorChannelStats attitude, velocity, position, horizontal;
-  void add(const NavError& e, bool has_attitude);
+  // has_velocity false: the velocity channel is left out (a reference without velocity).
+  void add(const NavError& e, bool has_attitude, bool has_velocity = true);
 };
 
 }  // namespace imanav::nav

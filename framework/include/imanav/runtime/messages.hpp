@@ -55,6 +55,7 @@ enum NavFlags : std::uint32_t {
   kNavReferenceSwitched = 1u << 7, // layer 1's reference IMU changed (imus_mask: the new one)
   kNavGnssGateReopened = 1u << 8,  // with kNavGnssAided: the fix re-opened the gate after gated ones, P raised
   kNavGnssBeforeArmed = 1u << 9,   // with kNavGnssAided: NIS above the gate, used as the gate was not armed, P raised
+  kNavNoVelocity = 1u << 10,       // the velocity is not known (a reference trajectory without one): not scored
 };
 
 // A navigation solution: attitude C_b^n, ENU velocity, geodetic position.
