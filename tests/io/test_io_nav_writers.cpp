@@ -16,6 +16,7 @@
 #include "imanav/io/text_table.hpp"
 #include "imanav/nav/attitude.hpp"
 #include "imanav/nav/earth.hpp"
+#include "test_files.hpp"
 #include "test_io_support.hpp"
 
 using namespace imanav;
@@ -362,4 +363,80 @@ TEST_CASE("RTKLIB .pos writer: GPS week time without velocity, rounding and refu
                       return o;
                     }()),
                     Contains("time_decimals 10 outside 0..9"));
+}
+
+TEST_CASE("KF-GINS IMU and GNSS writers: read back by the KF-GINS readers, bad records refused", "[io][kfgins]") {
+  testing::TempFolder folder;
+  const double sow = 356400.25;
+  std::vector<nav::ImuMeasurement> samples;
+  for (int k = 1; k <= 4; ++k) {
+    nav::ImuMeasurement m;
+    m.t = fromSeconds(0.005 * k);
+    m.gyro = Eigen::Vector3d(0.01 * k, -0.02, 0.3);  // RFU rad/s
+    m.accel = Eigen::Vector3d(0.1, 0.2 * k, 9.8);     // RFU m/s^2
+    samples.push_back(m);
+  }
+  {
+    KfGinsImuWriter writer(folder.path() / "imu.txt", KfGinsImuWriterOptions{sow});
+    for (const auto& m : samples) writer.write(m, fromSeconds(0.005));
+    CHECK(writer.recordsWritten() == 4);
+    try {
+      writer.write(samples[1], fromSeconds(0.005));
+      FAIL("no throw");
+    } catch (const DataError& e) {
+      CHECK_THAT(e.what(), Contains("imu.txt:5: error: refusing to write time 0.010000000 s after 0.020000000 s"));
+    }
+    nav::ImuMeasurement bad = samples[3];
+    bad.t += fromSeconds(0.005);
+    bad.accel.x() = std::nan("");
+    CHECK_THROWS_WITH(writer.write(bad, fromSeconds(0.005)), Contains("imu.txt:5: error: refusing to write a NaN"));
+    writer.close();
+  }
+  // The first line: seconds of week exact, increments in FRD (forward, right, down).
+  const std::string text = imanav::test::readFile(folder.path() / "imu.txt");
+  CHECK(text.rfind("356400.255000000 ", 0) == 0);
+  KfGinsImuOptions options;
+  options.rate_hz = 200.0;
+  options.epoch_s = sow;
+  KfGinsImuReader reader(folder.path() / "imu.txt", options);
+  for (const auto& m : samples) {
+    const auto read = reader.next();
+    REQUIRE(read);
+    CHECK(read->t == m.t);
+    CHECK((read->gyro - m.gyro).norm() < 1e-14);
+    CHECK((read->accel - m.accel).norm() < 1e-13);
+  }
+  CHECK_FALSE(reader.next());
+
+  for (const bool with_velocity : {false, true}) {
+    const auto file = folder.path() / (with_velocity ? "gnss13.txt" : "gnss7.txt");
+    nav::GnssMeasurement fix;
+    fix.t = fromSeconds(0.2537);
+    fix.llh = Eigen::Vector3d(30.5 * kDeg, 114.3 * kDeg, 25.125);
+    fix.vel_enu = Eigen::Vector3d(1.5, -2.5, 0.25);
+    fix.pos_std_enu = Eigen::Vector3d(0.02, 0.03, 0.05);
+    fix.vel_std_enu = Eigen::Vector3d(0.1, 0.2, 0.3);
+    {
+      KfGinsGnssWriter writer(file, KfGinsGnssWriterOptions{sow, with_velocity});
+      writer.write(fix);
+      writer.close();
+    }
+    std::istringstream first(imanav::test::readFile(file));
+    std::vector<std::string> columns;
+    for (std::string c; first >> c;) columns.push_back(c);
+    CHECK(columns.size() == (with_velocity ? 13u : 7u));
+    CHECK(columns[4] == (with_velocity ? "-2.5" : "0.03"));  // north first
+    KfGinsGnssReader reader(file, KfGinsGnssOptions{sow});
+    const auto read = reader.next();
+    REQUIRE(read);
+    CHECK(read->t == fix.t);
+    CHECK((read->llh - fix.llh).norm() < 1e-15);
+    CHECK((read->pos_std_enu - fix.pos_std_enu).norm() < 1e-15);
+    CHECK(read->has_velocity == with_velocity);
+    if (with_velocity) CHECK((read->vel_enu - fix.vel_enu).norm() < 1e-15);
+  }
+  nav::GnssMeasurement no_velocity;
+  no_velocity.has_velocity = false;
+  KfGinsGnssWriter writer(folder.path() / "gnss_bad.txt", KfGinsGnssWriterOptions{sow, true});
+  CHECK_THROWS_WITH(writer.write(no_velocity), Contains("gnss_bad.txt:1: error: the fix at t = 0.000000000 s has no velocity"));
 }

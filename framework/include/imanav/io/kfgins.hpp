@@ -98,6 +98,67 @@ class KfGinsGnssReader {
   TextTable table_;
 };
 
+class LineFile;
+
+// Writes a KF-GINS IMU text file (KfGinsImuReader's layout): per sample
+//   time (s of week, nine decimals: exact ns), dtheta x y z (rad), dvel x y z (m/s)
+// with the increments in FRD, from an imanav sample (RFU rates, the means over
+// the interval ending at its time) times its interval. Values in shortest
+// round-trip form. Times must increase strictly; NaN or infinity is refused
+// (DataError naming the file and the line that would have been written).
+struct KfGinsImuWriterOptions {
+  double epoch_s = 0.0;  // seconds of week of t = 0 (KfGinsImuOptions::epoch_s)
+};
+
+class KfGinsImuWriter {
+ public:
+  explicit KfGinsImuWriter(const std::filesystem::path& file, KfGinsImuWriterOptions options = {});
+  ~KfGinsImuWriter();
+  KfGinsImuWriter(const KfGinsImuWriter&) = delete;
+  KfGinsImuWriter& operator=(const KfGinsImuWriter&) = delete;
+
+  // sample: rates of the interval (sample.t - interval, sample.t]; interval > 0.
+  void write(const nav::ImuMeasurement& sample, Timestamp interval);
+  void close();
+  std::size_t recordsWritten() const { return records_; }
+
+ private:
+  Timestamp epoch_;
+  std::unique_ptr<LineFile> file_;
+  std::string line_;
+  std::size_t records_ = 0;
+  Timestamp last_t_ = 0;
+};
+
+// Writes a KF-GINS GNSS text file (KfGinsGnssReader's layout): 7 columns
+//   time (s of week), lat (deg), lon (deg), h (m), std n e d (m)
+// or, with_velocity, the 13 columns with vel n e d and vel std n e d
+// inserted as KfGinsGnssReader reads them. Same checks as KfGinsImuWriter.
+struct KfGinsGnssWriterOptions {
+  double epoch_s = 0.0;  // seconds of week of t = 0
+  bool with_velocity = false;
+};
+
+class KfGinsGnssWriter {
+ public:
+  explicit KfGinsGnssWriter(const std::filesystem::path& file, KfGinsGnssWriterOptions options = {});
+  ~KfGinsGnssWriter();
+  KfGinsGnssWriter(const KfGinsGnssWriter&) = delete;
+  KfGinsGnssWriter& operator=(const KfGinsGnssWriter&) = delete;
+
+  void write(const nav::GnssMeasurement& fix);
+  void close();
+  std::size_t recordsWritten() const { return records_; }
+
+ private:
+  KfGinsGnssWriterOptions options_;
+  Timestamp epoch_;
+  std::unique_ptr<LineFile> file_;
+  std::string line_;
+  std::size_t records_ = 0;
+  Timestamp last_t_ = 0;
+};
+
 // Writes a KF-GINS navigation result file (navresult.nav, KF-GINS'
 // KF_GINS_Navresult.nav): per state one line of 11 blank-separated columns
 //   GPS week, seconds of week, lat (deg), lon (deg), h (m), vel n e d (m/s),
@@ -110,8 +171,6 @@ struct KfGinsNavWriterOptions {
   // and t as the seconds of week (KF-GINS itself writes week 0).
   Timestamp epoch_gps = 0;
 };
-
-class LineFile;
 
 class KfGinsNavWriter {
  public:
