@@ -142,3 +142,27 @@ TEST_CASE("sensor states: the lever arm moves the solution from the antenna to t
   CHECK(a.aided_hrmse < 0.03);
   CHECK(b.aided_hrmse > 0.5);  // the 1.2 m forward offset, turning with the car
 }
+
+TEST_CASE("sensor states: an aligned start is at the IMU, not at the antenna", "[fusion][sensor_states]") {
+  const CarDrive d = makeCarDrive({2});
+  SingleImuConfig c = singleConfig(d.noise, "ukf");
+  c.filter.sensors.states = SensorStates::kBiasesAndScales;
+  c.filter.lever_arm = d.lever_arm;  // 1.24 m horizontal
+  c.alignment = nav::AlignmentConfig{};
+  SingleImuEngine engine(c);
+  std::size_t gi = 0;
+  for (std::size_t k = 0; k < d.imu.size() && !engine.initialized(); ++k) {
+    engine.addImu(d.imu[k]);
+    const Timestamp next = k + 1 < d.imu.size() ? d.imu[k + 1].t : d.imu[k].t + 1;
+    while (gi < d.gnss.size() && d.gnss[gi].t < next && !engine.initialized()) engine.addGnss(d.gnss[gi++]);
+  }
+  REQUIRE(engine.initialized());
+  const nav::NavState& x = engine.solution();
+  const auto k = static_cast<std::size_t>(std::llround(toSeconds(x.t) * 100.0));
+  REQUIRE(d.truth.at(k).nav.t == x.t);
+  const Eigen::Vector3d e = nav::llhDeltaToEnu(d.truth[k].nav.llh, x.llh - d.truth[k].nav.llh);
+  INFO("aligned at " << toSeconds(x.t) << " s, position error E N U " << e.transpose() << " m");
+  CHECK(toSeconds(x.t) > d.static_s);
+  CHECK(e.head<2>().norm() < 0.1);
+  CHECK(std::abs(e.z()) < 0.15);
+}

@@ -104,7 +104,7 @@ TEST_CASE("imanav sim-drive writes a car drive in KF-GINS files that replay as w
 }
 
 TEST_CASE("simulated car drive in KF-GINS files: imported, 10 x 15 s outages, scored against truth.nav", "[sim_drive]") {
-  std::vector<double> as_is, aligned, oracle, navigation, aided;
+  std::vector<double> as_is, aligned, oracle, navigation, biases, aided;
   for (const int seed : {1, 2, 3, 4, 5}) {
     const fs::path dir = freshDir("sim_drive_" + std::to_string(seed));
     std::string output;
@@ -152,6 +152,7 @@ TEST_CASE("simulated car drive in KF-GINS files: imported, 10 x 15 s outages, sc
     [[maybe_unused]] const auto [b, b_aided] = outageRun("aligned", " --set nodes.ins.params.initialization=align", true);
     const auto [c, c_aided] = outageRun("oracle", " --set nodes.ins.params.calibration=builtin:calibration/car-mems.yaml");
     [[maybe_unused]] const auto [d, d_aided] = outageRun("navigation", " --set nodes.ins.params.error_states=navigation");
+    [[maybe_unused]] const auto [e, e_aided] = outageRun("biases", " --set nodes.ins.params.error_states=biases");
     // With bias states no fix after an outage is gated.
     CHECK(a_aided == 919);
     CHECK(c_aided == 919);
@@ -159,23 +160,25 @@ TEST_CASE("simulated car drive in KF-GINS files: imported, 10 x 15 s outages, sc
     aligned.push_back(b);
     oracle.push_back(c);
     navigation.push_back(d);
+    biases.push_back(e);
     REQUIRE(runImanav("run " + (dir / "aided.yaml").string() + " --out " + (dir / "aided").string(), &output) == 0);
     const auto all = scores(dir / "aided" / "summary.json");
     CHECK(all.at("gnss_aided") >= 1500);
     CHECK(all.at("gnss_aided") + all.at("gnss_rejected") == 1519);
     aided.push_back(all.at("horizontal_rmse"));
     std::printf("sim-drive seed %d: horizontal RMSE in the outages: as imported %.3f m, aligned %.3f m, oracle %.3f m, "
-                "9 states %.3f m; every fix %.4f m\n",
-                seed, as_is.back(), aligned.back(), oracle.back(), navigation.back(), aided.back());
+                "9 states %.3f m, 15 states %.3f m; every fix %.4f m\n",
+                seed, as_is.back(), aligned.back(), oracle.back(), navigation.back(), biases.back(), aided.back());
   }
   INFO("as imported " << mean(as_is) << " m, aligned " << mean(aligned) << " m, oracle " << mean(oracle)
-                      << " m, 9 states " << mean(navigation) << " m, aided " << mean(aided) << " m (means of 5 seeds)");
+                      << " m, 9 states " << mean(navigation) << " m, 15 states " << mean(biases) << " m, aided " << mean(aided) << " m (means of 5 seeds)");
   CHECK(largest(as_is) < 1.0);
   // Aligned on the data (the position moved from the antenna to the IMU: a
   // first fix 1.2 m off raised the whole covariance 400-fold and the filter
   // never recovered, 2.3-1520 m before).
   CHECK(largest(aligned) < 1.0);
   CHECK(largest(oracle) < 1.0);
+  CHECK(largest(biases) < 1.0);
   CHECK(largest(aided) < 0.05);
   // The bias states are what holds the outages: the paper's 9 states drift away.
   CHECK(mean(navigation) > 4.0 * mean(as_is));

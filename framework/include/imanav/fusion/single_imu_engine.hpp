@@ -25,7 +25,8 @@ struct SingleImuConfig {
   std::optional<nav::ImuDeterministicErrors> calibration;  // unset: data already calibrated
   // Set: without initialize(), the engine aligns itself from its samples and
   // fixes (nav/alignment.hpp) and starts at the end of the alignment with its
-  // uncertainty and gyro bias. Unset: samples before initialize() are ignored.
+  // uncertainty and gyro bias, its position (the fix's, the antenna's) moved
+  // to the IMU by filter.lever_arm. Unset: samples before initialize() are ignored.
   std::optional<nav::AlignmentConfig> alignment;
 };
 
