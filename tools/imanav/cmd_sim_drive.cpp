@@ -117,9 +117,9 @@ int simDrive(const DriveArgs& a) {
   if (truth.size() < 2) throw optionError("--duration", "less than one IMU interval", "give a longer duration");
   const Timestamp period = truth[1].nav.t - truth[0].nav.t;
   const double dt = toSeconds(period);
-  const double per_fix = 1.0 / (a.gnss_rate * dt);
-  const auto step = static_cast<std::size_t>(std::llround(per_fix));
-  if (a.gnss_rate <= 0.0 || step == 0 || std::abs(per_fix - static_cast<double>(step)) > 1e-9) {
+  const double per_fix = a.gnss_rate > 0.0 ? 1.0 / (a.gnss_rate * dt) : 0.0;
+  const auto step = per_fix < 1e9 ? static_cast<std::size_t>(std::llround(per_fix)) : std::size_t{0};
+  if (step == 0 || std::abs(per_fix - static_cast<double>(step)) > 1e-9) {
     throw optionError("--gnss-rate", "the GNSS period must be a whole number of IMU periods (" + formatDouble(dt) + " s)",
                       "e.g. 1, 2, 4, 5 or 10 Hz at 100 Hz");
   }
