@@ -3,8 +3,6 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "imanav/nav/earth.hpp"
-
 namespace imanav::fusion {
 namespace {
 
@@ -94,9 +92,7 @@ GnssDecision SingleImuEngine::addGnss(const nav::GnssMeasurement& fix) {
 }
 
 void SingleImuEngine::startFromAlignment() {
-  nav::AlignmentResult result = aligner_->result();
-  // The alignment's position is the fix's, the antenna's: moved to the IMU.
-  result.state.llh -= nav::enuToLlhDelta(result.state.llh, result.state.q_nb.toRotationMatrix() * config_.filter.lever_arm);
+  const nav::AlignmentResult result = nav::atImu(aligner_->result(), config_.filter.lever_arm);
   initialize(result.state, InitialUncertainty{result.attitude_sigma, result.velocity_sigma, result.position_sigma});
   correction_.gyro_bias = result.gyro_bias;
   aligned_ = result;

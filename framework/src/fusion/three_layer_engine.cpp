@@ -206,7 +206,7 @@ GnssDecision ThreeLayerEngine::addGnss(const nav::GnssMeasurement& fix) {
 }
 
 void ThreeLayerEngine::startFromAlignment() {
-  const nav::AlignmentResult result = aligner_->result();
+  const nav::AlignmentResult result = nav::atImu(aligner_->result(), config_.joint.lever_arm);
   initialize(result.state, InitialUncertainty{result.attitude_sigma, result.velocity_sigma, result.position_sigma});
   correction_.gyro_bias = result.gyro_bias;
   aligned_ = result;

@@ -168,4 +168,9 @@ void InitialAlignment::finish(const GnssMeasurement& fix, const Eigen::Vector3d&
   result_ = std::move(r);
 }
 
+AlignmentResult atImu(AlignmentResult r, const Eigen::Vector3d& lever_arm) {
+  r.state.llh -= enuToLlhDelta(r.state.llh, r.state.q_nb.toRotationMatrix() * lever_arm);
+  return r;
+}
+
 }  // namespace imanav::nav

@@ -50,7 +50,8 @@ struct ThreeLayerConfig {
   std::vector<nav::ImuDeterministicErrors> calibration;
   // Set: without initialize(), the engine aligns itself on the mean sample
   // of the array and the fixes (nav/alignment.hpp) and starts every IMU at
-  // the end of the alignment, its gyro bias removed from every sample.
+  // the end of the alignment (at the IMU: joint.lever_arm), its gyro bias
+  // removed from every sample.
   std::optional<nav::AlignmentConfig> alignment;
 
   // "" if usable, else the reason.

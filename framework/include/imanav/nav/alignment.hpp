@@ -56,6 +56,10 @@ struct AlignmentResult {
   std::string summary;                     // what was done, for the log
 };
 
+// The alignment's position is the fixes', i.e. the GNSS antenna's: the same
+// result at the IMU, lever_arm (IMU to antenna, body frame R F U [m]) removed.
+AlignmentResult atImu(AlignmentResult at_antenna, const Eigen::Vector3d& lever_arm);
+
 class InitialAlignment {
  public:
   explicit InitialAlignment(AlignmentConfig config = {});
