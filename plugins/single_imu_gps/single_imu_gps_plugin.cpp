@@ -35,6 +35,7 @@ class SingleImuGpsNode final : public imanav::Node {
     if (p.has("bias_window")) c.bias_window = p.real("bias_window");
     fn::applyGnssParams(p, c.filter);
     fn::applyErrorStateParams(p, c.filter);
+    fn::applyVehicleConstraintParams(p, c.vehicle);
     c.filter_factory = fn::filterFactory(ctx);
     const auto cal = fn::loadArrayCalibration(ctx, index + 1);
     if (!cal.empty()) c.calibration = cal[static_cast<std::size_t>(index)];
@@ -42,8 +43,10 @@ class SingleImuGpsNode final : public imanav::Node {
     c.alignment = init_.alignment;
     aligning_ = init_.alignment.has_value();
     const std::string error_state = fn::describeErrorState(c.filter);
+    const std::string constraints = c.vehicle ? fn::describeVehicleConstraints(c.vehicle) : std::string();
     engine_.emplace(std::move(c));
     log_->info("{}", error_state);
+    if (!constraints.empty()) log_->info("{}", constraints);
     log_->info("IMU {}, noise variance x {}, filter {}, initial state: {}", index, p.real("noise_scale"),
                p.text("filter"), init_.mode);
   }
@@ -93,6 +96,8 @@ class SingleImuGpsNode final : public imanav::Node {
       if (bad_++ < 10) log_->warn("IMU sample at {:.3f} s rejected by the mechanization", in.time() * 1e-9);
       return;
     }
+    if (const fusion::VehicleConstraints* vc = engine_->vehicleConstraints())
+      fn::logConstraintStep(*log_, engine_->lastConstraintStep(), vc->counts().failed_updates);
     const fusion::GnssDecision& d = engine_->lastGnssDecision();
     if (d.epoch_t == in.time()) fn::logGnssDecision(*log_, d);
     imanav::NavSolution sol;
@@ -111,6 +116,8 @@ class SingleImuGpsNode final : public imanav::Node {
     log_->info("{} solutions", seq_);
     fn::logGnssCounts(*log_, engine_->filter().gate().stats());
     if (initialized_) log_->info("{}", fn::describeSensorCorrection(engine_->sensorCorrection()));
+    if (const fusion::VehicleConstraints* vc = engine_->vehicleConstraints())
+      log_->info("{}", fn::describeConstraintCounts(vc->counts()));
   }
 
  private:
@@ -135,6 +142,7 @@ imanav::PluginDescriptor describe() {
   s.integer("imu_index").def(std::int64_t{0}).in(0, 4095).help("which IMU of the calibration file this IMU is");
   fn::declareCommonParams(s);
   fn::declareErrorStateParams(s);
+  fn::declareVehicleConstraintParams(s);
   s.real("noise_scale").def(1.0).in(1e-6, 1e6)
       .help("variance factor applied to the noise model for Q (1: the noise file as it is)");
   s.real("bias_window").si("s").atLeast(0).help("error_states navigation: bias window of Q (docs/fusion.md); unset: 10 s");

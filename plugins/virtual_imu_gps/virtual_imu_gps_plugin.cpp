@@ -46,13 +46,16 @@ class VirtualImuGpsNode final : public imanav::Node {
     if (p.has("bias_window")) single.bias_window = p.real("bias_window");
     fn::applyGnssParams(p, single.filter);
     fn::applyErrorStateParams(p, single.filter);
+    fn::applyVehicleConstraintParams(p, single.vehicle);
     single.filter_factory = fn::filterFactory(ctx);
     init_ = fn::initialization(ctx, single.filter);
     single.alignment = init_.alignment;
     aligning_ = init_.alignment.has_value();
     const std::string error_state = fn::describeErrorState(single.filter);
+    const std::string constraints = single.vehicle ? fn::describeVehicleConstraints(single.vehicle) : std::string();
     engine_.emplace(std::move(array), std::move(single));
     log_->info("{}", error_state);
+    if (!constraints.empty()) log_->info("{}", constraints);
     log_->info("{} IMUs, filter {}, initial state: {}", n_, p.text("filter"), init_.mode);
   }
 
@@ -110,6 +113,8 @@ class VirtualImuGpsNode final : public imanav::Node {
       if (bad_++ < 10) log_->warn("epoch {:.3f} s rejected by the mechanization", epoch_t_ * 1e-9);
       return;
     }
+    if (const fusion::VehicleConstraints* vc = engine_->engine().vehicleConstraints())
+      fn::logConstraintStep(*log_, engine_->engine().lastConstraintStep(), vc->counts().failed_updates);
     const fusion::GnssDecision& d = engine_->engine().lastGnssDecision();
     if (d.epoch_t == epoch_t_) fn::logGnssDecision(*log_, d);
     imanav::NavSolution sol;
@@ -128,6 +133,8 @@ class VirtualImuGpsNode final : public imanav::Node {
     log_->info("{} solutions", seq_);
     fn::logGnssCounts(*log_, engine_->engine().filter().gate().stats());
     if (initialized_) log_->info("{}", fn::describeSensorCorrection(engine_->engine().sensorCorrection()));
+    if (const fusion::VehicleConstraints* vc = engine_->engine().vehicleConstraints())
+      log_->info("{}", fn::describeConstraintCounts(vc->counts()));
   }
 
  private:
@@ -157,6 +164,7 @@ imanav::PluginDescriptor describe() {
   s.integer("imu_count").def(std::int64_t{5}).in(1, fusion::kMaxImus).help("IMUs in the array; each epoch waits for all");
   fn::declareCommonParams(s);
   fn::declareErrorStateParams(s);
+  fn::declareVehicleConstraintParams(s);
   s.real("bias_window").si("s").atLeast(0).help("error_states navigation: bias window of Q (docs/fusion.md); unset: 10 s");
   fn::declareInitializationParams(s);
   d.ports = {

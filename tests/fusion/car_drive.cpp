@@ -1,5 +1,7 @@
 #include "car_drive.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <numbers>
 
 #include "imanav/base/gaussian.hpp"
@@ -17,7 +19,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kDegPerHour = kDeg / 3600.0;
 constexpr double kMg = 9.80665e-3;
 
-MotionDefinition course(double static_s) {
+MotionDefinition course(double static_s, double stop_s) {
   MotionDefinition d;
   d.imu_rate = 100.0;
   d.initial_llh = Eigen::Vector3d(30.5 * kDeg, 114.3 * kDeg, 25.0);
@@ -38,6 +40,11 @@ MotionDefinition course(double static_s) {
   seg(SegmentType::kCruise, 25, 0, 0);
   seg(SegmentType::kAccelerate, 10, -10, 0);
   seg(SegmentType::kTurn, 20, 0, 150);
+  if (stop_s > 0.0) {
+    seg(SegmentType::kAccelerate, 8, -8, 0);
+    d.segments.push_back({SegmentType::kStatic, stop_s});
+    seg(SegmentType::kAccelerate, 8, 8, 0);
+  }
   seg(SegmentType::kAccelerate, 10, 8, 0);
   seg(SegmentType::kCruise, 30, 0, 0);
   seg(SegmentType::kTurn, 15, 0, -90);
@@ -67,13 +74,55 @@ void antenna(const TruthSample& s, const Eigen::Vector3d& lever, Eigen::Vector3d
   vel = s.nav.vel_enu + c_bn * s.w_ib_b.cross(lever);
 }
 
+// Road and engine vibration: a few sinusoids per axis, scaled by the speed up to 1 m/s.
+struct Vibration {
+  static constexpr int kTones = 5;
+  // axis (0-2 accel R F U, 3-5 gyro), amplitude [m/s^2 | deg/s], frequency [Hz]
+  static constexpr int kAxis[kTones] = {2, 0, 1, 3, 5};
+  static constexpr double kAmplitude[kTones] = {0.5, 0.2, 0.15, 0.6, 0.2};
+  static constexpr double kFrequency[kTones] = {12.7, 7.3, 9.1, 10.3, 5.9};
+  double phase[kTones] = {};
+
+  explicit Vibration(GaussianRng& rng) {
+    for (double& p : phase) p = std::numbers::pi * rng();
+  }
+  void add(double t, double speed, ImuMeasurement& m) const {
+    const double scale = std::min(1.0, speed / 1.0);
+    for (int i = 0; i < kTones; ++i) {
+      const double v = scale * kAmplitude[i] * std::sin(2.0 * std::numbers::pi * kFrequency[i] * t + phase[i]);
+      if (kAxis[i] < 3) {
+        m.accel(kAxis[i]) += v;
+      } else {
+        m.gyro(kAxis[i] - 3) += v * kDeg;
+      }
+    }
+  }
+};
+
+// The truth of an IMU whose body frame b' is rotated by C_b'^v in the vehicle (b of the course).
+void rotateToImu(std::vector<TruthSample>& truth, const EulerAngles& mounting) {
+  const Eigen::Quaterniond q_vb = quatFromEuler(mounting);  // C_b'^v
+  const Eigen::Matrix3d c_vb = q_vb.toRotationMatrix().transpose();  // C_v^b'
+  for (TruthSample& s : truth) {
+    s.nav.q_nb = (s.nav.q_nb * q_vb).normalized();
+    s.w_ib_b = c_vb * s.w_ib_b;
+    s.f_b = c_vb * s.f_b;
+  }
+}
+
 }  // namespace
 
 CarDrive makeCarDrive(const CarDriveOptions& o) {
   CarDrive d;
-  d.truth = generateTrajectory(course(d.static_s));
+  d.truth = generateTrajectory(course(d.static_s, o.stop_s));
+  if (o.stop_s > 0.0) {
+    d.stop_start = d.static_s + 143.0 + 8.0;
+    d.stop_end = d.stop_start + o.stop_s;
+  }
+  const bool rotated = o.mounting.roll != 0.0 || o.mounting.pitch != 0.0 || o.mounting.yaw != 0.0;
+  if (rotated) rotateToImu(d.truth, o.mounting);
   d.noise = industrialMems();
-  d.lever_arm = o.lever_arm;
+  d.lever_arm = rotated ? Eigen::Vector3d(dcmFromEuler(o.mounting).transpose() * o.lever_arm) : o.lever_arm;
   d.errors.gyro.bias = Eigen::Vector3d(300.0, -200.0, 150.0) * kDegPerHour;
   d.errors.accel.bias = Eigen::Vector3d(5.0, -8.0, 10.0) * kMg;
   if (o.scale_errors) {
@@ -82,6 +131,8 @@ CarDrive makeCarDrive(const CarDriveOptions& o) {
   }
   ImuSimulator imu(d.errors, d.noise, o.seed);
   GaussianRng rng(o.seed * 7919 + 17);
+  GaussianRng vibration_rng(o.seed * 104729 + 3);
+  const Vibration vibration(vibration_rng);
   const double dt = 0.01;
   const Eigen::Vector3d pos_sigma(0.02, 0.02, 0.04), vel_sigma(0.02, 0.02, 0.03);
   d.imu.reserve(d.truth.size());
@@ -90,6 +141,7 @@ CarDrive makeCarDrive(const CarDriveOptions& o) {
     m.t = d.truth[k].nav.t;
     m.gyro = d.truth[k].w_ib_b;
     m.accel = d.truth[k].f_b;
+    if (o.vibration) vibration.add(toSeconds(m.t), d.truth[k].nav.vel_enu.norm(), m);
     d.imu.push_back(k == 0 ? applyDeterministicErrors(m, d.errors) : imu.apply(m, dt));
     if (k % 25 != 0 || k + 1 >= d.truth.size()) continue;
     // The antenna 3.7 ms after epoch k, interpolated to the fix time.
@@ -108,6 +160,12 @@ CarDrive makeCarDrive(const CarDriveOptions& o) {
     d.gnss.push_back(fix);
   }
   return d;
+}
+
+std::vector<Window> carDriveOutages(double first, double length, double every, int count) {
+  std::vector<Window> w;
+  for (int i = 0; i < count; ++i) w.push_back({first + every * i, first + every * i + length});
+  return w;
 }
 
 std::vector<Window> carDriveOutages() {

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "imanav/nav/attitude.hpp"
 #include "imanav/nav/imu_error_model.hpp"
 #include "imanav/nav/imu_noise.hpp"
 #include "imanav/nav/types.hpp"
@@ -18,6 +19,16 @@ struct CarDriveOptions {
   std::uint64_t seed = 1;
   bool scale_errors = true;  // scale-factor errors besides the biases
   Eigen::Vector3d lever_arm{0.3, 1.2, 1.1};  // IMU to antenna, R F U [m]
+  // > 0: a stop of this length in the middle (after the 150 deg turn, at
+  // 173 s: 8 s braking from 8 m/s, the stop, 8 s back to 8 m/s).
+  double stop_s = 0.0;
+  // Road vibration on the samples while moving: sinusoids of tenths of m/s^2
+  // and deg/s at 6-13 Hz (random phases), full from 1 m/s.
+  bool vibration = false;
+  // The IMU mounted rotated in the car: its body frame's [roll, pitch, yaw]
+  // in the vehicle frame (eq. 4 convention). Truth, samples and lever arm are
+  // then of the IMU's frame (the vehicle frame is the unrotated course's).
+  imanav::nav::EulerAngles mounting{};
 };
 
 struct CarDrive {
@@ -28,6 +39,7 @@ struct CarDrive {
   imanav::nav::ImuNoiseModel noise;             // the simulated (and the filters') stochastic model
   Eigen::Vector3d lever_arm = Eigen::Vector3d::Zero();
   double static_s = 30.0;
+  double stop_start = 0.0, stop_end = 0.0;  // the stop of stop_s [s from the start]
 };
 
 CarDrive makeCarDrive(const CarDriveOptions& o);
@@ -37,5 +49,7 @@ struct Window {
   double start = 0.0, end = 0.0;
 };
 std::vector<Window> carDriveOutages();
+// `count` outages of `length` s, the first from `first`, one every `every` s.
+std::vector<Window> carDriveOutages(double first, double length, double every, int count);
 
 }  // namespace fusion_test

@@ -253,6 +253,20 @@ GnssDecision GnssInsFilter::updateAtEpoch(const nav::NavState& nominal, const na
   return d;
 }
 
+filters::FilterStatus GnssInsFilter::updateLinear(const filters::MeasJacobian& H, const filters::MeasVector& z,
+                                                  const filters::MeasMatrix& R) {
+  if (H.cols() != dim_ || H.rows() != z.size() || R.rows() != z.size() || R.cols() != z.size())
+    return filters::FilterStatus::error(filters::StatusCode::DimensionMismatch,
+                                        "linear measurement %dx%d, z %d, R %dx%d for %d states",
+                                        static_cast<int>(H.rows()), static_cast<int>(H.cols()),
+                                        static_cast<int>(z.size()), static_cast<int>(R.rows()),
+                                        static_cast<int>(R.cols()), dim_);
+  if (!H.allFinite())
+    return filters::FilterStatus::error(filters::StatusCode::NonFiniteInput, "non-finite measurement matrix H");
+  measurement_.setH(H);
+  return filter_->update(measurement_, z, R);
+}
+
 Vector9d GnssInsFilter::error() const {
   const filters::StateVector& x = filter_->state();
   Vector9d out = Vector9d::Zero();

@@ -24,6 +24,7 @@ SingleImuEngine::SingleImuEngine(SingleImuConfig config)
     : config_(prepared(std::move(config))), filter_(config_.filter, config_.filter_factory()) {
   if (config_.calibration) calibrator_.emplace(*config_.calibration);
   if (config_.alignment) aligner_.emplace(*config_.alignment);
+  if (config_.vehicle && config_.vehicle->any()) vehicle_.emplace(*config_.vehicle, filter_.dim());
 }
 
 void SingleImuEngine::initialize(const nav::NavState& initial, const std::optional<InitialUncertainty>& sigma) {
@@ -36,18 +37,22 @@ void SingleImuEngine::initialize(const nav::NavState& initial, const std::option
   prev_ = initial;
   correction_ = SensorCorrection{};
   last_gnss_ = GnssDecision{};
+  if (vehicle_) vehicle_->reset();
+  last_constraint_ = VehicleConstraintStep{};
   has_pending_ = false;
   primed_ = false;
   aligner_.reset();
 }
 
 nav::StrapdownStatus SingleImuEngine::addImu(const nav::ImuMeasurement& raw) {
+  last_constraint_ = VehicleConstraintStep{};
   nav::ImuMeasurement m = calibrator_ ? calibrator_->apply(raw) : raw;
   if (aligner_) {
     aligner_->addImu(m);
     last_sample_ = m;
     return nav::StrapdownStatus::kNotInitialized;
   }
+  const Eigen::Vector3d calibrated_accel = m.accel;
   m = correction_.apply(m);
   last_rate_ = m.gyro;
   prev_ = strapdown_.state();
@@ -59,6 +64,10 @@ nav::StrapdownStatus SingleImuEngine::addImu(const nav::ImuMeasurement& raw) {
   if (has_pending_ && pending_.t <= strapdown_.state().t) {
     has_pending_ = false;
     processGnss(pending_);
+  }
+  if (vehicle_) {
+    last_constraint_ = vehicle_->apply(filter_, strapdown_.state(), m, calibrated_accel);
+    if (last_constraint_.applied()) feedBack();
   }
   return st;
 }
@@ -103,7 +112,10 @@ void SingleImuEngine::startFromAlignment() {
 void SingleImuEngine::processGnss(const nav::GnssMeasurement& fix) {
   last_gnss_ = filter_.update(strapdown_.state(), fix, last_rate_);
   if (last_gnss_.verdict != GnssVerdict::kAccepted) return;
-  // Closed loop: feed the error back and zero it.
+  feedBack();
+}
+
+void SingleImuEngine::feedBack() {
   const Vector9d x = filter_.error();
   strapdown_.applyCorrection(x.head<3>(), x.segment<3>(3), x.tail<3>());
   if (filter_.sensorStates() > 0) {

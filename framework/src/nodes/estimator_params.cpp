@@ -105,6 +105,48 @@ std::string describeErrorState(const fusion::GnssInsConfig& g) {
   return out;
 }
 
+std::string describeVehicleConstraints(const std::optional<fusion::VehicleConstraintsConfig>& v) {
+  if (!v || !v->any()) return "vehicle constraints: none (zupt and nhc off)";
+  constexpr double kDeg = 180.0 / 3.14159265358979323846;
+  std::string out = "vehicle constraints:";
+  if (v->zupt) {
+    const fusion::StandstillConfig& s = v->standstill;
+    out += fmt::format(" ZUPT sigma {:.3g} m/s every {:.3g} s below {:.3g} m/s, gate {:.6g}, standstill over {:.3g} s "
+                       "(std |f| <= {:.3g} m/s^2, |mean |f| - g| <= {:.3g} m/s^2, rms |w| <= {:.3g} deg/s)",
+                       v->zupt_velocity_sigma, v->zupt_period, v->zupt_max_speed, v->zupt_gate_probability, s.window,
+                       s.accel_std_max, s.accel_mean_tolerance, s.gyro_rms_max * kDeg);
+  } else {
+    out += " ZUPT off";
+  }
+  if (v->nhc) {
+    out += fmt::format("; NHC sigma {:.3g} m/s every {:.3g} s above {:.3g} m/s and below {:.3g} deg/s, gate {:.6g}, "
+                       "mounting [roll, pitch, yaw] [{:.3g}, {:.3g}, {:.3g}] deg, ",
+                       v->nhc_sigma, v->nhc_period, v->nhc_min_speed, v->nhc_max_turn_rate * kDeg, v->nhc_gate_probability,
+                       v->mounting.roll * kDeg, v->mounting.pitch * kDeg, v->mounting.yaw * kDeg);
+    out += v->nhc_lever_arm.isZero() ? std::string("at the IMU")
+                                     : "lever arm (R F U) " + triad(v->nhc_lever_arm, 1.0, "m");
+  } else {
+    out += "; NHC off";
+  }
+  return out;
+}
+
+void logConstraintStep(spdlog::logger& log, const fusion::VehicleConstraintStep& step, std::uint64_t failures,
+                       std::uint64_t max_failures) {
+  if (step.standstill_started) log.info("standstill detected at {:.3f} s: ZUPT on", toSeconds(step.t));
+  if (step.standstill_ended) log.info("moving again at {:.3f} s: ZUPT off", toSeconds(step.t));
+  if (step.failed && failures <= max_failures) {
+    log.warn("vehicle constraint update at {:.3f} s failed, state kept: {}: {}", toSeconds(step.t),
+             filters::toString(step.status.code()), step.status.message());
+  }
+}
+
+std::string describeConstraintCounts(const fusion::VehicleConstraintCounts& c) {
+  return fmt::format(
+      "vehicle constraints: {} ZUPT updates in {} standstills ({} gated), {} NHC updates ({} gated), {} failed updates",
+      c.zupt_updates, c.standstills, c.zupt_gated, c.nhc_updates, c.nhc_gated, c.failed_updates);
+}
+
 std::string describeSensorCorrection(const fusion::SensorCorrection& c) {
   std::string out = "sensor errors removed at the end: gyro bias " + triad(c.gyro_bias, kDegPerHour, "deg/h") +
                     ", accelerometer bias " + triad(c.accel_bias, kMg, "mg");
@@ -112,6 +154,79 @@ std::string describeSensorCorrection(const fusion::SensorCorrection& c) {
     out += ", gyro scale " + triad(c.gyro_scale, 1e6, "ppm") + ", accelerometer scale " + triad(c.accel_scale, 1e6, "ppm");
   }
   return out;
+}
+
+void declareVehicleConstraintParams(ParamSchema& s) {
+  const fusion::VehicleConstraintsConfig d;
+  s.flag("zupt").def(d.zupt)
+      .help("zero-velocity update (V = 0, 3 rows) while the IMU detects a standstill (docs/fusion.md, \"Vehicle constraints\")");
+  s.real("zupt_velocity_sigma").si("m/s").def(d.zupt_velocity_sigma).in(1e-6, 10)
+      .help("zupt: 1 sigma of the zero velocity");
+  s.real("zupt_period").si("s").def(d.zupt_period).in(0, 3600).help("zupt: at most one update per period (0: every epoch)");
+  s.real("zupt_max_speed").si("m/s").def(d.zupt_max_speed).in(0, 100)
+      .help("zupt: no update while the solution's speed is above this (a smooth drive can look static to the IMU)");
+  s.real("standstill_window").si("s").def(d.standstill.window).in(1e-3, 60)
+      .help("zupt: sliding window of the standstill detector");
+  s.real("standstill_accel_std").si("m/s^2").def(d.standstill.accel_std_max).atLeast(0)
+      .help("zupt: standstill if the std of |f| over the window is at most this (and the two below)");
+  s.real("standstill_accel_tolerance").si("m/s^2").def(d.standstill.accel_mean_tolerance).atLeast(0)
+      .help("zupt: |mean |f| - g| at most this (room for the accelerometer bias)");
+  s.real("standstill_gyro_rms").si("rad/s").def(d.standstill.gyro_rms_max).atLeast(0)
+      .help("zupt: rms of |w| at most this (e.g. \"0.5 deg/s\")");
+  s.real("zupt_gate_probability").def(d.zupt_gate_probability).in(0, 1.0 - 1e-12)
+      .help("zupt: chi-square gate on the innovation (rejects a standstill detected late while starting to move); 0: none");
+  s.integer("standstill_max_samples").def(std::int64_t{d.standstill.max_samples}).in(2, 1 << 20)
+      .help("zupt: window capacity in samples (allocated once; must hold standstill_window x IMU rate)");
+  s.flag("nhc").def(d.nhc)
+      .help("non-holonomic constraint of a car: no lateral and vertical velocity in the vehicle frame (2 rows; 9, 15 or 21 states)");
+  s.real("nhc_sigma").si("m/s").def(d.nhc_sigma).in(1e-6, 10).help("nhc: 1 sigma of the lateral and vertical velocity");
+  s.real("nhc_period").si("s").def(d.nhc_period).in(0, 3600).help("nhc: one update per period (0: every epoch)");
+  s.real("nhc_min_speed").si("m/s").def(d.nhc_min_speed).in(0, 100).help("nhc: only above this speed");
+  s.real("nhc_max_turn_rate").si("rad/s").def(d.nhc_max_turn_rate).in(1e-6, 100)
+      .help("nhc: only below this angular rate (tyre slip in sharp turns; e.g. \"20 deg/s\")");
+  s.real("nhc_gate_probability").def(d.nhc_gate_probability).in(0, 1.0 - 1e-12)
+      .help("nhc: chi-square gate on the innovation; 0 (default): none (the innovation grows with the outage's attitude error)");
+  s.reals("mounting_rotation").si("rad").in(-2 * 3.14159265358979323846, 2 * 3.14159265358979323846)
+      .help("nhc: [roll, pitch, yaw] of the IMU body frame in the vehicle frame (eq. 4 convention, yaw clockwise from the "
+            "vehicle's forward axis; same numbers for rfu and frd); unset: zero (IMU axes = vehicle axes)");
+  s.reals("nhc_lever_arm").si("m").in(-100, 100)
+      .help("nhc: IMU to the constrained point (e.g. the rear axle centre) in body_frame [m]; unset: the IMU");
+}
+
+void applyVehicleConstraintParams(const ParamSet& p, std::optional<fusion::VehicleConstraintsConfig>& v) {
+  fusion::VehicleConstraintsConfig c;
+  c.zupt = p.flag("zupt");
+  c.zupt_velocity_sigma = p.real("zupt_velocity_sigma");
+  c.zupt_period = p.real("zupt_period");
+  c.zupt_max_speed = p.real("zupt_max_speed");
+  c.standstill.window = p.real("standstill_window");
+  c.standstill.accel_std_max = p.real("standstill_accel_std");
+  c.standstill.accel_mean_tolerance = p.real("standstill_accel_tolerance");
+  c.standstill.gyro_rms_max = p.real("standstill_gyro_rms");
+  c.standstill.max_samples = static_cast<int>(p.integer("standstill_max_samples"));
+  c.zupt_gate_probability = p.real("zupt_gate_probability");
+  c.nhc = p.flag("nhc");
+  c.nhc_sigma = p.real("nhc_sigma");
+  c.nhc_period = p.real("nhc_period");
+  c.nhc_min_speed = p.real("nhc_min_speed");
+  c.nhc_max_turn_rate = p.real("nhc_max_turn_rate");
+  c.nhc_gate_probability = p.real("nhc_gate_probability");
+  if (p.has("mounting_rotation")) {
+    const auto& r = threeValues(p, "mounting_rotation", "write [roll, pitch, yaw]");
+    c.mounting.roll = r[0];
+    c.mounting.pitch = r[1];
+    c.mounting.yaw = r[2];
+  }
+  if (p.has("nhc_lever_arm")) {
+    const auto& l = threeValues(p, "nhc_lever_arm", "write [x, y, z] in body_frame");
+    c.nhc_lever_arm = p.text("body_frame") == "frd" ? Eigen::Vector3d(l[1], l[0], -l[2])  // F R D -> R F U
+                                                    : Eigen::Vector3d(l[0], l[1], l[2]);
+  }
+  if (c.any()) {
+    v = c;
+  } else {
+    v.reset();
+  }
 }
 
 void declareFaultParams(ParamSchema& s) {

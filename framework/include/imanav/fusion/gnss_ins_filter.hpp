@@ -103,6 +103,12 @@ class GnssInsFilter {
   GnssDecision update(const nav::NavState& nominal, const nav::GnssMeasurement& fix,
                       const Eigen::Vector3d& w_ib_b = Eigen::Vector3d::Zero());
 
+  // A linear measurement z = H X + v, v ~ N(0, R), of this error state (the
+  // vehicle constraints of vehicle_constraints.hpp), without a gate. A failed
+  // update keeps the state and covariance and says why.
+  filters::FilterStatus updateLinear(const filters::MeasJacobian& H, const filters::MeasVector& z,
+                                     const filters::MeasMatrix& R);
+
   // Error estimate as 9 states (attitude zero with 6 states).
   Vector9d error() const;
   // The sensor states' estimate (zero without them), to be added to the

@@ -9,6 +9,7 @@
 
 #include "imanav/fusion/filter_factory.hpp"
 #include "imanav/fusion/gnss_ins_filter.hpp"
+#include "imanav/fusion/vehicle_constraints.hpp"
 #include "imanav/nav/alignment.hpp"
 #include "imanav/nav/imu_error_model.hpp"
 #include "imanav/nav/imu_noise.hpp"
@@ -27,6 +28,9 @@ struct SingleImuConfig {
   // fixes (nav/alignment.hpp) and starts at the end of the alignment with its
   // uncertainty and gyro bias. Unset: samples before initialize() are ignored.
   std::optional<nav::AlignmentConfig> alignment;
+  // Set: ZUPT and/or NHC pseudo-measurements (vehicle_constraints.hpp) after
+  // every IMU epoch's predict, fed back like an accepted fix. Unset: none.
+  std::optional<VehicleConstraintsConfig> vehicle;
 };
 
 class SingleImuEngine {
@@ -48,9 +52,15 @@ class SingleImuEngine {
   // The sensor errors removed from every sample (alignment gyro bias, then
   // the sensor states' estimates).
   const SensorCorrection& sensorCorrection() const { return correction_; }
+  // The vehicle constraints (null without config().vehicle) and what the
+  // last IMU epoch did with them.
+  const VehicleConstraints* vehicleConstraints() const { return vehicle_ ? &*vehicle_ : nullptr; }
+  const VehicleConstraintStep& lastConstraintStep() const { return last_constraint_; }
 
  private:
   void processGnss(const nav::GnssMeasurement& fix);
+  // Closed loop: the filter's error into the mechanization and the sensor correction, then zeroed.
+  void feedBack();
   void startFromAlignment();
 
   SingleImuConfig config_;
@@ -64,6 +74,8 @@ class SingleImuEngine {
   GnssInsFilter filter_;
   nav::NavState prev_;
   GnssDecision last_gnss_;
+  std::optional<VehicleConstraints> vehicle_;
+  VehicleConstraintStep last_constraint_;
   nav::GnssMeasurement pending_;
   bool has_pending_ = false;
   bool primed_ = false;

@@ -1,5 +1,8 @@
 #pragma once
+#include <optional>
 #include <string>
+
+#include <spdlog/logger.h>
 
 // Node SDK: the parameters every estimator node shares, declared once (the
 // schema drives validation, `imanav plugins` and docs/plugins.md) and read
@@ -7,6 +10,7 @@
 #include "imanav/fusion/fault_detector.hpp"
 #include "imanav/fusion/filter_factory.hpp"
 #include "imanav/fusion/gnss_ins_filter.hpp"
+#include "imanav/fusion/vehicle_constraints.hpp"
 #include "imanav/runtime/node.hpp"
 #include "imanav/runtime/params.hpp"
 #include "imanav/nodes/initial_state_params.hpp"
@@ -29,6 +33,20 @@ void applyErrorStateParams(const ParamSet& p, fusion::GnssInsConfig& g);
 std::string describeErrorState(const fusion::GnssInsConfig& g);
 // One line for the log at finish: the sensor errors removed from the samples.
 std::string describeSensorCorrection(const fusion::SensorCorrection& c);
+// Vehicle constraints of the inertial baselines (docs/fusion.md, "Vehicle
+// constraints (ZUPT, NHC)"): zupt and its standstill detector, nhc, the
+// mounting_rotation and the constraint point's nhc_lever_arm (in body_frame).
+void declareVehicleConstraintParams(ParamSchema& s);
+// Sets v when zupt or nhc is on (resets it otherwise).
+void applyVehicleConstraintParams(const ParamSet& p, std::optional<fusion::VehicleConstraintsConfig>& v);
+// One line for the log at start: what is enabled, with its parameters.
+std::string describeVehicleConstraints(const std::optional<fusion::VehicleConstraintsConfig>& v);
+// Per IMU epoch: a standstill start or end, a failed constraint update (the
+// first `max_failures` of them; failures: the count including this step's).
+void logConstraintStep(spdlog::logger& log, const fusion::VehicleConstraintStep& step, std::uint64_t failures,
+                       std::uint64_t max_failures = 10);
+// One line for the log at finish: the update counts.
+std::string describeConstraintCounts(const fusion::VehicleConstraintCounts& c);
 // Faulty-IMU detection (fault_detector.hpp): ima_compensation and three_layer.
 void declareFaultParams(ParamSchema& s);
 
