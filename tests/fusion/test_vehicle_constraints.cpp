@@ -11,6 +11,7 @@
 #include <optional>
 #include <sstream>
 
+#include "alloc_counter.hpp"
 #include "car_drive.hpp"
 #include "engines.hpp"
 #include "imanav/fusion/vehicle_constraints.hpp"
@@ -337,5 +338,33 @@ TEST_CASE("vehicle constraints: NHC with the IMU mounted rotated in the car", "[
     CHECK(right.outage_hrmse < 0.15 * plain.outage_hrmse);
     CHECK(right.outage_hrmse < 1.5 * reference.outage_hrmse);
     CHECK(right.outage_hrmse < 0.5 * wrong.outage_hrmse);
+  }
+}
+
+TEST_CASE("vehicle constraints: ZUPT and NHC do not allocate on the hot path", "[fusion][vehicle][allocation]") {
+  CarDriveOptions o{1};
+  o.vibration = true;
+  const CarDrive d = makeCarDrive(o);
+  for (SensorStates states : {SensorStates::kNone, SensorStates::kBiasesAndScales}) {
+    SingleImuConfig c = singleConfig(d.noise, "ukf");
+    c.filter.sensors.states = states;
+    c.filter.lever_arm = d.lever_arm;
+    c.vehicle = constraints(true, true);
+    c.vehicle->nhc_lever_arm = Eigen::Vector3d(0.0, -1.0, -0.3);
+    SingleImuEngine engine(c);
+    engine.initialize(d.truth.front().nav);
+    std::size_t gi = 0;
+    // 5-60 s: the static start (ZUPT), the start of the drive (NHC).
+    for (std::size_t k = 0; k < 6000; ++k) {
+      if (k == 500) alloc_counter::start();
+      engine.addImu(d.imu[k]);
+      while (gi < d.gnss.size() && d.gnss[gi].t < d.imu[k + 1].t) engine.addGnss(d.gnss[gi++]);
+    }
+    const long n = alloc_counter::stop();
+    const VehicleConstraintCounts& counts = engine.vehicleConstraints()->counts();
+    INFO(toString(states) << ": " << counts.zupt_updates << " ZUPT, " << counts.nhc_updates << " NHC updates");
+    CHECK(counts.zupt_updates > 200);
+    CHECK(counts.nhc_updates > 50);
+    CHECK(n == 0);
   }
 }

@@ -10,7 +10,7 @@
 //      v^v = C_b^v (C_n^b V^n + w_ib^b x l)
 //      z   = [v^v_x, v^v_z]_est - 0
 //      H   = S [ -C_b^v C_n^b [V^n x] | C_b^v C_n^b | 0 | -C_b^v [l x] | 0 | -C_b^v [l x] diag(w) | 0 ]
-//    (S selects rows x and z; the gyro columns with sensor states only),
+//    (S selects rows x and z; the gyro columns with a lever arm and sensor states only),
 //    from (C_b^n,est)^T = C_n^b (I + [phi x]) and [phi x] V = -[V x] phi;
 //    the compensated rate w = w_true + eps + diag(w) dK_G as in eq. (26)'s
 //    lever-arm terms. R = sigma_nhc^2 I_2.
@@ -54,7 +54,8 @@ class StandstillDetector {
  public:
   explicit StandstillDetector(const StandstillConfig& config);
 
-  // Adds one (compensated) sample; gravity: the local normal gravity [m/s^2].
+  // Adds one sample (VehicleConstraints: the specific force before, the rate
+  // after the sensor correction); gravity: the local normal gravity [m/s^2].
   // Returns whether the window ending at it is a standstill.
   bool add(const nav::ImuMeasurement& m, double gravity);
   bool standstill() const { return standstill_; }
