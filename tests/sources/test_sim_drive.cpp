@@ -4,7 +4,8 @@
 // generate, `imanav import kfgins`, then `imanav run` of a wrapper graph that
 // includes the imported pipeline and adds ten 15 s GNSS outages (gnss_outage)
 // and metrics nodes scoring against truth.nav (csv_replay reference_path).
-// The pipeline is changed by YAML-level overrides only (--set). The numbers
+// The pipeline is changed at the YAML level only (the wrapper's nodes,
+// `disconnect:` and `--set` overrides). The numbers
 // are in docs/results.md, "Simulated car drive (KF-GINS formats)".
 #include <catch2/catch.hpp>
 
@@ -26,14 +27,6 @@ namespace {
 constexpr double kSow = 456300.0;
 // Ten 15 s outages, 30 s apart, from 70 s: all in the moving part of the drive.
 const std::string kWindows = "window_start: 70 s, window_length: 15 s, window_period: 30 s, window_count: 10";
-
-// The imported pipeline's connections with the outage node in the GNSS path
-// and the two metrics nodes: `connections` of an included file add up, so the
-// replacement of replay.gnss -> ins.gnss is given as one override.
-const std::string kOutageConnections =
-    "connections=[\"replay.imu[0] -> ins.imu\", \"replay.gnss -> cut.gnss\", \"cut.gnss -> ins.gnss\", "
-    "\"ins.nav -> navresult.nav\", \"ins.nav -> solution.nav\", \"replay.truth -> metrics.truth\", "
-    "\"ins.nav -> metrics.nav\", \"replay.truth -> outages.truth\", \"ins.nav -> outages.nav\"]";
 
 std::map<std::string, double> scores(const fs::path& summary) {
   return readRunSummary(summary.string()).pipelines.at("ins").values;
@@ -122,7 +115,11 @@ TEST_CASE("simulated car drive in KF-GINS files: imported, 10 x 15 s outages, sc
               "  replay: {params: {reference_path: truth.nav, reference_format: kfgins_nav}}\n"
               "  cut: {plugin: gnss_outage, params: {" + kWindows + "}}\n"
               "  metrics: {plugin: metrics, params: {series: false}}\n"
-              "  outages: {plugin: metrics, params: {summary: summary-outages.json, series: false, " + kWindows + "}}\n");
+              "  outages: {plugin: metrics, params: {summary: summary-outages.json, series: false, " + kWindows + "}}\n"
+              "disconnect:\n  - replay.gnss -> ins.gnss\n"
+              "connections:\n  - replay.gnss -> cut.gnss\n  - cut.gnss -> ins.gnss\n"
+              "  - replay.truth -> metrics.truth\n  - ins.nav -> metrics.nav\n"
+              "  - replay.truth -> outages.truth\n  - ins.nav -> outages.nav\n");
     writeFile(dir / "aided.yaml",
               "include: pipeline.yaml\nnodes:\n"
               "  replay: {params: {reference_path: truth.nav}}\n"
@@ -134,9 +131,7 @@ TEST_CASE("simulated car drive in KF-GINS files: imported, 10 x 15 s outages, sc
     // mechanization).
     auto outageRun = [&](const std::string& name, const std::string& sets, bool aligned_start = false) {
       const fs::path out = dir / name;
-      REQUIRE(runImanav("run " + (dir / "outages.yaml").string() + " --out " + out.string() + " --set '" +
-                            kOutageConnections + "'" + sets,
-                        &output) == 0);
+      REQUIRE(runImanav("run " + (dir / "outages.yaml").string() + " --out " + out.string() + sets, &output) == 0);
       const auto whole = scores(out / "summary.json");
       const double used = whole.at("gnss_aided") + whole.at("gnss_rejected");
       if (aligned_start) {

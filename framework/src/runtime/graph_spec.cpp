@@ -21,7 +21,7 @@ std::string Endpoint::str() const {
 namespace {
 
 const std::vector<std::string> kTopLevelKeys = {"graph", "include", "plugin_paths", "vars", "executor",
-                                                "logging", "nodes", "connections", "processes"};
+                                                "logging", "nodes", "connections", "disconnect", "processes"};
 const std::vector<std::string> kNodeKeys = {"plugin", "count", "params", "log_level", "process"};
 const std::vector<std::string> kExecutorKeys = {"type", "queue_capacity", "overflow", "realtime", "speed"};
 
@@ -224,7 +224,7 @@ void checkTopLevelKeys(const ConfigNodePtr& root, IssueList& issues) {
     if (std::find(kTopLevelKeys.begin(), kTopLevelKeys.end(), e.key) == kTopLevelKeys.end()) {
       const std::string near = closestMatch(e.key, kTopLevelKeys);
       issues.add(e.key_location, "unknown top-level key '" + e.key + "'",
-                 near.empty() ? "known keys: graph, include, plugin_paths, vars, executor, logging, nodes, connections, processes"
+                 near.empty() ? "known keys: graph, include, plugin_paths, vars, executor, logging, nodes, connections, disconnect, processes"
                               : "did you mean '" + near + "'?");
     }
   }
@@ -594,6 +594,38 @@ void readConnections(const ConfigNodePtr& root, const std::vector<Group>& groups
   for (const auto& c : conns->items()) readConnection(c, groups, spec, issues);
 }
 
+bool sameEndpoint(const Endpoint& a, const Endpoint& b) {
+  return a.node == b.node && a.port == b.port && a.index == b.index;
+}
+
+// `disconnect:` removes connections (typically of an included file, e.g. to
+// route a stream through a node the including file adds); each entry, written
+// as a connection, must match at least one.
+void applyDisconnects(const ConfigNodePtr& root, const std::vector<Group>& groups, GraphSpec& spec, IssueList& issues) {
+  auto list = root->get("disconnect");
+  if (!list) return;
+  if (!list->isSequence()) {
+    issues.add(list->location(), "`disconnect:` must be a list of \"node.port -> node.port\"",
+               "the connections to remove, written as in `connections:`");
+    return;
+  }
+  for (const auto& c : list->items()) {
+    GraphSpec removed;
+    removed.vars = spec.vars;
+    readConnection(c, groups, removed, issues);
+    for (const ConnectionSpec& r : removed.connections) {
+      const auto before = spec.connections.size();
+      std::erase_if(spec.connections, [&](const ConnectionSpec& k) {
+        return sameEndpoint(k.from, r.from) && sameEndpoint(k.to, r.to);
+      });
+      if (spec.connections.size() == before) {
+        issues.add(c->location(), "disconnect '" + r.from.str() + " -> " + r.to.str() + "' matches no connection",
+                   "write it exactly as the included file's connection (see graph.resolved.yaml of a run)");
+      }
+    }
+  }
+}
+
 }  // namespace
 
 GraphSpec loadGraphSpec(const std::string& file, const std::vector<std::string>& overrides) {
@@ -616,6 +648,7 @@ GraphSpec loadGraphSpec(const std::string& file, const std::vector<std::string>&
   readLogging(root, spec.logging, issues);
   const std::vector<Group> groups = readNodes(root, spec, issues);
   readConnections(root, groups, spec, issues);
+  applyDisconnects(root, groups, spec, issues);
   issues.throwIfAny();
   return spec;
 }
