@@ -4,9 +4,12 @@
     tools/plot_run.py RUN_DIR [--out PLOT_DIR]
 
 Reads RUN_DIR/errors/<pipeline>.csv (written by the metrics node) and, if
-present, RUN_DIR/truth.csv (nav_writer). Writes PNGs into PLOT_DIR (default
+present, RUN_DIR/truth.csv (nav_writer). A recorded run without truth.csv
+(scored against a reference file) plots the solutions' own paths instead,
+from the nav_writer CSVs in RUN_DIR, with the epochs no GNSS fix reached for
+more than a second (outages) marked. Writes PNGs into PLOT_DIR (default
 RUN_DIR/plots):
-  trajectory.png   the flight path in local ENU metres (paper Fig. 3)
+  trajectory.png   the path in local ENU metres (paper Fig. 3)
   east.png         attitude error about East (~ pitch), east velocity and
                    east position error over time (Figs. 5-7)
   attitude.png     attitude error magnitude, eq. (29) (Fig. 8)
@@ -58,10 +61,34 @@ def enu_of(truth):
     return east, north, up
 
 
-def plot_series(series, key, ylabel, title, path, log=False):
+GNSS_AIDED = 1 << 3  # NavSolution flag kNavGnssAided (framework/include/imanav/runtime/messages.hpp)
+
+
+def scored(values):
+    """True if a series has a finite non-zero value (a channel the reference has)."""
+    return any(math.isfinite(v) and v != 0 for v in values)
+
+
+def outages(solution, min_gap=1.0):
+    """Spans [t0, t1] of the solution with no GNSS-aided epoch for more than min_gap s."""
+    spans, last = [], None
+    for t, f in zip(solution["t_s"], solution["flags"]):
+        if int(f) & GNSS_AIDED:
+            if last is not None and t - last > min_gap:
+                spans.append((last, t))
+            last = t
+    return spans
+
+
+def plot_series(series, key, ylabel, title, path, log=False, spans=()):
+    """Returns False (and writes nothing) if no pipeline has the channel."""
+    if not any(key in cols and scored(cols[key]) for cols in series.values()):
+        return False
     fig, ax = plt.subplots(figsize=(8, 4.5))
+    for t0, t1 in spans:
+        ax.axvspan(t0, t1, color="0.85", linewidth=0)
     for name, cols in series.items():
-        if key in cols and any(v != 0 for v in cols[key]):
+        if key in cols and scored(cols[key]):
             ax.plot(cols["t_s"], cols[key], label=name, linewidth=0.8)
     ax.set_xlabel("time [s]")
     ax.set_ylabel(ylabel)
@@ -73,6 +100,21 @@ def plot_series(series, key, ylabel, title, path, log=False):
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
+    return True
+
+
+def solution_files(run_dir):
+    """nav_writer CSVs of the run: {name: columns}."""
+    out = {}
+    for f in sorted(os.listdir(run_dir)):
+        path = os.path.join(run_dir, f)
+        if not f.endswith(".csv") or f == "truth.csv" or not os.path.isfile(path):
+            continue
+        with open(path, newline="") as h:
+            if not h.readline().startswith("t_s,lat_rad,lon_rad,h_m"):
+                continue
+        out[os.path.splitext(f)[0]] = read_columns(path)
+    return out
 
 
 def main():
@@ -102,6 +144,31 @@ def main():
         fig.savefig(os.path.join(out, "trajectory.png"), dpi=120)
         plt.close(fig)
         written.append("trajectory.png")
+    solutions = {} if os.path.exists(truth_path) else solution_files(a.run_dir)
+    spans = []
+    if solutions:
+        # A recorded run: the solutions' paths, the stretches without GNSS marked.
+        fig, ax = plt.subplots(figsize=(7, 6))
+        for name, cols in solutions.items():
+            e, n, _ = enu_of(cols)
+            ax.plot(e, n, linewidth=1.0, label=name)
+            gaps = outages(cols)
+            t = cols["t_s"]
+            inside = [i for i, ti in enumerate(t) if any(t0 < ti < t1 for t0, t1 in gaps)]
+            if inside:
+                ax.plot([e[i] for i in inside], [n[i] for i in inside], ".", markersize=1.5, color="red",
+                        label=f"{name}: no GNSS fix for > 1 s")
+            spans = spans or gaps
+        ax.set_xlabel("east [m]")
+        ax.set_ylabel("north [m]")
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.set_title("trajectory (the solution; no truth in this run)")
+        ax.grid(True, alpha=0.3)
+        ax.legend()
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, "trajectory.png"), dpi=120)
+        plt.close(fig)
+        written.append("trajectory.png")
     # GNSS-aided pipelines (the paper's Figs. 5-13) apart from the free-inertial
     # baselines, whose errors grow by orders of magnitude more.
     aided = {k: v for k, v in series.items() if k not in UNAIDED}
@@ -125,14 +192,18 @@ def main():
         fig.savefig(os.path.join(out, name), dpi=120)
         plt.close(fig)
         written.append(name)
-    plot_series(series, "attitude_rad", "attitude error [rad]", "attitude error magnitude, eq. (29)",
-                os.path.join(out, "attitude.png"), log=True)
-    plot_series(series, "velocity_mps", "velocity error [m/s]", "velocity error magnitude, eq. (29)",
-                os.path.join(out, "velocity.png"), log=True)
-    plot_series(series, "horizontal_m", "horizontal position error [m]", "horizontal position error",
-                os.path.join(out, "position.png"), log=True)
-    written += ["attitude.png", "velocity.png", "position.png"]
+    skipped = []
+    for name, key, ylabel, title in (
+            ("attitude.png", "attitude_rad", "attitude error [rad]", "attitude error magnitude, eq. (29)"),
+            ("velocity.png", "velocity_mps", "velocity error [m/s]", "velocity error magnitude, eq. (29)"),
+            ("position.png", "horizontal_m", "horizontal position error [m]", "horizontal position error")):
+        if plot_series(series, key, ylabel, title, os.path.join(out, name), log=True, spans=spans):
+            written.append(name)
+        else:
+            skipped.append(name)
     print(f"plots: {', '.join(written)} in {out}")
+    if skipped:
+        print(f"not plotted (the reference has no such channel): {', '.join(skipped)}")
 
 
 if __name__ == "__main__":
