@@ -1,5 +1,5 @@
 // The sigma-point filters run their steps on fixed-size Eigen types for the
-// navigation shapes (n = 6, 9 with m = 3, 6, 9) and on fixed-maximum-size
+// navigation shapes (n = 6, 9, 15, 21 with m = 3, 6, 9) and on fixed-maximum-size
 // types otherwise. Both are one template; these tests hold the fixed-size
 // instantiations to the general one, and the cached Cholesky factor of P to
 // a freshly computed one.
@@ -32,7 +32,7 @@ double relativeDifference(const StateMatrix& a, const StateMatrix& b) {
 }  // namespace
 
 TEST_CASE("fixed-size sigma-point steps agree with the general ones", "[filters][fixed-size]") {
-  const std::pair<int, int> shapes[] = {{9, 9}, {9, 6}, {9, 3}, {6, 6}, {6, 3}, {9, 2}, {6, 4}};
+  const std::pair<int, int> shapes[] = {{9, 9}, {9, 6}, {9, 3}, {6, 6}, {6, 3}, {9, 2}, {6, 4}, {15, 6}, {15, 3}, {21, 6}, {21, 3}, {21, 2}};
   for (const std::string kind : {"ukf", "ckf"}) {
     for (const auto& [n, m] : shapes) {
       INFO(kind << " n " << n << " m " << m);

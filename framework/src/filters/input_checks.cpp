@@ -39,6 +39,8 @@ MatrixCheck checkAndFactor(const StateMatrix& A, double symmetry_tolerance, Stat
   switch (A.rows()) {
     case 9: return checkAndFactorSized<9>(A, symmetry_tolerance, L);
     case 6: return checkAndFactorSized<6>(A, symmetry_tolerance, L);
+    case 15: return checkAndFactorSized<15>(A, symmetry_tolerance, L);
+    case 21: return checkAndFactorSized<21>(A, symmetry_tolerance, L);
     default: return checkAndFactorSized<Eigen::Dynamic>(A, symmetry_tolerance, L);
   }
 }

@@ -280,8 +280,13 @@ FilterStatus SigmaPointFilter::predict(const ProcessModel& model, const StateMat
   FilterStatus s = checks_.process(model, Q, dt, n_);
   if (!s.ok()) return s;
   if (fixed_size_steps_) {
-    if (n_ == 9) return predictSized<9>(model, Q, dt);
-    if (n_ == 6) return predictSized<6>(model, Q, dt);
+    switch (n_) {  // the GNSS/INS error states: 6, 9, 15, 21 (fusion/gnss_ins_filter.hpp)
+      case 9: return predictSized<9>(model, Q, dt);
+      case 6: return predictSized<6>(model, Q, dt);
+      case 15: return predictSized<15>(model, Q, dt);
+      case 21: return predictSized<21>(model, Q, dt);
+      default: break;
+    }
   }
   return predictSized<Eigen::Dynamic>(model, Q, dt);
 }
@@ -431,8 +436,13 @@ FilterStatus SigmaPointFilter::update(const MeasurementModel& model, const MeasV
   FilterStatus s = checks_.measurement(model, z, R, n_);
   if (!s.ok()) return s;
   if (fixed_size_steps_) {
-    if (n_ == 9) return updateForState<9>(model, z, R);
-    if (n_ == 6) return updateForState<6>(model, z, R);
+    switch (n_) {
+      case 9: return updateForState<9>(model, z, R);
+      case 6: return updateForState<6>(model, z, R);
+      case 15: return updateForState<15>(model, z, R);
+      case 21: return updateForState<21>(model, z, R);
+      default: break;
+    }
   }
   return updateSized<Eigen::Dynamic, Eigen::Dynamic>(model, z, R);
 }

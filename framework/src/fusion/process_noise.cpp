@@ -67,11 +67,14 @@ filters::StateMatrix discreteNoiseSized(const filters::StateMatrix& F_in, const 
   int active_count = 0;
   for (Eigen::Index k = 0; k < n; ++k)
     if (qc(k) != 0.0) active[active_count++] = static_cast<int>(k);
+  // Likewise a zero F(j, k) (F is sparse: the position rows, the sensor
+  // states' blocks) adds exact zeros to column j: skipped.
   for (Eigen::Index j = 0; j < n; ++j) {
     double acc[kMax] = {};
     for (int a = 0; a < active_count; ++a) {
       const Eigen::Index k = active[a];
       const double f = F(j, k);
+      if (f == 0.0) continue;
       for (Eigen::Index i = 0; i < n; ++i) acc[i] += Fq(i, k) * f;
     }
     for (Eigen::Index i = 0; i < n; ++i) FQF(i, j) = acc[i];
