@@ -174,4 +174,18 @@ std::vector<Window> carDriveOutages() {
   return w;
 }
 
+bool inWindows(const std::vector<Window>& windows, double t) {
+  for (const Window& w : windows)
+    if (t >= w.start && t < w.end) return true;
+  return false;
+}
+
+fusion::InitialUncertainty carDriveStartSigma() {
+  fusion::InitialUncertainty sigma;
+  sigma.attitude = Eigen::Vector3d(0.5, 0.5, 1.0) * kDeg;
+  sigma.velocity = Eigen::Vector3d::Constant(0.05);
+  sigma.position = Eigen::Vector3d::Constant(0.05);
+  return sigma;
+}
+
 }  // namespace fusion_test

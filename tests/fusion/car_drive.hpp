@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "imanav/nav/attitude.hpp"
+#include "imanav/fusion/gnss_ins_filter.hpp"
 #include "imanav/nav/imu_error_model.hpp"
 #include "imanav/nav/imu_noise.hpp"
 #include "imanav/nav/types.hpp"
@@ -49,6 +50,12 @@ struct Window {
   double start = 0.0, end = 0.0;
 };
 std::vector<Window> carDriveOutages();
+// Is t [s] inside one of the windows [start, end)?
+bool inWindows(const std::vector<Window>& windows, double t);
+
+// The 1-sigma start uncertainty the drive tests give the filters started at
+// the truth: 0.5/0.5/1 deg, 0.05 m/s, 0.05 m.
+imanav::fusion::InitialUncertainty carDriveStartSigma();
 // `count` outages of `length` s, the first from `first`, one every `every` s.
 std::vector<Window> carDriveOutages(double first, double length, double every, int count);
 

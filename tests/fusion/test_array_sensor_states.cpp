@@ -45,11 +45,7 @@ std::vector<std::vector<nav::ImuMeasurement>> arraySamples(const CarDrive& d, st
   return out;
 }
 
-bool inOutage(double t) {
-  for (const Window& w : carDriveOutages())
-    if (t >= w.start && t < w.end) return true;
-  return false;
-}
+bool inOutage(double t) { return inWindows(carDriveOutages(), t); }
 
 // Horizontal RMSE inside the outages of `solution(k)` after feeding epoch k.
 template <class Step, class Fix>

@@ -44,17 +44,9 @@ DriveRun runDrive(const CarDrive& d, const RunOptions& o) {
   if (o.lever_arm) c.filter.lever_arm = d.lever_arm;
   if (o.oracle) c.calibration = d.errors;
   SingleImuEngine engine(c);
-  InitialUncertainty sigma;
-  sigma.attitude = Eigen::Vector3d(0.5, 0.5, 1.0) * kDeg;
-  sigma.velocity = Eigen::Vector3d::Constant(0.05);
-  sigma.position = Eigen::Vector3d::Constant(0.05);
-  engine.initialize(d.truth.front().nav, sigma);
+  engine.initialize(d.truth.front().nav, carDriveStartSigma());
   const std::vector<Window> windows = carDriveOutages();
-  auto inOutage = [&](double t) {
-    for (const Window& w : windows)
-      if (t >= w.start && t < w.end) return true;
-    return false;
-  };
+  auto inOutage = [&](double t) { return inWindows(windows, t); };
   double sum_out = 0.0, sum_aided = 0.0;
   std::size_t n_out = 0, n_aided = 0, gi = 0;
   DriveRun r;

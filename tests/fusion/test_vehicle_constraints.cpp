@@ -214,17 +214,9 @@ VehicleRun runVehicle(const CarDrive& d, const VehicleOptions& o) {
   c.filter.lever_arm = d.lever_arm;
   c.vehicle = o.vehicle;
   SingleImuEngine engine(c);
-  InitialUncertainty sigma;
-  sigma.attitude = Eigen::Vector3d(0.5, 0.5, 1.0) * kDeg;
-  sigma.velocity = Eigen::Vector3d::Constant(0.05);
-  sigma.position = Eigen::Vector3d::Constant(0.05);
-  engine.initialize(d.truth.front().nav, sigma);
+  engine.initialize(d.truth.front().nav, carDriveStartSigma());
   const std::vector<Window> windows = longOutages();
-  auto inOutage = [&](double t) {
-    for (const Window& w : windows)
-      if (t >= w.start && t < w.end) return true;
-    return false;
-  };
+  auto inOutage = [&](double t) { return inWindows(windows, t); };
   auto recovering = [&](double t) {
     for (const Window& w : windows)
       if (t >= w.end && t < w.end + 10.0) return true;

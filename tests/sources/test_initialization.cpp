@@ -32,6 +32,18 @@ constexpr const char* kTrueErrors = R"(imus:
     gyro: {bias: {value: [300, -200, 150], unit: deg/h}}
 )";
 
+// Five IMUs with their own turn-on biases (150-360 deg/h, 2-7 mg).
+std::string arrayErrors() {
+  std::string errors = "imus:\n";
+  for (int i = 0; i < 5; ++i) {
+    errors += "  - name: imu" + std::to_string(i) + "\n    accel: {bias: {value: [" + std::to_string(2 * i - 4) + ", " +
+              std::to_string(5 - i) + ", " + std::to_string(3 + i) + "], unit: mg}}\n    gyro: {bias: {value: [" +
+              std::to_string(200 + 40 * i) + ", " + std::to_string(-150 + 60 * i) + ", " + std::to_string(100 - 30 * i) +
+              "], unit: deg/h}}\n";
+  }
+  return errors;
+}
+
 std::string graph(const std::string& ins_params, bool truth_init) {
   return std::string(R"(graph: car
 nodes:
@@ -114,15 +126,7 @@ TEST_CASE("single_imu_gps: where the initial state comes from is checked when th
 TEST_CASE("virtual_imu_gps aligns itself on an uncalibrated array drive", "[initialization]") {
   const auto dir = freshDir("init_virtual");
   writeFile(dir / "car.yaml", kCarDrive);
-  // Five IMUs with their own turn-on biases.
-  std::string errors = "imus:\n";
-  for (int i = 0; i < 5; ++i) {
-    errors += "  - name: imu" + std::to_string(i) + "\n    accel: {bias: {value: [" + std::to_string(2 * i - 4) + ", " +
-              std::to_string(5 - i) + ", " + std::to_string(3 + i) + "], unit: mg}}\n    gyro: {bias: {value: [" +
-              std::to_string(200 + 40 * i) + ", " + std::to_string(-150 + 60 * i) + ", " + std::to_string(100 - 30 * i) +
-              "], unit: deg/h}}\n";
-  }
-  writeFile(dir / "errors.yaml", errors);
+  writeFile(dir / "errors.yaml", arrayErrors());
   auto graphFor = [](bool truth_init) {
     return std::string(R"(graph: array
 nodes:
@@ -157,14 +161,7 @@ connections:
 TEST_CASE("three_layer_engine aligns itself on an uncalibrated array drive", "[initialization]") {
   const auto dir = freshDir("init_three_layer");
   writeFile(dir / "car.yaml", kCarDrive);
-  std::string errors = "imus:\n";
-  for (int i = 0; i < 5; ++i) {
-    errors += "  - name: imu" + std::to_string(i) + "\n    accel: {bias: {value: [" + std::to_string(2 * i - 4) + ", " +
-              std::to_string(5 - i) + ", " + std::to_string(3 + i) + "], unit: mg}}\n    gyro: {bias: {value: [" +
-              std::to_string(200 + 40 * i) + ", " + std::to_string(-150 + 60 * i) + ", " + std::to_string(100 - 30 * i) +
-              "], unit: deg/h}}\n";
-  }
-  writeFile(dir / "errors.yaml", errors);
+  writeFile(dir / "errors.yaml", arrayErrors());
   // Layer 1 has no sensor states: the IMUs' relative turn-on biases would
   // look like faults (docs/fusion.md, "Sensor error states").
   auto graphFor = [](const std::string& init) {
