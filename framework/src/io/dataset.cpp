@@ -12,6 +12,7 @@
 #include "imanav/base/config_reader.hpp"
 #include "imanav/io/data_error.hpp"
 #include "imanav/io/fields.hpp"
+#include "imanav/io/physical_bounds.hpp"
 #include "imanav/io/text_table.hpp"
 
 namespace imanav::io {
@@ -136,8 +137,8 @@ std::optional<nav::ImuMeasurement> DatasetImuFileReader::next() {
         m.t = row.time(0, kNanosPerSecond);
         m.imu_index = imu_index_;
         for (int i = 0; i < 3; ++i) {
-          m.gyro[i] = row.number(1 + static_cast<std::size_t>(i));
-          m.accel[i] = row.number(4 + static_cast<std::size_t>(i));
+          m.gyro[i] = row.numberWithin(1 + static_cast<std::size_t>(i), bounds::kAngularRate, "angular rate", "rad/s");
+          m.accel[i] = row.numberWithin(4 + static_cast<std::size_t>(i), bounds::kSpecificForce, "specific force", "m/s^2");
         }
         return m;
       },
@@ -153,7 +154,7 @@ TableLayout gnssLayout() {
 }
 
 double nonNegative(const Row& row, std::size_t i) {
-  const double value = row.number(i);
+  const double value = row.numberWithin(i, bounds::kSigma, "standard deviation", "m or m/s");
   if (value < 0.0) throw row.fieldError(i, "standard deviation must not be negative");
   return value;
 }
@@ -161,9 +162,11 @@ double nonNegative(const Row& row, std::size_t i) {
 nav::GnssMeasurement decodeGnss(const Row& row) {
   nav::GnssMeasurement g;
   g.t = row.time(0, kNanosPerSecond);
-  g.llh = Eigen::Vector3d(row.number(1), row.number(2), row.number(3));
+  g.llh = Eigen::Vector3d(row.number(1), row.number(2), row.numberWithin(3, bounds::kHeight, "height", "m"));
   if (std::abs(g.llh.x()) > std::numbers::pi / 2) throw row.fieldError(1, "latitude outside [-pi/2, pi/2] rad");
-  g.vel_enu = Eigen::Vector3d(row.number(4), row.number(5), row.number(6));
+  g.vel_enu = Eigen::Vector3d(row.numberWithin(4, bounds::kSpeed, "velocity", "m/s"),
+                              row.numberWithin(5, bounds::kSpeed, "velocity", "m/s"),
+                              row.numberWithin(6, bounds::kSpeed, "velocity", "m/s"));
   g.pos_std_enu = Eigen::Vector3d(nonNegative(row, 7), nonNegative(row, 8), nonNegative(row, 9));
   g.vel_std_enu = Eigen::Vector3d(nonNegative(row, 10), nonNegative(row, 11), nonNegative(row, 12));
   g.valid = row.flag(13);
@@ -197,8 +200,10 @@ nav::TruthSample decodeTruth(const Row& row) {
   if (std::abs(s.nav.q_nb.norm() - 1.0) > 1e-6) {
     throw row.fieldError(1, "q_nb is not a unit quaternion (norm " + formatDouble(s.nav.q_nb.norm()) + ")");
   }
-  s.nav.vel_enu = Eigen::Vector3d(row.number(5), row.number(6), row.number(7));
-  s.nav.llh = Eigen::Vector3d(row.number(8), row.number(9), row.number(10));
+  s.nav.vel_enu = Eigen::Vector3d(row.numberWithin(5, bounds::kSpeed, "velocity", "m/s"),
+                                  row.numberWithin(6, bounds::kSpeed, "velocity", "m/s"),
+                                  row.numberWithin(7, bounds::kSpeed, "velocity", "m/s"));
+  s.nav.llh = Eigen::Vector3d(row.number(8), row.number(9), row.numberWithin(10, bounds::kHeight, "height", "m"));
   if (std::abs(s.nav.llh.x()) > std::numbers::pi / 2) throw row.fieldError(8, "latitude outside [-pi/2, pi/2] rad");
   s.f_b = Eigen::Vector3d(row.number(11), row.number(12), row.number(13));
   s.w_ib_b = Eigen::Vector3d(row.number(14), row.number(15), row.number(16));

@@ -11,6 +11,7 @@
 
 #include "imanav/base/config_reader.hpp"
 #include "imanav/io/data_error.hpp"
+#include "imanav/io/physical_bounds.hpp"
 #include "imanav/io/fields.hpp"
 
 namespace imanav::io {
@@ -326,6 +327,27 @@ std::optional<double> ImuCsvReader::sampleInterval(Timestamp t, Admission admiss
   return toSeconds(t - *previous);
 }
 
+bool ImuCsvReader::plausible(const Row& row, double gyro_factor, double accel_factor) {
+  // Each raw value in SI (physical_bounds.hpp); the axis mapping keeps the per-axis bound meaningful.
+  for (std::size_t k = 0; k < imus_.size(); ++k) {
+    for (int axis = 0; axis < 3; ++axis) {
+      const std::size_t a = static_cast<std::size_t>(axis);
+      const double w = raw_[k].gyro[axis] * gyro_factor, f = raw_[k].accel[axis] * accel_factor;
+      const bool gyro = std::abs(w) > bounds::kAngularRate;
+      if (!gyro && std::abs(f) <= bounds::kSpecificForce) continue;
+      const std::string what = gyro ? "angular rate" : "specific force";
+      const char* unit = gyro ? " rad/s" : " m/s^2";
+      table_.reject(row.fieldError(gyro ? imus_[k].gyro[a] : imus_[k].accel[a],
+                                   what + " " + formatDouble(gyro ? w : f) + unit + " (in SI) is beyond any physical value (|" +
+                                       what + "| <= " + formatDouble(gyro ? bounds::kAngularRate : bounds::kSpecificForce) +
+                                       unit + ")",
+                                   "a corrupt record, or a unit other than the one declared (gyro_unit, accel_unit)"));
+      return false;
+    }
+  }
+  return true;
+}
+
 bool ImuCsvReader::readNextLine() {
   while (table_.nextRow()) {
     checkIndicesFitRow();
@@ -350,6 +372,7 @@ bool ImuCsvReader::readNextLine() {
     const double gyro_factor = gyroScale(options_.gyro_unit) / (isIncrement(options_.gyro_unit) ? *interval : 1.0);
     const double accel_factor = accelScale(options_.accel_unit, options_.standard_gravity) /
                                 (isIncrement(options_.accel_unit) ? *interval : 1.0);
+    if (!plausible(row, gyro_factor, accel_factor)) continue;
     for (std::size_t k = 0; k < imus_.size(); ++k) {
       nav::ImuMeasurement m;
       m.t = t;

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "imanav/io/data_error.hpp"
+#include "imanav/io/physical_bounds.hpp"
 #include "imanav/io/text_table.hpp"
 
 namespace imanav::io {
@@ -58,14 +59,16 @@ TableLayout kfginsLayout() {
 Eigen::Vector3d standardDeviations(const Row& row, std::size_t first) {
   Eigen::Vector3d sigma;
   for (std::size_t i = 0; i < 3; ++i) {
-    sigma[static_cast<Eigen::Index>(i)] = row.number(first + i);
+    sigma[static_cast<Eigen::Index>(i)] = row.numberWithin(first + i, bounds::kSigma, "standard deviation", "m or m/s");
     if (sigma[static_cast<Eigen::Index>(i)] < 0.0) throw row.fieldError(first + i, "standard deviation must not be negative");
   }
   return sigma;
 }
 
-Eigen::Vector3d numbers(const Row& row, std::size_t first) {
-  return {row.number(first), row.number(first + 1), row.number(first + 2)};
+Eigen::Vector3d velocity(const Row& row, std::size_t first) {
+  return {row.numberWithin(first, bounds::kSpeed, "velocity", "m/s"),
+          row.numberWithin(first + 1, bounds::kSpeed, "velocity", "m/s"),
+          row.numberWithin(first + 2, bounds::kSpeed, "velocity", "m/s")};
 }
 
 }  // namespace
@@ -83,11 +86,12 @@ nav::GnssMeasurement KfGinsGnssReader::decode(const Row& row) {
   g.t = row.time(0, kNanosPerSecond) - epoch_;
   const double latitude_deg = row.number(1);
   if (std::abs(latitude_deg) > 90.0) throw row.fieldError(1, "latitude outside [-90, 90] deg");
-  g.llh = Eigen::Vector3d(latitude_deg * kRadPerDeg, row.number(2) * kRadPerDeg, row.number(3));
+  g.llh = Eigen::Vector3d(latitude_deg * kRadPerDeg, row.number(2) * kRadPerDeg,
+                          row.numberWithin(3, bounds::kHeight, "height", "m"));
   g.valid = true;
   g.has_velocity = row.size() == 13;
   if (g.has_velocity) {
-    g.vel_enu = nedToEnu(numbers(row, 4));
+    g.vel_enu = nedToEnu(velocity(row, 4));
     g.pos_std_enu = nedToEnu(standardDeviations(row, 7)).cwiseAbs();
     g.vel_std_enu = nedToEnu(standardDeviations(row, 10)).cwiseAbs();
   } else {

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "imanav/io/data_error.hpp"
+#include "imanav/io/physical_bounds.hpp"
 #include "imanav/io/fields.hpp"
 #include "imanav/io/gps_time.hpp"
 #include "imanav/io/kfgins.hpp"
@@ -134,8 +135,11 @@ nav::NavState KfGinsNavReader::decode(const Row& row) const {
   s.t = row.time(1, kNanosPerSecond) - epoch_;
   const double latitude_deg = row.number(2);
   if (std::abs(latitude_deg) > 90.0) throw row.fieldError(2, "latitude outside [-90, 90] deg");
-  s.llh = Eigen::Vector3d(latitude_deg * kRadPerDeg, row.number(3) * kRadPerDeg, row.number(4));
-  s.vel_enu = nedToEnu(Eigen::Vector3d(row.number(5), row.number(6), row.number(7)));
+  s.llh = Eigen::Vector3d(latitude_deg * kRadPerDeg, row.number(3) * kRadPerDeg,
+                          row.numberWithin(4, bounds::kHeight, "height", "m"));
+  s.vel_enu = nedToEnu(Eigen::Vector3d(row.numberWithin(5, bounds::kSpeed, "velocity", "m/s"),
+                                       row.numberWithin(6, bounds::kSpeed, "velocity", "m/s"),
+                                       row.numberWithin(7, bounds::kSpeed, "velocity", "m/s")));
   KfGinsAttitude a;
   a.roll = row.number(8) * kRadPerDeg;
   a.pitch = row.number(9) * kRadPerDeg;

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "imanav/io/data_error.hpp"
+#include "imanav/io/physical_bounds.hpp"
 #include "imanav/io/text_table.hpp"
 
 namespace imanav::io {
@@ -91,7 +92,7 @@ TableLayout posLayout(const RtklibPosColumns& columns) {
 }
 
 double standardDeviation(const Row& row, std::size_t i) {
-  const double value = row.number(i);
+  const double value = row.numberWithin(i, bounds::kSigma, "standard deviation", "m or m/s");
   if (value < 0.0) throw row.fieldError(i, "standard deviation must not be negative");
   return value;
 }
@@ -129,7 +130,7 @@ nav::GnssMeasurement RtklibPosReader::decode(const Row& row) {
   const double latitude_deg = row.number(columns_.latitude);
   if (std::abs(latitude_deg) > 90.0) throw row.fieldError(columns_.latitude, "latitude outside [-90, 90] deg");
   g.llh = Eigen::Vector3d(latitude_deg * kRadPerDeg, row.number(columns_.longitude) * kRadPerDeg,
-                          row.number(columns_.height));
+                          row.numberWithin(columns_.height, bounds::kHeight, "height", "m"));
   g.pos_std_enu = Eigen::Vector3d(standardDeviation(row, columns_.sde), standardDeviation(row, columns_.sdn),
                                   standardDeviation(row, columns_.sdu));
   const std::int64_t quality = row.integer(columns_.quality);
@@ -137,7 +138,9 @@ nav::GnssMeasurement RtklibPosReader::decode(const Row& row) {
             options_.valid_quality.end();
   g.has_velocity = hasVelocity();
   if (g.has_velocity) {
-    g.vel_enu = Eigen::Vector3d(row.number(*columns_.ve), row.number(*columns_.vn), row.number(*columns_.vu));
+    g.vel_enu = Eigen::Vector3d(row.numberWithin(*columns_.ve, bounds::kSpeed, "velocity", "m/s"),
+                                row.numberWithin(*columns_.vn, bounds::kSpeed, "velocity", "m/s"),
+                                row.numberWithin(*columns_.vu, bounds::kSpeed, "velocity", "m/s"));
     g.vel_std_enu = Eigen::Vector3d(standardDeviation(row, *columns_.sdve), standardDeviation(row, *columns_.sdvn),
                                     standardDeviation(row, *columns_.sdvu));
   }

@@ -1,6 +1,7 @@
 #include "imanav/io/text_table.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <system_error>
 #include <utility>
@@ -98,6 +99,16 @@ Timestamp Row::time(std::size_t i, std::int64_t nanos_per_unit) const {
 DataError Row::lineError(std::string message, std::string hint) const {
   return DataError(lines_->fileName(), lines_->number(), 0, std::move(message),
                    withTruncationHint(std::move(hint)));
+}
+
+double Row::numberWithin(std::size_t i, double bound, const char* what, const char* unit) const {
+  const double value = number(i);
+  if (std::abs(value) > bound) {
+    throw fieldError(i, std::string(what) + " " + formatDouble(value) + " " + unit + " is beyond any physical value (|" +
+                            what + "| <= " + formatDouble(bound) + " " + unit + ")",
+                     "a corrupt record, or a unit other than the one declared");
+  }
+  return value;
 }
 
 DataError Row::fieldError(std::size_t i, std::string message, std::string hint) const {

@@ -121,6 +121,8 @@ class ImuCsvReader : public ImuSource {
   std::size_t resolve(const ColumnRef& column) const;
   void checkIndicesFitRow();
   bool readNextLine();
+  // The current row's samples within physical_bounds.hpp (in SI); else rejected by the bad-record policy.
+  bool plausible(const Row& row, double gyro_factor, double accel_factor);
   std::optional<double> sampleInterval(Timestamp t, Admission admission);
 
   ImuCsvOptions options_;

@@ -61,6 +61,9 @@ class Row {
   std::size_t size() const { return fields_->size(); }
   std::string_view field(std::size_t i) const;
   double number(std::size_t i) const;         // finite double
+  // A finite double with |value| <= bound (physical_bounds.hpp), else a
+  // fieldError naming what (e.g. "angular rate") and unit.
+  double numberWithin(std::size_t i, double bound, const char* what, const char* unit) const;
   std::int64_t integer(std::size_t i) const;  // decimal integer
   bool flag(std::size_t i) const;             // 0 or 1
   Timestamp time(std::size_t i, std::int64_t nanos_per_unit) const;  // see parseDecimalNanos
