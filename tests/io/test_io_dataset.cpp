@@ -344,3 +344,18 @@ TEST_CASE("dataset meta.yaml errors point at the YAML line and column", "[io]") 
   CHECK_THROWS_AS(readDatasetMeta(meta), ConfigError);
   CHECK_THROWS_WITH(readDatasetMeta(folder.path() / "none.yaml"), Catch::Contains("file not found"));
 }
+
+TEST_CASE("dataset meta.yaml: implausible rates and mount offsets are refused at their key", "[io][bounds]") {
+  testing::TempFolder folder;
+  const std::string head = "format: imanav-dataset\nversion: 1\nimu_count: 1\n";
+  const auto meta = folder.write("meta.yaml", head + "imu_rate_hz: 1e308\n");
+  CHECK_THROWS_WITH(readDatasetMeta(meta), Catch::Contains("meta.yaml:4:") && Catch::Contains("not a plausible rate"));
+  folder.write("meta.yaml", head + "imu_rate_hz: 0.5\n");
+  CHECK_THROWS_WITH(readDatasetMeta(meta), Catch::Contains("imu_rate_hz 0.5 Hz"));
+  folder.write("meta.yaml", head + "gnss_rate_hz: 1e-300\n");
+  CHECK_THROWS_WITH(readDatasetMeta(meta), Catch::Contains("gnss_rate_hz"));
+  folder.write("meta.yaml", head + "imu_mounts:\n  - {position_b_m: [100000, 0, 0], q_bs_wxyz: [1, 0, 0, 0]}\n");
+  CHECK_THROWS_WITH(readDatasetMeta(meta), Catch::Contains("position_b_m 1e+05 m") && Catch::Contains("millimetres"));
+  folder.write("meta.yaml", head + "imu_rate_hz: 0\ngnss_rate_hz: 10\n");  // 0: unknown
+  CHECK(readDatasetMeta(meta).gnss_rate_hz == 10.0);
+}

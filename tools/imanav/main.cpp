@@ -1,5 +1,6 @@
 // imanav: command-line entry point.
 #include <iostream>
+#include <new>
 
 #include "commands.hpp"
 #include "imanav/base/config_error.hpp"
@@ -29,6 +30,9 @@ int main(int argc, char** argv) {
   } catch (const imanav::ConfigError& e) {
     std::cerr << e.what() << "\n";
     return imanav::cli::kExitConfigError;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "imanav: error: out of memory (a configuration or file asking for more than this machine has?)\n";
+    return imanav::cli::kExitFailure;
   } catch (const std::exception& e) {
     std::cerr << "imanav: error: " << e.what() << "\n";
     return imanav::cli::kExitFailure;

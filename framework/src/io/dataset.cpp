@@ -44,12 +44,31 @@ void emitNumberList(YAML::Emitter& out, std::initializer_list<double> values) {
   out << YAML::EndSeq;
 }
 
+// The plausible ranges of meta.yaml: an array fits in a vehicle, a rate is
+// what an IMU or a GNSS receiver delivers (0: unknown).
+constexpr double kMaxMountOffset = 100.0;                 // m
+constexpr double kMinImuRate = 1.0, kMaxImuRate = 1e5;    // Hz
+constexpr double kMinGnssRate = 1e-3, kMaxGnssRate = 1e3; // Hz
+
+void checkRate(const ConfigMap& map, const char* key, double rate, double lo, double hi) {
+  if (rate == 0.0 || (rate >= lo && rate <= hi)) return;
+  map.failAtKey(key, std::string(key) + " " + formatDouble(rate) + " Hz is not a plausible rate (" + formatDouble(lo) +
+                         " to " + formatDouble(hi) + " Hz)",
+                "0 or absent: unknown (taken from the data)");
+}
+
 ImuMount readMount(const ConfigNodePtr& node) {
   const ConfigMap map(node, "imu_mounts entry");
   map.rejectUnknownKeys({"position_b_m", "q_bs_wxyz"});
   ImuMount mount;
   const auto position = configNumberList(*map.required("position_b_m"), 3);
   mount.position_b = Eigen::Vector3d(position[0], position[1], position[2]);
+  if (!(mount.position_b.cwiseAbs().maxCoeff() <= kMaxMountOffset)) {
+    map.failAtKey("position_b_m", "position_b_m " + formatDouble(mount.position_b.cwiseAbs().maxCoeff()) +
+                                      " m from the body origin: an IMU of one array is within " +
+                                      formatDouble(kMaxMountOffset) + " m",
+                  "metres, not millimetres");
+  }
   const auto q = configNumberList(*map.required("q_bs_wxyz"), 4);
   mount.q_bs = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
   const double norm = mount.q_bs.norm();
@@ -110,8 +129,8 @@ DatasetMeta readDatasetMeta(const std::filesystem::path& file) {
   meta.imu_count = static_cast<int>(imu_count);
   meta.imu_rate_hz = map.number("imu_rate_hz", 0.0);
   meta.gnss_rate_hz = map.number("gnss_rate_hz", 0.0);
-  if (meta.imu_rate_hz < 0.0) map.failAtKey("imu_rate_hz", "imu_rate_hz must not be negative");
-  if (meta.gnss_rate_hz < 0.0) map.failAtKey("gnss_rate_hz", "gnss_rate_hz must not be negative");
+  checkRate(map, "imu_rate_hz", meta.imu_rate_hz, kMinImuRate, kMaxImuRate);
+  checkRate(map, "gnss_rate_hz", meta.gnss_rate_hz, kMinGnssRate, kMaxGnssRate);
   meta.description = map.text("description", "");
   if (map.has("imu_mounts")) {
     const auto& mounts = map.sequence("imu_mounts", true);
