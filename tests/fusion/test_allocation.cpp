@@ -40,11 +40,27 @@ TEST_CASE("fusion: engines do not allocate on the hot path", "[fusion][allocatio
         [&](const nav::GnssMeasurement& f) { e.addGnss(f); });
     CHECK(n == 0);
   }
-  SingleImuEngine single(singleConfig(s.single_noise));
-  single.initialize(s.truth->front().nav);
-  CHECK(countAllocations(
-            s, [&](std::size_t k) { single.addImu(s.single[k]); },
-            [&](const nav::GnssMeasurement& f) { single.addGnss(f); }) == 0);
+  for (SensorStates states : {SensorStates::kNone, SensorStates::kBiases, SensorStates::kBiasesAndScales}) {
+    INFO("single IMU, " << toString(states));
+    SingleImuConfig c = singleConfig(s.single_noise);
+    c.filter.sensors.states = states;
+    c.filter.lever_arm = Eigen::Vector3d(0.2, 1.0, 0.8);
+    SingleImuEngine single(c);
+    single.initialize(s.truth->front().nav);
+    CHECK(countAllocations(
+              s, [&](std::size_t k) { single.addImu(s.single[k]); },
+              [&](const nav::GnssMeasurement& f) { single.addGnss(f); }) == 0);
+  }
+  {
+    INFO("three-layer closed loop, 21 states in layer 3");
+    ThreeLayerConfig c = closedLoopPreset(s.array_noise);
+    c.joint.sensors.states = SensorStates::kBiasesAndScales;
+    ThreeLayerEngine e(c);
+    e.initialize(s.truth->front().nav);
+    CHECK(countAllocations(
+              s, [&](std::size_t k) { e.addImu(std::span<const nav::ImuMeasurement>(s.array[k].data(), kImus)); },
+              [&](const nav::GnssMeasurement& f) { e.addGnss(f); }) == 0);
+  }
   VirtualImuConfig va;
   VirtualImuEngine virt(va, singleConfig(s.array_noise));
   virt.initialize(s.truth->front().nav);
