@@ -83,11 +83,9 @@ TEST_CASE("sensor states in layer 3: the array beats one of its IMUs inside outa
     c.imu_count = kArray;
     c.joint.sensors.states = SensorStates::kBiases;
     c.joint.lever_arm = d.lever_arm;
-    // Layer 1 has no sensor states: the IMUs' different turn-on biases
-    // (hundreds of deg/h apart) look like faults to the detector, which then
-    // isolates three of the five (measured: ratio 0.74-1.03). Off here; an
-    // uncalibrated array needs layer-1 bias states (docs/fusion.md).
-    c.fault.enabled = false;
+    // Fault detection on (the preset): layer 1 models the IMUs' relative
+    // biases, so their turn-on biases, hundreds of deg/h apart, are no faults
+    // (without those states three of the five were isolated).
     ThreeLayerEngine engine(c);
     engine.initialize(d.truth.front().nav);
     std::array<nav::ImuMeasurement, kArray> epoch;

@@ -162,8 +162,6 @@ TEST_CASE("three_layer_engine aligns itself on an uncalibrated array drive", "[i
   const auto dir = freshDir("init_three_layer");
   writeFile(dir / "car.yaml", kCarDrive);
   writeFile(dir / "errors.yaml", arrayErrors());
-  // Layer 1 has no sensor states: the IMUs' relative turn-on biases would
-  // look like faults (docs/fusion.md, "Sensor error states").
   auto graphFor = [](const std::string& init) {
     return std::string(R"(graph: array
 nodes:
@@ -173,7 +171,7 @@ nodes:
              gnss_position_sigma: [0.02, 0.02, 0.04], gnss_velocity_sigma: [0.02, 0.02, 0.03]}
   ins:
     plugin: three_layer_engine
-    params: {imu_count: 5, calibration: "", fault_detection: false, )") + init + R"(}
+    params: {imu_count: 5, calibration: "", )") + init + R"(}
   metrics: {plugin: metrics}
 connections:
   - sim.gnss -> ins.gnss

@@ -9,7 +9,12 @@ namespace {
 
 LocalFilterConfig withNoise(const LocalLayerConfig& c) {
   LocalFilterConfig f = c.filter;
-  f.noise = processNoiseFrom(c.imu_noise, c.bias_window, 2.0);  // difference of two IMUs (docs/fusion.md)
+  if (f.sensors.states == SensorStates::kNone) {
+    f.noise = processNoiseFrom(c.imu_noise, c.bias_window, 2.0);  // difference of two IMUs (docs/fusion.md)
+  } else {
+    f.noise = processNoiseWithSensorStates(c.imu_noise, f.sensors.scale_noise, 2.0);
+    f.sensors.model = sensorStateModel(c.imu_noise);
+  }
   return f;
 }
 
@@ -53,7 +58,7 @@ void LocalLayer::recentre(const nav::NavState& fused) {
   prev_nav_.q_nb = fused.q_nb;
   prev_nav_.vel_enu = fused.vel_enu;
   prev_nav_.llh = fused.llh;
-  filter_.reset(fused.llh);
+  filter_.recentre(fused.llh);
 }
 
 void LocalLayer::restart(const nav::NavState& nav_s, const Eigen::Vector3d& reference_llh, const Vector9d& x0) {

@@ -1,5 +1,7 @@
 #include "imanav/fusion/three_layer_config.hpp"
 
+#include <cmath>
+
 namespace imanav::fusion {
 
 const char* toString(Interpretation i) {
@@ -20,7 +22,17 @@ const char* ThreeLayerConfig::validate() const {
 }
 
 LocalLayerConfig ThreeLayerConfig::localLayer() const {
-  return {imu_noise, local_bias_window, local};
+  LocalLayerConfig l{imu_noise, local_bias_window, local};
+  if (joint.sensors.states != SensorStates::kNone && local.sensors.states == SensorStates::kNone) {
+    // With sensor states in layer 3, layer 1 models the IMUs' relative
+    // biases: the difference of two IMUs' (sqrt(2) x one IMU's sigma).
+    SensorStateConfig& r = l.filter.sensors;
+    r = joint.sensors;
+    r.states = SensorStates::kBiases;
+    r.initial_gyro_bias_sigma *= std::sqrt(2.0);
+    r.initial_accel_bias_sigma *= std::sqrt(2.0);
+  }
+  return l;
 }
 
 CompensationLayerConfig ThreeLayerConfig::compensationLayer() const {

@@ -11,11 +11,16 @@
 //   Z_s = H_s (nav_s minus nav_ref),  H_s = diag(1,1,1,1,1,1,R_M+h,(R_N+h)cos L,1)
 // (the printed Z_s = ref - s has the opposite sign of eq. 2's error
 // definition combined with eq. 22's subtraction; see docs/paper-mapping.md).
+// With sensor states (not in the paper) X_s also holds the RELATIVE biases
+// (IMU s's minus the reference's; nav/error_model.hpp): an uncalibrated
+// array's IMUs differ by their turn-on biases, which would otherwise drive
+// the innovations, and with them the fault detector, out of their bounds.
 #include <memory>
 
 #include "imanav/filters/filter.hpp"
 #include "imanav/filters/models.hpp"
 #include "imanav/fusion/error_process_model.hpp"
+#include "imanav/fusion/gnss_ins_filter.hpp"
 #include "imanav/fusion/nav_difference.hpp"
 #include "imanav/fusion/process_noise.hpp"
 
@@ -29,6 +34,9 @@ struct LocalFilterConfig {
   double initial_attitude_sigma = 1e-6;  // P_s(0) (eq. 8): the IMUs start aligned
   double initial_velocity_sigma = 1e-5;
   double initial_position_sigma = 1e-4;
+  // Relative sensor states (kNone: the paper's 9); model and initial sigmas
+  // of the DIFFERENCE of two IMUs (LocalLayer fills model and noise).
+  SensorStateConfig sensors;
 };
 
 struct LocalUpdate {
@@ -47,14 +55,23 @@ class LocalFilter {
   // against a new reference (x0 = the measured relative error).
   filters::FilterStatus reset(const Eigen::Vector3d& llh, const Vector9d& x0 = Vector9d::Zero());
 
+  // Closed loop, the IMU solutions re-centred: the relative navigation error
+  // restarts at 0 with P_s(0); relative sensor states keep their estimate
+  // and covariance (the IMUs' biases did not change). Without sensor states,
+  // reset(llh).
+  filters::FilterStatus recentre(const Eigen::Vector3d& llh);
+
   // Eqs. (9)-(12) (or the injected filter's equivalent) over dt.
   filters::FilterStatus predict(const nav::ErrorModelContext& start, const nav::ErrorModelContext& end, double dt);
 
   // Eqs. (13)-(20) with Z_s of eq. (7).
   LocalUpdate update(const nav::NavState& nav_s, const nav::NavState& nav_ref);
 
-  // X_s hat (9 states).
+  // X_s hat (9 navigation states).
   Vector9d estimate() const;
+  // The relative sensor states' estimate (zero without them).
+  SensorCorrection sensorEstimate() const;
+  int dim() const { return dim_; }
   filters::StateMatrix covariance() const { return filter_->covariance(); }
   const Vector9d& lastMeasurement() const { return z_; }
   const filters::Filter& filter() const { return *filter_; }
@@ -62,9 +79,11 @@ class LocalFilter {
  private:
   int imu_;
   LocalFilterConfig config_;
+  int dim_;
   std::unique_ptr<filters::Filter> filter_;
-  ErrorProcessModel process_{9};
+  ErrorProcessModel process_;
   filters::DiagonalMeasurementModel measurement_;  // H_s of eq. (7) is diagonal
+  filters::LinearMeasurementModel measurement_sensors_;  // [H_s | 0] with sensor states
   filters::MeasMatrix r_;
   filters::StateVector qc_;
   Vector9d z_ = Vector9d::Zero();

@@ -35,7 +35,7 @@ struct ThreeLayerConfig {
   nav::ImuNoiseModel imu_noise;
   double local_bias_window = 1.0;  // s, Q of layer 1 (process_noise.hpp)
   double joint_bias_window = 10.0; // s, Q of layer 3
-  LocalFilterConfig local;         // noise derived by LocalLayer
+  LocalFilterConfig local;         // noise derived by LocalLayer; relative bias states with joint's (localLayer())
   CompensationConfig compensation;
   GnssInsConfig joint;             // noise derived by JointLayer
   FaultConfig fault;
