@@ -23,4 +23,22 @@ PY
 "$imanav" run "$root/configs/demo/free-inertial.yaml" --out "$work/run" --log-level warn \
   --set nodes.sim.params.duration=10 --set "nodes.calibrated_0.params.calibration=$work/calib.yaml" >/dev/null
 test -s "$work/run/calibrated_0.csv"
+# A bare session: no segments, no gravity (normal gravity from the latitude), --out into a missing folder.
+cp -r "$work/session" "$work/bare"
+python3 - "$work/bare/session.yaml" <<'PY'
+import sys
+p = sys.argv[1]
+lines = open(p).read().split("\n")
+out = []
+for l in lines:
+    if l.startswith("segments:"):
+        break
+    if not l.startswith("gravity:"):
+        out.append(l)
+open(p, "w").write("\n".join(out) + "\n")
+PY
+"$imanav" calibrate "$work/bare" --out "$work/new/folder/calib.yaml" 2> "$work/bare.log"
+grep -q "no segments given: found 20 static positions" "$work/bare.log"
+grep -q "normal gravity" "$work/bare.log"
+test -s "$work/new/folder/calib.yaml"
 echo "calibration CLI: session -> calibrate -> pipeline ok"

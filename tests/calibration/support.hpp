@@ -20,4 +20,17 @@ inline imanav::calibration::SessionSimConfig table1Config(std::uint64_t seed) {
   return c;
 }
 
+// The truth as a calibration without face normals sees it: the array frame is
+// the reference accelerometer triad, so every triad's theta (truth_compare.hpp)
+// loses the reference accelerometer's theta (first order; in IMU j's raw
+// axes, i.e. rotated by its rotation_from_reference).
+inline imanav::nav::ImuArrayCalibration inReferenceAccelFrame(imanav::nav::ImuArrayCalibration c) {
+  const int ref = c.reference_imu;
+  const Eigen::Vector3d frame = imanav::calibration::triadRotation(c.imus[ref].accel);
+  for (int j = 0; j < static_cast<int>(c.imus.size()); ++j) {
+    for (auto* t : {&c.imus[j].accel, &c.imus[j].gyro}) (j == ref ? t->nonorthogonality : t->misalignment) -= c.imus[j].rotation_from_reference * frame;
+  }
+  return c;
+}
+
 }  // namespace calib_test

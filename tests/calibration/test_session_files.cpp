@@ -1,11 +1,14 @@
 // Session folder round trip and the output YAML read by the pipelines' loader.
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "imanav/calibration/calibration_yaml.hpp"
 #include "imanav/calibration/session.hpp"
 #include "imanav/calibration/solids.hpp"
 #include "imanav/io/nav_yaml.hpp"
+#include "imanav/nav/earth.hpp"
 #include "support.hpp"
 
 using namespace imanav::calibration;
@@ -50,4 +53,62 @@ TEST_CASE("calibration: session folder round trip and loadable output YAML", "[f
   }
   CHECK(b.accel_std[0].scale.maxCoeff() > 0.0);
   CHECK(b.accel_std[0].scale.maxCoeff() < 1e-4);
+}
+
+namespace {
+
+std::string readText(const std::filesystem::path& f) {
+  std::ifstream in(f);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+void writeText(const std::filesystem::path& f, const std::string& text) { std::ofstream(f) << text; }
+
+// The session.yaml text with every line starting with `key:` replaced (removed when empty).
+std::string replaceLine(const std::string& text, const std::string& key, const std::string& line) {
+  std::istringstream in(text);
+  std::string out, l;
+  while (std::getline(in, l)) {
+    if (l.rfind(key + ":", 0) == 0) {
+      if (!line.empty()) out += line + "\n";
+    } else {
+      out += l + "\n";
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("calibration: session.yaml without segments and gravity, rate checked", "[files]") {
+  SessionSimConfig c = calib_test::table1Config(22);
+  c.imu_count = 3;
+  const SimulatedSession sim = simulateSession(c);
+  const std::filesystem::path dir = std::filesystem::path(IMANAV_BINARY_DIR) / "test-calibration-bare-session";
+  std::filesystem::remove_all(dir);
+  writeSession(dir, sim.session);
+  const std::filesystem::path yaml = sessionFile(dir);
+  std::string text = readText(yaml);
+  text = replaceLine(text, "gravity", "");
+  text = text.substr(0, text.find("segments:"));
+  writeText(yaml, text + "detection: {window: 0.8 s, gyro_ratio: 3.5, min_static: 4 s}\n");
+
+  const CalibrationSession s = readSession(dir);
+  CHECK(s.segments.empty());
+  CHECK(s.detection.window == Approx(0.8));
+  CHECK(s.detection.gyro_ratio == Approx(3.5));
+  CHECK(s.gravity == Approx(imanav::nav::normalGravity(sim.session.latitude, 0.0)).epsilon(1e-12));
+  CHECK(s.gravity_source.find("normal gravity") == 0);
+  const CalibrationResult r = calibrateArray(s);
+  CHECK(r.segments_detected);
+  CHECK(r.used_positions == 20);
+  CHECK(calibrationYaml(r).find("found 20 static positions") != std::string::npos);
+
+  writeText(yaml, replaceLine(text, "imu_rate", "imu_rate: 62.5 Hz"));
+  CHECK_THROWS_WITH(readSession(dir), Catch::Contains("session.yaml:") && Catch::Contains("imu_rate 62.5 Hz") &&
+                                          Catch::Contains("gives 100 Hz"));
+  writeText(yaml, replaceLine(text, "latitude", ""));
+  CHECK_THROWS_WITH(readSession(dir), Catch::Contains("neither gravity nor latitude"));
+  writeText(yaml, text + "detection: {margin: -1 s}\n");
+  CHECK_THROWS_WITH(readSession(dir), Catch::Contains("session.yaml:") && Catch::Contains("margin must not be negative"));
 }

@@ -1,6 +1,7 @@
 // `imanav calibrate SESSION_DIR --out CALIB.yaml [--truth TRUTH.yaml]`:
 // off-line IMU-array calibration (docs/calibration.md).
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "commands.hpp"
@@ -18,8 +19,27 @@ struct CalibrateArgs {
   std::string truth;
 };
 
+// The folder of --out, created before the computation; false (with a message) when that fails.
+bool prepareOutput(const std::string& out) {
+  const std::filesystem::path dir = std::filesystem::path(out).parent_path();
+  std::error_code ec;
+  if (!dir.empty()) std::filesystem::create_directories(dir, ec);
+  if (ec || (!dir.empty() && !std::filesystem::is_directory(dir))) {
+    std::cerr << "imanav calibrate: error: --out " << out << ": cannot create the folder " << dir.string() << ": "
+              << ec.message() << "\n";
+    return false;
+  }
+  if (std::filesystem::is_directory(out)) {
+    std::cerr << "imanav calibrate: error: --out " << out << " is a folder; give the calibration file to write\n";
+    return false;
+  }
+  return true;
+}
+
 int runCalibrate(const CalibrateArgs& a) {
+  if (!prepareOutput(a.out)) return kExitFailure;
   const calibration::CalibrationSession session = calibration::readSession(a.session);
+  std::fprintf(stderr, "imanav calibrate: gravity %.6f m/s^2 (%s)\n", session.gravity, session.gravity_source.c_str());
   calibration::CalibrationResult r;
   try {
     r = calibration::calibrateArray(session);
@@ -28,6 +48,8 @@ int runCalibrate(const CalibrateArgs& a) {
     return kExitFailure;
   }
   calibration::writeCalibrationYaml(a.out, r);
+  if (r.segments_detected) std::fprintf(stderr, "imanav calibrate: no segments given: %s\n", r.detection.c_str());
+  for (const auto& m : r.mountings) std::fprintf(stderr, "imanav calibrate: %s\n", m.c_str());
   std::fprintf(stderr, "imanav calibrate: %zu IMUs, %d of %zu positions and %d rotations used, array frame from %s -> %s\n",
                r.estimate.imus.size(), r.used_positions, r.positions.size(), r.used_rotations,
                r.frame_from_normals ? "face normals" : "reference accelerometer", a.out.c_str());

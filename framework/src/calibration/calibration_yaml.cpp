@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "imanav/io/data_error.hpp"
+#include "imanav/nav/attitude.hpp"
+#include <cmath>
 
 namespace imanav::calibration {
 namespace {
@@ -27,6 +29,15 @@ void values(std::ostream& o, const char* name, const nav::SensorTriadErrors& t, 
   o << "      nonorthogonality: {value: " << vec(t.nonorthogonality) << ", unit: rad}\n";
   o << "      misalignment: {value: " << vec(t.misalignment) << ", unit: rad}\n";
   o << "      bias: {value: " << vec(t.bias) << ", unit: " << bias_unit << "}\n";
+}
+
+// R = R_(i)^(j) as the Euler angles (eq. 4) of C_j^ref = R^T, as io::loadImuArrayCalibration reads it.
+void mounting(std::ostream& o, const Eigen::Matrix3d& r) {
+  const nav::EulerAngles e = nav::eulerFromDcm(r.transpose());
+  // + 0.0 turns -0 into 0.
+  const Eigen::Vector3d ypr = (Eigen::Vector3d(e.yaw, e.pitch, e.roll) * (180.0 / M_PI)).unaryExpr([](double x) { return x + 0.0; });
+  o << "    rotation_from_reference: {value: " << vec(ypr)
+    << ", unit: deg}  # [yaw, pitch, roll] of the IMU axes w.r.t. the reference axes\n";
 }
 
 void writeText(const std::filesystem::path& file, const std::string& text) {
@@ -56,12 +67,14 @@ std::string calibrationYaml(const CalibrationResult& r) {
   for (std::size_t j = 0; j < r.estimate.imus.size(); ++j) {
     const bool ref = static_cast<int>(j) == r.estimate.reference_imu;
     o << "  - name: " << r.estimate.names[j] << "\n";
+    mounting(o, r.estimate.imus[j].rotation_from_reference);
     triad(o, "accel", r.estimate.imus[j].accel, r.accel_std[j], ref, "m/s^2");
     triad(o, "gyro", r.estimate.imus[j].gyro, r.gyro_std[j], ref, "rad/s");
   }
   o << std::setprecision(6);
   o << "calibration_report:\n";
   o << "  array_frame: " << (r.frame_from_normals ? "face normals" : "reference accelerometer triad") << "\n";
+  o << "  segments: " << (r.segments_detected ? quoted(r.detection) : "given in session.yaml") << "\n";
   o << "  used_positions: " << r.used_positions << "\n  used_rotations: " << r.used_rotations << "\n";
   o << "  accel_unit_weight_sigma: " << r.accel_sigma << "\n  gyro_unit_weight_sigma: " << r.gyro_sigma << "\n";
   o << "  positions:  # residual RMS: accel [m/s^2], static gyro [rad/s], rotation to the next position [rad]\n";
@@ -86,6 +99,7 @@ std::string arrayCalibrationYaml(const nav::ImuArrayCalibration& c, const std::s
   o << "# " << comment << "\nreference_imu: " << c.reference_imu << "\nimus:\n";
   for (std::size_t j = 0; j < c.imus.size(); ++j) {
     o << "  - name: " << (j < c.names.size() ? c.names[j] : "IMU" + std::to_string(j)) << "\n";
+    if (!c.imus[j].rotation_from_reference.isIdentity(1e-12)) mounting(o, c.imus[j].rotation_from_reference);
     values(o, "accel", c.imus[j].accel, "m/s^2");
     values(o, "gyro", c.imus[j].gyro, "rad/s");
   }

@@ -5,9 +5,17 @@
 #include <sstream>
 
 #include "detail.hpp"
+#include "imanav/calibration/mounting.hpp"
+#include "imanav/calibration/segment_detection.hpp"
+#include "imanav/nav/attitude.hpp"
 #include "imanav/nav/earth.hpp"
 
 namespace imanav::calibration {
+
+std::string imuName(const CalibrationSession& s, int j) {
+  return j >= 0 && j < static_cast<int>(s.imu_names.size()) ? s.imu_names[j] : "IMU" + std::to_string(j);
+}
+
 namespace {
 
 using detail::StaticStats;
@@ -16,7 +24,7 @@ using Eigen::Vector3d;
 void validate(const CalibrationSession& s) {
   if (s.imu.empty()) throw CalibrationError("the session has no IMU data");
   for (std::size_t j = 0; j < s.imu.size(); ++j) {
-    if (s.imu[j].empty()) throw CalibrationError("IMU" + std::to_string(j) + " has no samples");
+    if (s.imu[j].empty()) throw CalibrationError(imuName(s, static_cast<int>(j)) + " has no samples");
   }
   if (s.reference_imu < 0 || s.reference_imu >= static_cast<int>(s.imu.size())) {
     throw CalibrationError("reference_imu out of range");
@@ -80,7 +88,7 @@ Positions staticPositions(const CalibrationSession& s, const CalibrationOptions&
     const Timestamp t0 = s.segments[p.st[i].segment].end, t1 = s.segments[p.st[i + 1].segment].start;
     if (toSeconds(t1 - t0) > o.max_gap) p.rot_flags[i] = "too long to integrate";
     for (int j = 0; j < imus && s.gyro_range > 0.0; ++j) {
-      if (gyroPeak(s.imu[j], t0, t1) >= 0.999 * s.gyro_range) p.rot_flags[i] = "IMU" + std::to_string(j) + " gyroscope saturated";
+      if (gyroPeak(s.imu[j], t0, t1) >= 0.999 * s.gyro_range) p.rot_flags[i] = imuName(s, j) + " gyroscope saturated";
     }
   }
   return p;
@@ -161,7 +169,9 @@ void selectRotations(const CalibrationSession& s, const CalibrationOptions& o, c
   }
   if (fit.axes.size() < 3) {
     throw CalibrationError("gyroscopes: only " + std::to_string(fit.axes.size()) +
-                           " usable rotations between consecutive static positions (need at least 3)");
+                           " usable rotations between consecutive static positions (need at least 3); "
+                           "hint: the gyro files must be in rad/s, and the rotations short (< " +
+                           std::to_string(static_cast<int>(o.max_gap)) + " s) and unsaturated");
   }
   if (smallestEigenvalue(fit.axes) < 0.5 * o.min_spread) {
     throw CalibrationError("degenerate rotations: all rotation axes are (nearly) parallel or coplanar, the gyro "
@@ -217,7 +227,7 @@ void reportEstimate(const CalibrationSession& s, const Positions& p, const Fit& 
   res.estimate.reference_imu = ref;
   res.estimate.imus.resize(imus);
   for (int j = 0; j < imus; ++j) {
-    res.estimate.names.push_back(j < static_cast<int>(s.imu_names.size()) ? s.imu_names[j] : "IMU" + std::to_string(j));
+    res.estimate.names.push_back(imuName(s, j));
     setTriad(res.estimate.imus[j].accel, fit.accel.k[j], fit.accel.theta[j], fit.accel.bias[j], j == ref);
     setTriad(res.estimate.imus[j].gyro, fit.gyro[j].k, fit.gyro[j].theta, fit.gyro[j].bias, j == ref);
     res.accel_std.push_back(fit.accel.std[j]);
@@ -263,16 +273,153 @@ void reportPositions(const CalibrationSession& s, const Positions& p, const Fit&
   }
 }
 
+
+// ---- units, mounting, plausibility -------------------------------------------
+
+double medianNorm(const std::vector<nav::ImuMeasurement>& v, bool gyro) {
+  std::vector<double> n;
+  n.reserve(v.size());
+  for (const auto& m : v) n.push_back((gyro ? m.gyro : m.accel).norm());
+  return detail::median(n);
+}
+
+// Data in g or deg/s instead of SI: a hint before anything is fitted.
+void checkUnits(const CalibrationSession& s) {
+  for (int j = 0; j < static_cast<int>(s.imu.size()); ++j) {
+    const double a = medianNorm(s.imu[j], false), w = medianNorm(s.imu[j], true);
+    const std::string who = imuName(s, j);
+    if (std::abs(a - s.gravity) > 0.3 * s.gravity) {
+      throw CalibrationError(who + ": the accelerometer norm is " + std::to_string(a) + " at rest (median), not g = " +
+                             std::to_string(s.gravity) + " m/s^2; hint: the files must be in m/s^2" +
+                             (std::abs(a - 1.0) < 0.3 ? " (these values look like g: multiply by 9.81)" : ""));
+    }
+    double peak = 0.0;
+    for (const auto& m : s.imu[j]) peak = std::max(peak, m.gyro.cwiseAbs().maxCoeff());
+    const bool beyond_range = s.gyro_range > 0.0 && peak > 1.5 * s.gyro_range;
+    if (w > 0.35 || beyond_range) {
+      throw CalibrationError(who + ": the gyroscope reads " + std::to_string(w) + " rad/s at rest (median norm), peak " +
+                             std::to_string(peak) + " rad/s" +
+                             (beyond_range ? " (beyond gyro_range " + std::to_string(s.gyro_range) + " rad/s)" : "") +
+                             "; hint: the files must be in rad/s (values in deg/s are 57.3 x too large)");
+    }
+  }
+}
+
+std::string degrees(const Eigen::Vector3d& v) {
+  std::ostringstream o;
+  const Eigen::Vector3d d = v * (180.0 / M_PI);
+  o << "[" << d.x() + 0.0 << ", " << d.y() + 0.0 << ", " << d.z() + 0.0 << "] deg";  // + 0.0: no "-0"
+  return o.str();
+}
+
+// Per IMU, R = R_(i)^(j) of eq. (1): the signed axis permutation nearest to the
+// Kabsch fit of its static mean specific forces to the reference IMU's.
+std::vector<Eigen::Matrix3d> coarseMountings(const CalibrationSession& s, const CalibrationOptions& o,
+                                             CalibrationResult& res) {
+  const int imus = static_cast<int>(s.imu.size()), ref = s.reference_imu;
+  std::vector<Eigen::Matrix3d> out(imus, Eigen::Matrix3d::Identity());
+  std::vector<std::vector<Vector3d>> means(imus);
+  for (int i = 0; i < static_cast<int>(s.segments.size()); ++i) {
+    if (s.segments[i].kind != SegmentKind::kStatic) continue;
+    const StaticStats st = detail::staticStats(s, i, o);
+    if (*std::min_element(st.samples.begin(), st.samples.end()) < 20) continue;
+    for (int j = 0; j < imus; ++j) means[j].push_back(st.accel[j]);
+  }
+  if (means[ref].size() < 3 || smallestEigenvalue(means[ref]) < 0.5 * o.min_spread) return out;
+  for (int j = 0; j < imus; ++j) {
+    if (j == ref) continue;
+    const MountingEstimate m = estimateMounting(means[ref], means[j]);
+    if (m.distance > o.max_mounting_deviation) {
+      throw CalibrationError(imuName(s, j) + ": its axes are rotated relative to " + imuName(s, ref) +
+                             " by a rotation that is no axis permutation (the nearest of the 24 signed permutations "
+                             "is " + std::to_string(m.distance * 180.0 / M_PI) + " deg away, limit " +
+                             std::to_string(o.max_mounting_deviation * 180.0 / M_PI) +
+                             " deg); hint: rotate its data into axes parallel to the reference IMU's");
+    }
+    out[j] = m.nearest;
+    const nav::EulerAngles e = nav::eulerFromDcm(m.nearest.transpose());
+    res.mountings.push_back(imuName(s, j) + ": rotation_from_reference [yaw, pitch, roll] = " +
+                            degrees({e.yaw, e.pitch, e.roll}) + " (least-squares fit " +
+                            std::to_string(m.distance * 180.0 / M_PI) + " deg from it)");
+  }
+  return out;
+}
+
+// Estimates outside physical plausibility (after the coarse mounting) are an error.
+void checkPlausibility(const CalibrationSession& s, const CalibrationOptions& o, const CalibrationResult& res) {
+  std::ostringstream why;
+  const double accel_bias = s.accel_range > 0.0 ? std::min(o.max_accel_bias, s.accel_range) : o.max_accel_bias;
+  const double gyro_bias = s.gyro_range > 0.0 ? std::min(o.max_gyro_bias, s.gyro_range) : o.max_gyro_bias;
+  for (int j = 0; j < static_cast<int>(res.estimate.imus.size()); ++j) {
+    const nav::ImuDeterministicErrors& e = res.estimate.imus[j];
+    const bool ref = j == s.reference_imu;
+    const auto triad = [&](const char* what, const nav::SensorTriadErrors& t, double bias_limit, const char* unit) {
+      const Vector3d theta = ref ? t.nonorthogonality : t.misalignment;
+      const std::string who = "\n  " + imuName(s, j) + " " + what;
+      if ((t.scale.array() - 1.0).abs().maxCoeff() > o.max_scale_error) {
+        why << who << ": scale factors [" << t.scale.transpose() << "] not within 1 +- " << o.max_scale_error;
+      }
+      if (theta.cwiseAbs().maxCoeff() > o.max_angle) {
+        why << who << ": " << (ref ? "non-orthogonality " : "misalignment ") << degrees(theta) << " beyond "
+            << o.max_angle * 180.0 / M_PI << " deg";
+      }
+      if (t.bias.cwiseAbs().maxCoeff() > bias_limit) {
+        why << who << ": bias [" << t.bias.transpose() << "] " << unit << " beyond " << bias_limit << " " << unit;
+      }
+    };
+    triad("accelerometer", e.accel, accel_bias, "m/s^2");
+    triad("gyroscope", e.gyro, gyro_bias, "rad/s");
+  }
+  if (!why.str().empty()) {
+    throw CalibrationError("implausible estimate (docs/calibration.md, plausibility limits):" + why.str() +
+                           "\n  hint: a disturbed session, wrong units or a mounting the coarse rotation did not catch");
+  }
+}
+
+// The estimate of a triad fitted in the reference-parallel axes R^T raw back
+// to the raw axes: R^T diag(k)(I - [theta x]) R = diag(|R|^T k)(I - [R^T theta x])
+// for a signed permutation R, so k = |R| k', theta = R theta', b = R b'.
+void toRawAxes(const Eigen::Matrix3d& r, nav::ImuDeterministicErrors& e, TriadStd& accel_std, TriadStd& gyro_std) {
+  const Eigen::Matrix3d a = r.cwiseAbs();
+  for (nav::SensorTriadErrors* t : {&e.accel, &e.gyro}) {
+    t->scale = a * t->scale;
+    t->nonorthogonality = r * t->nonorthogonality;
+    t->misalignment = r * t->misalignment;
+    t->bias = r * t->bias;
+  }
+  for (TriadStd* sd : {&accel_std, &gyro_std}) {
+    sd->scale = a * sd->scale;
+    sd->rotation = a * sd->rotation;
+    sd->bias = a * sd->bias;
+  }
+  e.rotation_from_reference = r;
+}
+
 }  // namespace
 
 // Fits, flags outliers and fits again, at most five times.
-CalibrationResult calibrateArray(const CalibrationSession& s, const CalibrationOptions& o) {
-  validate(s);
+CalibrationResult calibrateArray(const CalibrationSession& given, const CalibrationOptions& o) {
+  validate(given);
+  checkUnits(given);
+  CalibrationSession s = given;
+  CalibrationResult res;
+  if (s.segments.empty()) {
+    const DetectedSegments d = detectSegments(s);
+    s.segments = d.segments;
+    res.segments_detected = true;
+    res.detection = d.summary;
+  }
+  const std::vector<Eigen::Matrix3d> mounting = coarseMountings(s, o, res);
+  for (std::size_t j = 0; j < s.imu.size(); ++j) {
+    for (nav::ImuMeasurement& m : s.imu[j]) {
+      m.accel = mounting[j].transpose() * m.accel;
+      m.gyro = mounting[j].transpose() * m.gyro;
+    }
+  }
   const double dt = 1.0 / s.imu_rate_hz;
   Positions p = staticPositions(s, o);
   const detail::EarthRate earth{s.has_latitude ? nav::wgs84::kOmegaIe * std::sin(s.latitude) : 0.0,
                                 nav::wgs84::kOmegaIe * (s.has_latitude ? std::cos(s.latitude) : 1.0) / std::sqrt(2.0)};
-  CalibrationResult res;
   Fit fit;
   fit.rot_index.assign(p.size(), -1);
   for (int iteration = 0;; ++iteration) {
@@ -291,6 +438,8 @@ CalibrationResult calibrateArray(const CalibrationSession& s, const CalibrationO
   }
   reportEstimate(s, p, fit, res);
   reportPositions(s, p, fit, res);
+  checkPlausibility(s, o, res);
+  for (std::size_t j = 0; j < s.imu.size(); ++j) toRawAxes(mounting[j], res.estimate.imus[j], res.accel_std[j], res.gyro_std[j]);
   return res;
 }
 

@@ -56,7 +56,7 @@ StaticStats staticStats(const CalibrationSession& s, int segment, const Calibrat
     const long n = hi - lo;
     st.samples.push_back(static_cast<int>(n));
     if (n < 20) {
-      why << "IMU" << j << " has only " << n << " samples; ";
+      why << imuName(s, static_cast<int>(j)) << " has only " << n << " samples; ";
       st.accel.emplace_back(Vector3d::Zero());
       st.gyro.emplace_back(Vector3d::Zero());
       st.accel_sigma.push_back(0.0);
@@ -69,14 +69,14 @@ StaticStats staticStats(const CalibrationSession& s, int segment, const Calibrat
     st.gyro.push_back(w.mean);
     st.accel_sigma.push_back(a.sigma);
     st.gyro_sigma.push_back(w.sigma);
-    if (s.accel_range > 0.0 && a.peak >= 0.999 * s.accel_range) why << "IMU" << j << " accelerometer saturated; ";
-    if (s.gyro_range > 0.0 && w.peak >= 0.999 * s.gyro_range) why << "IMU" << j << " gyroscope saturated; ";
+    if (s.accel_range > 0.0 && a.peak >= 0.999 * s.accel_range) why << imuName(s, static_cast<int>(j)) << " accelerometer saturated; ";
+    if (s.gyro_range > 0.0 && w.peak >= 0.999 * s.gyro_range) why << imuName(s, static_cast<int>(j)) << " gyroscope saturated; ";
     // Moving during a "static" label: the two halves' means differ beyond noise.
     const double half = 2.0 / std::sqrt(static_cast<double>(n));
     const double da = (a.second - a.first).cwiseAbs().maxCoeff() / (a.sigma * half);
     const double dw = (w.second - w.first).cwiseAbs().maxCoeff() / (w.sigma * half);
     if (da > o.motion_sigmas || dw > o.motion_sigmas) {
-      why << "IMU" << j << " moved (half-segment means differ by " << std::max(da, dw) << " sigma); ";
+      why << imuName(s, static_cast<int>(j)) << " moved (half-segment means differ by " << std::max(da, dw) << " sigma); ";
     }
   }
   st.flag = why.str();

@@ -10,6 +10,8 @@
 #include "imanav/io/data_error.hpp"
 #include "imanav/io/dataset.hpp"
 #include "imanav/io/text_table.hpp"
+#include "imanav/nav/earth.hpp"
+#include <algorithm>
 
 namespace imanav::calibration {
 
@@ -24,7 +26,8 @@ std::string sessionYaml(const CalibrationSession& s) {
   o << "format: " << kSessionFormatName << "\nversion: " << kSessionFormatVersion << "\n";
   o << "solid: " << (s.solid.empty() ? "unknown" : s.solid) << "\n";
   o << "imu_count: " << s.imu.size() << "\nimu_rate: " << s.imu_rate_hz << " Hz\n";
-  o << "gravity: " << s.gravity << " m/s^2\n";
+  if (s.gravity_source == "given") o << "gravity: " << s.gravity << " m/s^2\n";
+  if (s.height != 0.0) o << "height: " << s.height << " m\n";
   if (s.has_latitude) o << "latitude: " << s.latitude << " rad\n";
   if (s.accel_range > 0.0) o << "accel_range: " << s.accel_range << " m/s^2\n";
   if (s.gyro_range > 0.0) o << "gyro_range: " << s.gyro_range << " rad/s\n";
@@ -35,7 +38,7 @@ std::string sessionYaml(const CalibrationSession& s) {
     for (std::size_t k = 0; k < s.imu_names.size(); ++k) o << (k ? ", " : "") << s.imu_names[k];
     o << "]\n";
   }
-  o << "segments:\n";
+  if (!s.segments.empty()) o << "segments:\n";
   for (const SessionSegment& g : s.segments) {
     o << "  - {type: " << (g.kind == SegmentKind::kStatic ? "static" : "rotation")
       << ", start: " << toSeconds(g.start) << ", end: " << toSeconds(g.end);
@@ -75,6 +78,38 @@ SessionSegment readSegment(const ConfigNodePtr& node) {
   return g;
 }
 
+DetectionParams readDetection(const ConfigMap& map) {
+  map.rejectUnknownKeys({"window", "gyro_ratio", "accel_ratio", "min_static", "margin"});
+  DetectionParams p;
+  p.window = map.quantity("window", "s", p.window);
+  p.gyro_ratio = map.number("gyro_ratio", p.gyro_ratio);
+  p.accel_ratio = map.number("accel_ratio", p.accel_ratio);
+  p.min_static = map.quantity("min_static", "s", p.min_static);
+  p.margin = map.quantity("margin", "s", p.margin);
+  if (!(p.window > 0.0)) map.failAtKey("window", "detection: window must be positive", "e.g. window: 1 s");
+  if (!(p.gyro_ratio > 0.0)) map.failAtKey("gyro_ratio", "detection: gyro_ratio must be positive", "default 3");
+  if (!(p.accel_ratio > 0.0)) map.failAtKey("accel_ratio", "detection: accel_ratio must be positive", "default 3");
+  if (!(p.min_static > 0.0)) map.failAtKey("min_static", "detection: min_static must be positive", "default 5 s");
+  if (!(p.margin >= 0.0)) map.failAtKey("margin", "detection: margin must not be negative", "default 0.5 s");
+  return p;
+}
+
+// The declared imu_rate against the median sample interval of one IMU file.
+void checkRate(const ConfigMap& root, double declared, const std::vector<nav::ImuMeasurement>& v, const std::string& file) {
+  if (v.size() < 3) return;
+  std::vector<double> d;
+  d.reserve(v.size() - 1);
+  for (std::size_t i = 1; i < v.size(); ++i) d.push_back(toSeconds(v[i].t - v[i - 1].t));
+  std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
+  const double measured = 1.0 / d[d.size() / 2];
+  if (std::abs(measured - declared) > 0.02 * declared) {
+    std::ostringstream o;
+    o << "imu_rate " << declared << " Hz does not match the time stamps of " << file << " (median interval gives "
+      << std::setprecision(6) << measured << " Hz)";
+    root.failAtKey("imu_rate", o.str(), "declare the rate the sensor really samples at");
+  }
+}
+
 }  // namespace
 
 void writeSession(const std::filesystem::path& folder, const CalibrationSession& s) {
@@ -98,8 +133,9 @@ CalibrationSession readSession(const std::filesystem::path& folder) {
     throw io::DataError(file, 0, 0, "no session.yaml", "label the static and rotation segments, see docs/calibration.md");
   }
   const ConfigMap root(ConfigNode::loadFile(file), "calibration session");
-  root.rejectUnknownKeys({"format", "version", "solid", "imu_count", "imu_rate", "gravity", "latitude", "accel_range",
-                          "gyro_range", "face_normal_std", "reference_imu", "imu_names", "segments"});
+  root.rejectUnknownKeys({"format", "version", "solid", "imu_count", "imu_rate", "gravity", "latitude", "height",
+                          "accel_range", "gyro_range", "face_normal_std", "reference_imu", "imu_names", "segments",
+                          "detection"});
   if (root.has("format") && root.text("format") != kSessionFormatName) {
     root.failAtKey("format", std::string("format must be ") + kSessionFormatName);
   }
@@ -113,12 +149,25 @@ CalibrationSession readSession(const std::filesystem::path& folder) {
   if (count < 1 || count > 4096) root.failAtKey("imu_count", "imu_count must be between 1 and 4096");
   s.imu_rate_hz = root.quantity("imu_rate", "Hz");
   if (!(s.imu_rate_hz > 0.0)) root.failAtKey("imu_rate", "imu_rate must be positive");
-  s.gravity = root.quantity("gravity", "m/s^2");
-  if (!(s.gravity > 9.7 && s.gravity < 9.9)) root.failAtKey("gravity", "gravity must be the local g (9.7 .. 9.9 m/s^2)");
   if (root.has("latitude")) {
     s.has_latitude = true;
     s.latitude = root.quantity("latitude", "rad");
     if (!(std::abs(s.latitude) <= std::numbers::pi / 2)) root.failAtKey("latitude", "latitude must be within +-90 deg");
+  }
+  s.height = root.quantity("height", "m", 0.0);
+  if (!(std::abs(s.height) < 10000.0)) root.failAtKey("height", "height must be within +-10 km");
+  if (root.has("gravity")) {
+    s.gravity = root.quantity("gravity", "m/s^2");
+    if (!(s.gravity > 9.7 && s.gravity < 9.9)) root.failAtKey("gravity", "gravity must be the local g (9.7 .. 9.9 m/s^2)");
+  } else if (s.has_latitude) {
+    s.gravity = nav::normalGravity(s.latitude, s.height);
+    std::ostringstream why;
+    why << std::setprecision(7) << "normal gravity (WGS-84 Somigliana with free-air height term) at latitude "
+        << s.latitude * 180.0 / std::numbers::pi << " deg, height " << s.height << " m";
+    s.gravity_source = why.str();
+  } else {
+    root.fail(nullptr, "calibration session: neither gravity nor latitude is given",
+              "give the local g (gravity: 9.7940 m/s^2) or the latitude (and height) for normal gravity");
   }
   s.accel_range = root.quantity("accel_range", "m/s^2", 0.0);
   s.gyro_range = root.quantity("gyro_range", "rad/s", 0.0);
@@ -134,17 +183,21 @@ CalibrationSession readSession(const std::filesystem::path& folder) {
     if (static_cast<std::int64_t>(names.size()) != count) root.failAtKey("imu_names", "imu_names needs imu_count names");
     for (const auto& n : names) s.imu_names.push_back(configText(*n));
   }
-  for (const auto& n : root.sequence("segments", true)) {
-    s.segments.push_back(readSegment(n));
-    if (s.segments.size() > 1 && s.segments.back().start < s.segments[s.segments.size() - 2].end) {
-      failAt(*n, "segments must be in time order and must not overlap");
+  if (root.has("segments")) {
+    for (const auto& n : root.sequence("segments", true)) {
+      s.segments.push_back(readSegment(n));
+      if (s.segments.size() > 1 && s.segments.back().start < s.segments[s.segments.size() - 2].end) {
+        failAt(*n, "segments must be in time order and must not overlap");
+      }
     }
   }
+  if (root.has("detection")) s.detection = readDetection(root.map("detection"));
   io::ValidationOptions v = io::ValidationOptions::forImu();
   v.nominal_interval_s = 1.0 / s.imu_rate_hz;
   for (int k = 0; k < static_cast<int>(count); ++k) {
     io::DatasetImuFileReader reader(io::datasetImuFile(folder, k), k, v);
     s.imu.push_back(io::readAll(reader));
+    checkRate(root, s.imu_rate_hz, s.imu.back(), io::datasetImuFile(folder, k).string());
   }
   return s;
 }

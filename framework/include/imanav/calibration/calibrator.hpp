@@ -31,6 +31,14 @@ struct CalibrationOptions {
   double min_spread = 0.05;       // smallest eigenvalue of mean(u u^T) over positions
   int min_positions = 7;          // static positions needed without face normals (6 with)
   double max_gap = 60.0;          // longest rotation integrated between two positions [s]
+  // Coarse mounting (mounting.hpp): the least-squares rotation must be within
+  // this of one of the 24 signed axis permutations.
+  double max_mounting_deviation = 0.0873;  // [rad] (5 deg)
+  // Plausibility of the estimate after the coarse mounting (an error naming the IMU):
+  double max_scale_error = 0.1;     // |k - 1|
+  double max_angle = 0.0873;        // |theta| per axis [rad] (5 deg)
+  double max_accel_bias = 1.5;      // [m/s^2] (~150 mg), and below accel_range when given
+  double max_gyro_bias = 0.35;      // [rad/s] (20 deg/s), and below gyro_range when given
 };
 
 struct TriadStd {
@@ -58,10 +66,21 @@ struct CalibrationResult {
   int used_positions = 0, used_rotations = 0;
   double accel_sigma = 0.0;  // a-posteriori unit-weight std of the accelerometer fit
   double gyro_sigma = 0.0;
+  bool segments_detected = false;  // the session had no segments: found by detectSegments
+  std::string detection;           // its summary line (segment_detection.hpp)
+  std::vector<std::string> mountings;  // per IMU, the coarse rotation found, for the log
 };
 
+// IMU j's name as given in imu_names, else "IMU<j>".
+std::string imuName(const CalibrationSession& session, int j);
+
 // Throws CalibrationError when the session cannot give a trustworthy answer
-// (too few usable positions, degenerate orientations, no usable rotation).
+// (too few usable positions, degenerate orientations, no usable rotation,
+// data in the wrong units, a mounting that is no axis permutation, an
+// implausible estimate). Without segments the static positions are detected
+// (segment_detection.hpp). Each IMU's coarse mounting is estimated from the
+// static positions and reported as rotation_from_reference; scale, theta and
+// bias are in the IMU's raw axes (eq. 1 with R).
 CalibrationResult calibrateArray(const CalibrationSession& session, const CalibrationOptions& options = {});
 
 }  // namespace imanav::calibration

@@ -26,10 +26,22 @@ struct SessionSegment {
   Eigen::Vector3d up_normal = Eigen::Vector3d::Zero();  // unit, array frame (top face normal)
 };
 
+// Parameters of the static-position detection (segment_detection.hpp),
+// session.yaml `detection:` map.
+struct DetectionParams {
+  double window = 1.0;       // sliding window [s]
+  double gyro_ratio = 3.0;   // gyro spread in the window / white-noise sigma, every IMU
+  double accel_ratio = 3.0;  // accelerometer spread in the window / white-noise sigma, every IMU
+  double min_static = 5.0;   // shortest static position [s]
+  double margin = 0.25;      // trimmed from both ends of each detected position [s]
+};
+
 struct CalibrationSession {
   std::string solid;          // informational
   double imu_rate_hz = 0.0;
   double gravity = 0.0;       // local gravity magnitude [m/s^2]
+  std::string gravity_source = "given";  // "given" or how it was computed (normal gravity)
+  double height = 0.0;        // ellipsoidal height [m] (normal gravity when gravity is not given)
   bool has_latitude = false;  // enables the vertical earth-rate term
   double latitude = 0.0;      // [rad]
   double accel_range = 0.0;   // saturation [m/s^2]; 0 = unknown
@@ -37,7 +49,8 @@ struct CalibrationSession {
   double normal_std = 1e-3;   // accuracy of the face normals [rad]
   int reference_imu = 0;
   std::vector<std::string> imu_names;
-  std::vector<SessionSegment> segments;               // in time order
+  std::vector<SessionSegment> segments;               // in time order; empty = found by the tool
+  DetectionParams detection;
   std::vector<std::vector<nav::ImuMeasurement>> imu;  // raw samples, imu[k] from imu_k.csv
 };
 

@@ -1,0 +1,144 @@
+// IMUs mounted in other orientations (raw axes, eq. 1 with R != I): the
+// coarse rotation is found, reported as rotation_from_reference, and the
+// fine parameters are as accurate as with aligned IMUs; implausible
+// estimates and data in the wrong units are errors naming the IMU.
+#include <catch2/catch.hpp>
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <array>
+#include <cmath>
+#include <filesystem>
+
+#include "imanav/calibration/calibration_yaml.hpp"
+#include "imanav/calibration/mounting.hpp"
+#include "imanav/nav/attitude.hpp"
+#include "support.hpp"
+
+using namespace imanav::calibration;
+using Eigen::Matrix3d;
+
+namespace {
+
+Matrix3d about(double angle_deg, const Eigen::Vector3d& axis) {
+  return Eigen::AngleAxisd(angle_deg * M_PI / 180.0, axis.normalized()).toRotationMatrix();
+}
+
+// The 24 rotations that map axes onto signed axes.
+std::vector<Matrix3d> allPermutations() {
+  std::vector<Matrix3d> out;
+  std::array<int, 3> p{0, 1, 2};
+  do {
+    for (int signs = 0; signs < 8; ++signs) {
+      Matrix3d m = Matrix3d::Zero();
+      for (int i = 0; i < 3; ++i) m(i, p[i]) = (signs >> i) & 1 ? -1.0 : 1.0;
+      if (m.determinant() > 0.0) out.push_back(m);
+    }
+  } while (std::next_permutation(p.begin(), p.end()));
+  return out;
+}
+
+// Upside down, 90 deg about z, both, and a cyclic axis permutation for IMU1..4.
+SessionSimConfig mixedMountings(std::uint64_t seed) {
+  SessionSimConfig c = calib_test::table1Config(seed);
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), z = Eigen::Vector3d::UnitZ();
+  c.calibration.imus[1].rotation_from_reference = about(180, x);
+  c.calibration.imus[2].rotation_from_reference = about(90, z);
+  c.calibration.imus[3].rotation_from_reference = about(-90, z) * about(180, x);
+  c.calibration.imus[4].rotation_from_reference = about(120, Eigen::Vector3d(1, 1, 1));
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("calibration: the 24 signed axis permutations snap to themselves and survive the YAML", "[mounting]") {
+  const std::vector<Matrix3d> perms = allPermutations();
+  REQUIRE(perms.size() == 24);
+  imanav::nav::ImuArrayCalibration c;
+  for (const Matrix3d& p : perms) {
+    CHECK(nearestAxisPermutation(p * about(3.0, Eigen::Vector3d(0.3, -0.5, 1.0))) == p);
+    c.imus.emplace_back().rotation_from_reference = p;
+    c.names.push_back("imu" + std::to_string(c.names.size()));
+  }
+  const std::filesystem::path file = std::filesystem::path(IMANAV_BINARY_DIR) / "test-calibration-mountings.yaml";
+  writeArrayCalibrationYaml(file, c, "24 mountings");
+  const auto back = imanav::io::loadImuArrayCalibration(file.string());
+  for (std::size_t j = 0; j < perms.size(); ++j) {
+    INFO(j);
+    CHECK(back.imus[j].rotation_from_reference.isApprox(perms[j], 1e-12));
+  }
+}
+
+TEST_CASE("calibration: mixed mountings in raw axes calibrate as accurately as aligned IMUs, 3 seeds", "[mounting]") {
+  GroupErrors worst_mixed, worst_aligned;
+  for (std::uint64_t seed = 31; seed <= 33; ++seed) {
+    const SessionSimConfig mixed = mixedMountings(seed);
+    const SimulatedSession a = simulateSession(calib_test::table1Config(seed)), m = simulateSession(mixed);
+    const CalibrationResult ra = calibrateArray(a.session), rm = calibrateArray(m.session);
+    REQUIRE(rm.mountings.size() == 4);
+    for (int j = 0; j < 5; ++j) {
+      INFO("IMU" << j);
+      CHECK((rm.estimate.imus[j].rotation_from_reference - mixed.calibration.imus[j].rotation_from_reference).norm() < 1e-12);
+      CHECK(ra.estimate.imus[j].rotation_from_reference == Matrix3d::Identity());
+    }
+    CHECK(rm.used_positions == 20);
+    CHECK(rm.used_rotations == 19);
+    const GroupErrors ea = compareCalibrations(ra.estimate, a.effective), em = compareCalibrations(rm.estimate, m.effective);
+    WARN("seed " << seed << " aligned " << groupErrorsJson(ea) << "\n        mixed   " << groupErrorsJson(em));
+    for (const auto& [k, v] : ea) worst_aligned[k] = std::max(worst_aligned[k], v);
+    for (const auto& [k, v] : em) worst_mixed[k] = std::max(worst_mixed[k], v);
+  }
+  for (const auto& [group, err] : worst_mixed) {
+    INFO(group << " mixed " << err << " aligned " << worst_aligned[group]);
+    CHECK(err < 1.5 * worst_aligned[group] + 2e-5);
+  }
+  CHECK(worst_mixed["accel_scale"] < 2e-4);
+  CHECK(worst_mixed["gyro_scale"] < 2e-4);
+  CHECK(worst_mixed["misalignment"] < 2e-4);
+  CHECK(worst_mixed["accel_bias"] < 1e-3);
+  CHECK(worst_mixed["gyro_bias"] < 1e-4);
+}
+
+TEST_CASE("calibration: mixed mountings without segments (raw axes, no labels) calibrate", "[mounting][detection]") {
+  const SimulatedSession m = simulateSession(mixedMountings(34));
+  CalibrationSession s = m.session;
+  s.segments.clear();
+  const CalibrationResult r = calibrateArray(s);
+  CHECK(r.segments_detected);
+  CHECK(r.used_rotations == 19);
+  const GroupErrors e = compareCalibrations(r.estimate, calib_test::inReferenceAccelFrame(m.effective));
+  WARN("mixed mountings, detected segments: " << groupErrorsJson(e));
+  CHECK(e.at("accel_scale") < 2e-4);
+  CHECK(e.at("gyro_scale") < 2e-4);
+  CHECK(e.at("misalignment") < 2e-4);
+  CHECK(e.at("gyro_nonorth") < 2e-4);
+}
+
+TEST_CASE("calibration: a mounting that is no axis permutation is an error naming the IMU", "[mounting][bad]") {
+  SessionSimConfig c = calib_test::table1Config(35);
+  c.calibration.names[3] = "bottom_left";
+  c.calibration.imus[3].rotation_from_reference = about(30, Eigen::Vector3d::UnitZ());
+  CHECK_THROWS_WITH(calibrateArray(simulateSession(c).session),
+                    Catch::Contains("bottom_left") && Catch::Contains("no axis permutation"));
+}
+
+TEST_CASE("calibration: implausible estimates are an error naming the IMU and the reason", "[mounting][bad]") {
+  SessionSimConfig c = calib_test::table1Config(36);
+  c.calibration.names[2] = "top_right";
+  c.calibration.imus[2].accel.scale = Eigen::Vector3d(1.0, 1.25, 1.0);
+  CHECK_THROWS_WITH(calibrateArray(simulateSession(c).session),
+                    Catch::Contains("top_right accelerometer") && Catch::Contains("not within 1 +- 0.1"));
+  SessionSimConfig d = calib_test::table1Config(36);
+  d.calibration.imus[4].gyro.misalignment = Eigen::Vector3d(0.0, 0.0, 0.15);
+  CHECK_THROWS_WITH(calibrateArray(simulateSession(d).session),
+                    Catch::Contains("IMU4 gyroscope") && Catch::Contains("misalignment"));
+}
+
+TEST_CASE("calibration: data in deg/s or g get a hint on units", "[units][bad]") {
+  const SimulatedSession sim = simulateSession(calib_test::table1Config(37));
+  CalibrationSession deg = sim.session;
+  for (auto& m : deg.imu[1]) m.gyro *= 180.0 / M_PI;
+  CHECK_THROWS_WITH(calibrateArray(deg), Catch::Contains("IMU1: the gyroscope") && Catch::Contains("deg/s"));
+  CalibrationSession g = sim.session;
+  for (auto& m : g.imu[0]) m.accel /= 9.81;
+  CHECK_THROWS_WITH(calibrateArray(g), Catch::Contains("IMU0") && Catch::Contains("look like g"));
+}
