@@ -156,8 +156,13 @@ void selectRotations(const CalibrationSession& s, const CalibrationOptions& o, c
   fit.rot_index.assign(p.size(), -1);
   for (std::size_t k = 0; k + 1 < fit.used.size(); ++k) {
     const int a = fit.used[k], b = fit.used[k + 1];
-    if (b != a + 1 || !p.rot_flags[a].empty()) continue;
     const Timestamp t0 = s.segments[p.st[a].segment].end, t1 = s.segments[p.st[b].segment].start;
+    // A flagged position between two usable ones is integrated through
+    // (the gyro sees all of its motion) unless it saturated.
+    bool usable = toSeconds(t1 - t0) <= o.max_gap;
+    for (int i = a; i < b && usable; ++i) usable = p.rot_flags[i].empty();
+    for (int i = a + 1; i < b && usable; ++i) usable = p.flags[i].find("saturated") == std::string::npos;
+    if (!usable) continue;
     fit.rot_index[a] = static_cast<int>(fit.rot[0].size());
     for (int j = 0; j < imus; ++j) {
       fit.rot[j].push_back({static_cast<int>(k), static_cast<int>(k + 1), detail::gyroRun(s.imu[j], t0, t1, dt)});
@@ -245,6 +250,14 @@ void reportEstimate(const CalibrationSession& s, const Positions& p, const Fit& 
   for (const auto& g : fit.gyro) res.gyro_sigma = std::max(res.gyro_sigma, g.sigma);
 }
 
+// True when position i lies inside a rotation between two usable positions.
+bool throughRotation(const Fit& fit, int i) {
+  for (std::size_t k = 0; k + 1 < fit.used.size(); ++k) {
+    if (fit.used[k] < i && i < fit.used[k + 1]) return fit.rot_index[fit.used[k]] >= 0;
+  }
+  return false;
+}
+
 // Per static position: its flags and residuals.
 void reportPositions(const CalibrationSession& s, const Positions& p, const Fit& fit, CalibrationResult& res) {
   const int n = p.size(), imus = static_cast<int>(s.imu.size());
@@ -267,8 +280,12 @@ void reportPositions(const CalibrationSession& s, const Positions& p, const Fit&
       r.gyro_rms = std::sqrt(g2);
       r.rotation_rms = std::sqrt(r2);
     }
-    if (fit.rot_index[i] >= 0) ++res.used_rotations;
-    else if (i + 1 < n && r.rotation_flag.empty()) r.rotation_flag = "not used (a neighbouring position is flagged)";
+    if (fit.rot_index[i] >= 0) {
+      ++res.used_rotations;
+    } else if (i + 1 < n && r.rotation_flag.empty()) {
+      r.rotation_flag = throughRotation(fit, i) ? "integrated through, from the previous to the next usable position"
+                                                : "not used (a neighbouring position is flagged)";
+    }
     res.positions.push_back(r);
   }
 }

@@ -42,6 +42,23 @@ Moments moments(Samples::const_iterator lo, Samples::const_iterator hi, Get get)
   return m;
 }
 
+// Largest per-axis standard deviation of the gyro about the window mean, over
+// consecutive windows of `window` samples (the last one ending at hi).
+double maxWindowSpread(Samples::const_iterator lo, Samples::const_iterator hi, long window) {
+  double worst = 0.0;
+  for (auto start = lo; hi - start >= window; start += window) {
+    Vector3d sum = Vector3d::Zero();
+    double sq = 0.0;
+    for (auto it = start; it != start + window; ++it) {
+      sum += it->gyro;
+      sq += it->gyro.squaredNorm();
+    }
+    const double var = (sq - sum.squaredNorm() / window) / (3.0 * (window - 1));
+    worst = std::max(worst, std::sqrt(std::max(var, 0.0)));
+  }
+  return worst;
+}
+
 }  // namespace
 
 StaticStats staticStats(const CalibrationSession& s, int segment, const CalibrationOptions& o) {
@@ -71,12 +88,22 @@ StaticStats staticStats(const CalibrationSession& s, int segment, const Calibrat
     st.gyro_sigma.push_back(w.sigma);
     if (s.accel_range > 0.0 && a.peak >= 0.999 * s.accel_range) why << imuName(s, static_cast<int>(j)) << " accelerometer saturated; ";
     if (s.gyro_range > 0.0 && w.peak >= 0.999 * s.gyro_range) why << imuName(s, static_cast<int>(j)) << " gyroscope saturated; ";
-    // Moving during a "static" label: the two halves' means differ beyond noise.
+    // Moving during a "static" label, per sensor, where motion shows: the
+    // accelerometer direction (half-segment means, against their noise) and
+    // the gyro spread in 1 s windows (against its white noise; blind to the
+    // bias and its drift, unlike a comparison of gyro means).
     const double half = 2.0 / std::sqrt(static_cast<double>(n));
-    const double da = (a.second - a.first).cwiseAbs().maxCoeff() / (a.sigma * half);
-    const double dw = (w.second - w.first).cwiseAbs().maxCoeff() / (w.sigma * half);
-    if (da > o.motion_sigmas || dw > o.motion_sigmas) {
-      why << imuName(s, static_cast<int>(j)) << " moved (half-segment means differ by " << std::max(da, dw) << " sigma); ";
+    const double turn = (a.second.normalized() - a.first.normalized()).norm();
+    const double da = turn / (a.sigma / a.mean.norm() * half);
+    if (da > o.motion_sigmas) {
+      why << imuName(s, static_cast<int>(j)) << " accelerometer direction changed by " << turn * 1e3
+          << " mrad between the segment halves (" << da << " x its noise): moved; ";
+    }
+    const long window = std::max<long>(5, std::lround(s.imu_rate_hz));
+    const double spread = maxWindowSpread(lo, hi, window) / w.sigma;
+    if (spread > s.detection.gyro_ratio) {
+      why << imuName(s, static_cast<int>(j)) << " gyroscope spread in a 1 s window " << spread
+          << " x its white noise (limit " << s.detection.gyro_ratio << "): moved; ";
     }
   }
   st.flag = why.str();

@@ -26,7 +26,7 @@ class CalibrationError : public std::runtime_error {
 };
 
 struct CalibrationOptions {
-  double motion_sigmas = 6.0;     // static check: half-segment mean change threshold [sigma]
+  double motion_sigmas = 6.0;     // static check: accelerometer direction change between the halves [sigma]
   double outlier_factor = 5.0;    // post-fit: position residual > factor x median -> flagged
   double min_spread = 0.05;       // smallest eigenvalue of mean(u u^T) over positions
   int min_positions = 7;          // static positions needed without face normals (6 with)
