@@ -41,4 +41,37 @@ PY
 grep -q "no segments given: found 20 static positions" "$work/bare.log"
 grep -q "normal gravity" "$work/bare.log"
 test -s "$work/new/folder/calib.yaml"
+# Mixed mountings in raw axes (upside down, turned 90 deg), no segments: the
+# rotations are found and the fine parameters match the truth.
+python3 - "$root/configs/calibration/paper-table1.yaml" "$work/mixed-truth.yaml" <<'PY'
+import sys
+mount = {"IMU1": "[0, 0, 180]", "IMU2": "[90, 0, 0]", "IMU3": "[-90, 0, 180]", "IMU4": "[90, 90, 0]"}
+out = []
+for l in open(sys.argv[1]):
+    out.append(l)
+    name = l.strip()[len("- name: "):] if l.strip().startswith("- name: ") else None
+    if name in mount:
+        out.append("    rotation_from_reference: {value: %s, unit: deg}\n" % mount[name])
+open(sys.argv[2], "w").write("".join(out))
+PY
+"$imanav" sim --calibration-session --seed 4 --calibration "$work/mixed-truth.yaml" --out "$work/mixed" >/dev/null
+python3 - "$work/mixed/session.yaml" <<'PY'
+import sys
+p = sys.argv[1]
+text = open(p).read()
+open(p, "w").write(text[:text.index("segments:")])
+PY
+"$imanav" calibrate "$work/mixed" --out "$work/mixed-calib.yaml" --truth "$work/mixed/truth-effective.yaml" \
+  > "$work/mixed-errors.json" 2> "$work/mixed.log"
+grep -q "IMU4: rotation_from_reference \[yaw, pitch, roll\] = \[90, 90, 0\] deg" "$work/mixed.log"
+grep -q "rotation_from_reference: {value: \[-90, 0, 180\], unit: deg}" "$work/mixed-calib.yaml"
+python3 - "$work/mixed-errors.json" <<'PY'
+import json, sys
+e = json.load(open(sys.argv[1]))
+# No face normals: the rotations are relative to the reference accelerometer, not compared here.
+limits = {"accel_scale": 2e-4, "accel_bias": 1e-3, "gyro_scale": 2e-4, "gyro_bias": 1e-4}
+bad = {k: (e[k], v) for k, v in limits.items() if not e[k] <= v}
+print("mixed mountings, no segments:", e)
+sys.exit(1 if bad else 0)
+PY
 echo "calibration CLI: session -> calibrate -> pipeline ok"

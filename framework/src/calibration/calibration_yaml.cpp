@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "imanav/io/data_error.hpp"
-#include "imanav/nav/attitude.hpp"
+#include "imanav/calibration/mounting.hpp"
 #include <cmath>
 
 namespace imanav::calibration {
@@ -33,10 +33,7 @@ void values(std::ostream& o, const char* name, const nav::SensorTriadErrors& t, 
 
 // R = R_(i)^(j) as the Euler angles (eq. 4) of C_j^ref = R^T, as io::loadImuArrayCalibration reads it.
 void mounting(std::ostream& o, const Eigen::Matrix3d& r) {
-  const nav::EulerAngles e = nav::eulerFromDcm(r.transpose());
-  // + 0.0 turns -0 into 0.
-  const Eigen::Vector3d ypr = (Eigen::Vector3d(e.yaw, e.pitch, e.roll) * (180.0 / M_PI)).unaryExpr([](double x) { return x + 0.0; });
-  o << "    rotation_from_reference: {value: " << vec(ypr)
+  o << "    rotation_from_reference: {value: " << vec(mountingAngles(r) * (180.0 / M_PI))
     << ", unit: deg}  # [yaw, pitch, roll] of the IMU axes w.r.t. the reference axes\n";
 }
 

@@ -7,7 +7,6 @@
 #include "detail.hpp"
 #include "imanav/calibration/mounting.hpp"
 #include "imanav/calibration/segment_detection.hpp"
-#include "imanav/nav/attitude.hpp"
 #include "imanav/nav/earth.hpp"
 
 namespace imanav::calibration {
@@ -325,7 +324,7 @@ void checkUnits(const CalibrationSession& s) {
 std::string degrees(const Eigen::Vector3d& v) {
   std::ostringstream o;
   const Eigen::Vector3d d = v * (180.0 / M_PI);
-  o << "[" << d.x() + 0.0 << ", " << d.y() + 0.0 << ", " << d.z() + 0.0 << "] deg";  // + 0.0: no "-0"
+  o << "[" << d.x() << ", " << d.y() << ", " << d.z() << "] deg";
   return o.str();
 }
 
@@ -354,9 +353,8 @@ std::vector<Eigen::Matrix3d> coarseMountings(const CalibrationSession& s, const 
                              " deg); hint: rotate its data into axes parallel to the reference IMU's");
     }
     out[j] = m.nearest;
-    const nav::EulerAngles e = nav::eulerFromDcm(m.nearest.transpose());
     res.mountings.push_back(imuName(s, j) + ": rotation_from_reference [yaw, pitch, roll] = " +
-                            degrees({e.yaw, e.pitch, e.roll}) + " (least-squares fit " +
+                            degrees(mountingAngles(m.nearest)) + " (least-squares fit " +
                             std::to_string(m.distance * 180.0 / M_PI) + " deg from it)");
   }
   return out;

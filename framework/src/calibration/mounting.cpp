@@ -7,6 +7,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "imanav/nav/attitude.hpp"
+
 namespace imanav::calibration {
 
 Eigen::Matrix3d nearestAxisPermutation(const Eigen::Matrix3d& r) {
@@ -34,6 +36,13 @@ Eigen::Matrix3d nearestAxisPermutation(const Eigen::Matrix3d& r) {
     }
   } while (std::next_permutation(perm.begin(), perm.end()));
   return best;
+}
+
+Eigen::Vector3d mountingAngles(const Eigen::Matrix3d& r) {
+  const nav::EulerAngles e = nav::eulerFromDcm(r.transpose());
+  return Eigen::Vector3d(e.yaw, e.pitch, e.roll).unaryExpr([](double x) {
+    return x <= -M_PI + 1e-12 ? x + 2.0 * M_PI : x + 0.0;  // + 0.0 turns -0 into 0
+  });
 }
 
 double rotationAngle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {

@@ -22,6 +22,11 @@ MountingEstimate estimateMounting(const std::vector<Eigen::Vector3d>& reference,
 // The signed axis permutation (det +1) closest to a rotation.
 Eigen::Matrix3d nearestAxisPermutation(const Eigen::Matrix3d& r);
 
+// R as rotation_from_reference is written (docs/imu-error-model.md): the
+// Euler angles (eq. 4) [yaw, pitch, roll] of C_j^ref = R^T [rad], each in
+// (-pi, pi] and without -0, as io::loadImuArrayCalibration reads them back.
+Eigen::Vector3d mountingAngles(const Eigen::Matrix3d& r);
+
 // Rotation angle of a^T b [rad].
 double rotationAngle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b);
 
