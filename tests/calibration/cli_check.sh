@@ -41,6 +41,10 @@ PY
 grep -q "no segments given: found 20 static positions" "$work/bare.log"
 grep -q "normal gravity" "$work/bare.log"
 test -s "$work/new/folder/calib.yaml"
+# An --out folder that cannot be created is refused before the computation.
+if "$imanav" calibrate "$work/bare" --out /proc/imanav-no-such/calib.yaml 2> "$work/refused.log"; then exit 1; fi
+grep -q "cannot create the folder" "$work/refused.log"
+if grep -q "gravity" "$work/refused.log"; then exit 1; fi  # refused before reading the session
 # Mixed mountings in raw axes (upside down, turned 90 deg), no segments: the
 # rotations are found and the fine parameters match the truth.
 python3 - "$root/configs/calibration/paper-table1.yaml" "$work/mixed-truth.yaml" <<'PY'
