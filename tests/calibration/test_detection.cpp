@@ -101,8 +101,29 @@ TEST_CASE("calibration: detection thresholds decide; bad thresholds are an error
   s.segments.clear();
   s.detection.min_static = 12.0;  // longer than the 10 s dwells
   CHECK(detectSegments(s).positions == 0);
-  CHECK_THROWS_WITH(calibrateArray(s), Catch::Contains("too few usable static positions"));
+  CHECK_THROWS_WITH(calibrateArray(s), Catch::Contains("too few usable static positions") &&
+                                           Catch::Contains("found 0 static positions") &&
+                                           Catch::Contains("detection.min_static"));
   s.detection.min_static = 5.0;
   s.detection.gyro_ratio = 0.0;
   CHECK_THROWS_WITH(detectSegments(s), Catch::Contains("gyro_ratio must be positive"));
+}
+
+TEST_CASE("calibration: hand tremor needs a larger gyro_ratio, and the error says so", "[detection]") {
+  const SimulatedSession sim = simulateSession(calib_test::table1Config(10));
+  CalibrationSession s = sim.session;
+  s.segments.clear();
+  // 0.5 deg/s at 3 Hz about a fixed body axis, in every IMU: ~5x the gyro white noise.
+  const Eigen::Vector3d axis = Eigen::Vector3d(1.0, -2.0, 0.5).normalized();
+  for (auto& imu : s.imu) {
+    for (auto& m : imu) m.gyro += 0.5 * M_PI / 180.0 * std::sin(2.0 * M_PI * 3.0 * toSeconds(m.t)) * axis;
+  }
+  CHECK_THROWS_WITH(calibrateArray(s), Catch::Contains("detection.gyro_ratio"));
+  s.detection.gyro_ratio = 10.0;
+  const DetectedSegments d = detectSegments(s);
+  INFO(d.summary);
+  checkMatches(sim.session, d, 1.0);
+  const CalibrationResult r = calibrateArray(s);
+  CHECK(r.used_positions == 20);
+  CHECK(r.used_rotations == 19);
 }

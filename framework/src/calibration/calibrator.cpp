@@ -420,6 +420,11 @@ CalibrationResult calibrateArray(const CalibrationSession& given, const Calibrat
   CalibrationResult res;
   if (s.segments.empty()) {
     const DetectedSegments d = detectSegments(s);
+    if (d.positions < o.min_positions) {
+      throw CalibrationError("too few usable static positions: no segments given, " + d.summary + " (need at least " +
+                             std::to_string(o.min_positions) + "); hint: raise detection.gyro_ratio / accel_ratio "
+                             "(hand tremor) or lower detection.min_static in session.yaml, or give segments:");
+    }
     s.segments = d.segments;
     res.segments_detected = true;
     res.detection = d.summary;
