@@ -43,7 +43,7 @@ Moments moments(Samples::const_iterator lo, Samples::const_iterator hi, Get get)
 }
 
 // Largest per-axis standard deviation of the gyro about the window mean, over
-// consecutive windows of `window` samples (the last one ending at hi).
+// consecutive windows of `window` samples (a shorter rest at the end is left out).
 double maxWindowSpread(Samples::const_iterator lo, Samples::const_iterator hi, long window) {
   double worst = 0.0;
   for (auto start = lo; hi - start >= window; start += window) {
@@ -86,8 +86,9 @@ StaticStats staticStats(const CalibrationSession& s, int segment, const Calibrat
     st.gyro.push_back(w.mean);
     st.accel_sigma.push_back(a.sigma);
     st.gyro_sigma.push_back(w.sigma);
-    if (s.accel_range > 0.0 && a.peak >= 0.999 * s.accel_range) why << imuName(s, static_cast<int>(j)) << " accelerometer saturated; ";
-    if (s.gyro_range > 0.0 && w.peak >= 0.999 * s.gyro_range) why << imuName(s, static_cast<int>(j)) << " gyroscope saturated; ";
+    const std::string name = imuName(s, static_cast<int>(j));
+    if (s.accel_range > 0.0 && a.peak >= 0.999 * s.accel_range) why << name << " accelerometer saturated; ";
+    if (s.gyro_range > 0.0 && w.peak >= 0.999 * s.gyro_range) why << name << " gyroscope saturated; ";
     // Moving during a "static" label, per sensor, where motion shows: the
     // accelerometer direction (half-segment means, against their noise) and
     // the gyro spread in 1 s windows (against its white noise; blind to the
@@ -96,13 +97,13 @@ StaticStats staticStats(const CalibrationSession& s, int segment, const Calibrat
     const double turn = (a.second.normalized() - a.first.normalized()).norm();
     const double da = turn / (a.sigma / a.mean.norm() * half);
     if (da > o.motion_sigmas) {
-      why << imuName(s, static_cast<int>(j)) << " accelerometer direction changed by " << turn * 1e3
+      why << name << " accelerometer direction changed by " << turn * 1e3
           << " mrad between the segment halves (" << da << " x its noise): moved; ";
     }
     const long window = std::max<long>(5, std::lround(s.imu_rate_hz));
     const double spread = maxWindowSpread(lo, hi, window) / w.sigma;
     if (spread > s.detection.gyro_ratio) {
-      why << imuName(s, static_cast<int>(j)) << " gyroscope spread in a 1 s window " << spread
+      why << name << " gyroscope spread in a 1 s window " << spread
           << " x its white noise (limit " << s.detection.gyro_ratio << "): moved; ";
     }
   }
