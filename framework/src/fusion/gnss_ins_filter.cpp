@@ -32,38 +32,6 @@ int stateDim(const GnssInsConfig& c) {
 
 }  // namespace
 
-const char* toString(SensorStates s) {
-  switch (s) {
-    case SensorStates::kNone: return "navigation";
-    case SensorStates::kBiases: return "biases";
-    case SensorStates::kBiasesAndScales: return "biases_scales";
-  }
-  return "?";
-}
-
-int sensorStateCount(SensorStates s) {
-  switch (s) {
-    case SensorStates::kNone: return 0;
-    case SensorStates::kBiases: return 6;
-    case SensorStates::kBiasesAndScales: return 12;
-  }
-  return 0;
-}
-
-nav::ImuMeasurement SensorCorrection::apply(const nav::ImuMeasurement& raw) const {
-  nav::ImuMeasurement m = raw;
-  m.gyro = (raw.gyro - gyro_bias).cwiseQuotient(Eigen::Vector3d::Ones() + gyro_scale);
-  m.accel = (raw.accel - accel_bias).cwiseQuotient(Eigen::Vector3d::Ones() + accel_scale);
-  return m;
-}
-
-void SensorCorrection::absorb(const SensorCorrection& residual) {
-  gyro_bias += residual.gyro_bias;
-  accel_bias += residual.accel_bias;
-  gyro_scale += residual.gyro_scale;
-  accel_scale += residual.accel_scale;
-}
-
 GnssInsFilter::GnssInsFilter(const GnssInsConfig& config, std::unique_ptr<filters::Filter> filter)
     : config_(config),
       dim_(stateDim(config)),
@@ -77,14 +45,7 @@ GnssInsFilter::GnssInsFilter(const GnssInsConfig& config, std::unique_ptr<filter
   const double g = q.gyro_psd, f = q.accel_psd;
   if (dim_ >= 9) {
     qc_.head<9>() << g, g, g, f, f, f, 0.0, 0.0, 0.0;
-    if (dim_ > 9) {
-      qc_.segment<3>(9).setConstant(q.gyro_bias_psd);
-      qc_.segment<3>(12).setConstant(q.accel_bias_psd);
-    }
-    if (dim_ > 15) {
-      qc_.segment<3>(15).setConstant(q.gyro_scale_psd);
-      qc_.segment<3>(18).setConstant(q.accel_scale_psd);
-    }
+    setSensorNoise(q, qc_);
   } else {
     const double fv = f + kGravity * kGravity * g * config.attitude_window;
     qc_ << fv, fv, fv, 0.0, 0.0, 0.0;
@@ -110,16 +71,7 @@ filters::FilterStatus GnssInsFilter::reset(const Eigen::Vector3d& llh, const Ini
   d(o + 3) = p.y() * p.y() / (rm * rm);
   d(o + 4) = p.x() * p.x() / (rn * rn);
   d(o + 5) = p.z() * p.z();
-  const SensorStateConfig& sc = config_.sensors;
-  auto square = [](double v) { return v * v; };
-  if (dim_ > 9) {
-    d.segment<3>(9).setConstant(square(sc.initial_gyro_bias_sigma));
-    d.segment<3>(12).setConstant(square(sc.initial_accel_bias_sigma));
-  }
-  if (dim_ > 15) {
-    d.segment<3>(15).setConstant(square(sc.initial_gyro_scale_sigma));
-    d.segment<3>(18).setConstant(square(sc.initial_accel_scale_sigma));
-  }
+  setSensorVariances(config_.sensors, d);
   return filter_->reset(filters::StateVector::Zero(dim_), d.asDiagonal());  // eq. (8)
 }
 
@@ -282,19 +234,7 @@ Vector9d GnssInsFilter::error() const {
   return out;
 }
 
-SensorCorrection GnssInsFilter::sensorError() const {
-  const filters::StateVector& x = filter_->state();
-  SensorCorrection c;
-  if (dim_ > 9) {
-    c.gyro_bias = x.segment<3>(9);
-    c.accel_bias = x.segment<3>(12);
-  }
-  if (dim_ > 15) {
-    c.gyro_scale = x.segment<3>(15);
-    c.accel_scale = x.segment<3>(18);
-  }
-  return c;
-}
+SensorCorrection GnssInsFilter::sensorError() const { return sensorStatesOf(filter_->state()); }
 
 Matrix9d GnssInsFilter::covariance9() const {
   const filters::StateMatrix P = filter_->covariance();

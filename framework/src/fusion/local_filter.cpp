@@ -17,16 +17,7 @@ filters::StateMatrix initialCovariance(const LocalFilterConfig& c, const Eigen::
   filters::StateVector d(n);
   const double a = c.initial_attitude_sigma, v = c.initial_velocity_sigma, p = c.initial_position_sigma;
   d.head<9>() << a * a, a * a, a * a, v * v, v * v, v * v, p * p / (rm * rm), p * p / (rn * rn), p * p;
-  const SensorStateConfig& s = c.sensors;
-  auto square = [](double x) { return x * x; };
-  if (n > 9) {
-    d.segment<3>(9).setConstant(square(s.initial_gyro_bias_sigma));
-    d.segment<3>(12).setConstant(square(s.initial_accel_bias_sigma));
-  }
-  if (n > 15) {
-    d.segment<3>(15).setConstant(square(s.initial_gyro_scale_sigma));
-    d.segment<3>(18).setConstant(square(s.initial_accel_scale_sigma));
-  }
+  setSensorVariances(c.sensors, d);
   return d.asDiagonal();
 }
 
@@ -50,14 +41,7 @@ LocalFilter::LocalFilter(int imu_index, const LocalFilterConfig& config, std::un
   const ProcessNoise& q = config.noise;
   const double g = q.gyro_psd, f = q.accel_psd;
   qc_.head<9>() << g, g, g, f, f, f, 0.0, 0.0, 0.0;
-  if (dim_ > 9) {
-    qc_.segment<3>(9).setConstant(q.gyro_bias_psd);
-    qc_.segment<3>(12).setConstant(q.accel_bias_psd);
-  }
-  if (dim_ > 15) {
-    qc_.segment<3>(15).setConstant(q.gyro_scale_psd);
-    qc_.segment<3>(18).setConstant(q.accel_scale_psd);
-  }
+  setSensorNoise(q, qc_);
 }
 
 filters::FilterStatus LocalFilter::reset(const Eigen::Vector3d& llh, const Vector9d& x0) {
@@ -108,18 +92,6 @@ Vector9d LocalFilter::estimate() const {
   return x.size() >= 9 ? Vector9d(x.head<9>()) : Vector9d::Zero();
 }
 
-SensorCorrection LocalFilter::sensorEstimate() const {
-  const filters::StateVector& x = filter_->state();
-  SensorCorrection c;
-  if (x.size() > 9) {
-    c.gyro_bias = x.segment<3>(9);
-    c.accel_bias = x.segment<3>(12);
-  }
-  if (x.size() > 15) {
-    c.gyro_scale = x.segment<3>(15);
-    c.accel_scale = x.segment<3>(18);
-  }
-  return c;
-}
+SensorCorrection LocalFilter::sensorEstimate() const { return sensorStatesOf(filter_->state()); }
 
 }  // namespace imanav::fusion

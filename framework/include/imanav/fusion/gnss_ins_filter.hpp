@@ -22,37 +22,9 @@
 #include "imanav/fusion/nav_difference.hpp"
 #include "imanav/fusion/pending_fix.hpp"
 #include "imanav/fusion/process_noise.hpp"
+#include "imanav/fusion/sensor_states.hpp"
 
 namespace imanav::fusion {
-
-// Which sensor error states follow the 9 navigation states.
-enum class SensorStates { kNone, kBiases, kBiasesAndScales };
-const char* toString(SensorStates s);
-int sensorStateCount(SensorStates s);
-
-// The sensor error states' model and initial uncertainty (isotropic, 1 sigma).
-struct SensorStateConfig {
-  SensorStates states = SensorStates::kNone;
-  nav::SensorStateModel model;                    // correlation rates (from the IMU noise model)
-  double initial_gyro_bias_sigma = 4.8481e-4;     // rad/s (100 deg/h)
-  double initial_accel_bias_sigma = 0.0980665;    // m/s^2 (10 mg)
-  double initial_gyro_scale_sigma = 1e-3;         // 1 (1000 ppm)
-  double initial_accel_scale_sigma = 1e-3;        // 1 (1000 ppm)
-  ScaleFactorNoise scale_noise{1e-3, 1e-3};       // Gauss-Markov sigmas of the scale states
-};
-
-// The estimated sensor errors, removed from every sample:
-//   compensated = (raw - bias) / (1 + scale), per axis.
-struct SensorCorrection {
-  Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero();    // rad/s
-  Eigen::Vector3d accel_bias = Eigen::Vector3d::Zero();   // m/s^2
-  Eigen::Vector3d gyro_scale = Eigen::Vector3d::Zero();   // 1
-  Eigen::Vector3d accel_scale = Eigen::Vector3d::Zero();  // 1
-  nav::ImuMeasurement apply(const nav::ImuMeasurement& raw) const;
-  // Closed-loop feedback of the sensor states' estimate (the residual left
-  // in the compensated samples): bias += residual bias, scale += residual scale.
-  void absorb(const SensorCorrection& residual);
-};
 
 struct GnssInsConfig {
   bool estimate_attitude = true;  // 9 states (eq. 2) | 6 states (eq. 24)

@@ -20,7 +20,7 @@
 #include "imanav/filters/filter.hpp"
 #include "imanav/filters/models.hpp"
 #include "imanav/fusion/error_process_model.hpp"
-#include "imanav/fusion/gnss_ins_filter.hpp"
+#include "imanav/fusion/sensor_states.hpp"
 #include "imanav/fusion/nav_difference.hpp"
 #include "imanav/fusion/process_noise.hpp"
 
