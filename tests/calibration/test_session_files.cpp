@@ -111,4 +111,9 @@ TEST_CASE("calibration: session.yaml without segments and gravity, rate checked"
   CHECK_THROWS_WITH(readSession(dir), Catch::Contains("neither gravity nor latitude"));
   writeText(yaml, text + "detection: {margin: -1 s}\n");
   CHECK_THROWS_WITH(readSession(dir), Catch::Contains("session.yaml:") && Catch::Contains("margin must not be negative"));
+  for (const char* tiny : {"1e-300 rad", "1e-30 rad", "0 rad"}) {
+    writeText(yaml, replaceLine(text, "face_normal_std", std::string("face_normal_std: ") + tiny));
+    CHECK_THROWS_WITH(readSession(dir), Catch::Contains("session.yaml:") &&
+                                            Catch::Contains("face_normal_std must be between 1e-6 and 0.5 rad"));
+  }
 }

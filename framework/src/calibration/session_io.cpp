@@ -174,7 +174,12 @@ CalibrationSession readSession(const std::filesystem::path& folder) {
   if (s.accel_range < 0.0) root.failAtKey("accel_range", "accel_range must not be negative", "0 = not given");
   if (s.gyro_range < 0.0) root.failAtKey("gyro_range", "gyro_range must not be negative", "0 = not given");
   s.normal_std = root.quantity("face_normal_std", "rad", s.normal_std);
-  if (!(s.normal_std > 0.0)) root.failAtKey("face_normal_std", "face_normal_std must be positive");
+  // Its inverse square weighs the face-normal residuals: 1e-300 overflowed
+  // to inf and NaN calibrations. A machined solid's faces are flat to ~1e-4 rad.
+  if (!(s.normal_std >= 1e-6 && s.normal_std <= 0.5)) {
+    root.failAtKey("face_normal_std", "face_normal_std must be between 1e-6 and 0.5 rad",
+                   "the accuracy of the calibration solid's face normals, e.g. 1e-3 rad");
+  }
   const std::int64_t reference = root.integer("reference_imu", 0);
   if (reference < 0 || reference >= count) root.failAtKey("reference_imu", "reference_imu out of range");
   s.reference_imu = static_cast<int>(reference);
