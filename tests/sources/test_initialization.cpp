@@ -44,6 +44,27 @@ std::string arrayErrors() {
   return errors;
 }
 
+// The 5-IMU array drive (arrayErrors()) into `plugin` with `params`, scored
+// by a metrics node; truth_init: sim.truth -> ins.init.
+std::string arrayGraph(const std::string& plugin, const std::string& params, bool truth_init) {
+  return R"(graph: array
+nodes:
+  sim:
+    plugin: sim_ima
+    params: {motion: car.yaml, calibration: errors.yaml, imu_count: 5, seed: 4, gnss_rate_hz: 4,
+             gnss_position_sigma: [0.02, 0.02, 0.04], gnss_velocity_sigma: [0.02, 0.02, 0.03]}
+  ins:
+    plugin: )" + plugin + R"(
+    params: {imu_count: 5, calibration: "", )" + params + R"(}
+  metrics: {plugin: metrics}
+connections:
+  - sim.gnss -> ins.gnss
+  - sim.imu -> ins.imu
+  - sim.truth -> metrics.truth
+  - ins.nav -> metrics.nav
+)" + (truth_init ? "  - sim.truth -> ins.init\n" : "");
+}
+
 std::string graph(const std::string& ins_params, bool truth_init) {
   return std::string(R"(graph: car
 nodes:
@@ -128,23 +149,7 @@ TEST_CASE("virtual_imu_gps aligns itself on an uncalibrated array drive", "[init
   writeFile(dir / "car.yaml", kCarDrive);
   writeFile(dir / "errors.yaml", arrayErrors());
   auto graphFor = [](bool truth_init) {
-    return std::string(R"(graph: array
-nodes:
-  sim:
-    plugin: sim_ima
-    params: {motion: car.yaml, calibration: errors.yaml, imu_count: 5, seed: 4, gnss_rate_hz: 4,
-             gnss_position_sigma: [0.02, 0.02, 0.04], gnss_velocity_sigma: [0.02, 0.02, 0.03]}
-  ins:
-    plugin: virtual_imu_gps
-    params: {imu_count: 5, calibration: "", initialization: )") +
-           (truth_init ? "input" : "align") + R"(}
-  metrics: {plugin: metrics}
-connections:
-  - sim.gnss -> ins.gnss
-  - sim.imu -> ins.imu
-  - sim.truth -> metrics.truth
-  - ins.nav -> metrics.nav
-)" + (truth_init ? "  - sim.truth -> ins.init\n" : "");
+    return arrayGraph("virtual_imu_gps", std::string("initialization: ") + (truth_init ? "input" : "align"), truth_init);
   };
   runGraph(dir, graphFor(false), dir / "aligned");
   runGraph(dir, graphFor(true), dir / "truth");
@@ -163,22 +168,7 @@ TEST_CASE("three_layer_engine aligns itself on an uncalibrated array drive", "[i
   writeFile(dir / "car.yaml", kCarDrive);
   writeFile(dir / "errors.yaml", arrayErrors());
   auto graphFor = [](const std::string& init) {
-    return std::string(R"(graph: array
-nodes:
-  sim:
-    plugin: sim_ima
-    params: {motion: car.yaml, calibration: errors.yaml, imu_count: 5, seed: 4, gnss_rate_hz: 4,
-             gnss_position_sigma: [0.02, 0.02, 0.04], gnss_velocity_sigma: [0.02, 0.02, 0.03]}
-  ins:
-    plugin: three_layer_engine
-    params: {imu_count: 5, calibration: "", )") + init + R"(}
-  metrics: {plugin: metrics}
-connections:
-  - sim.gnss -> ins.gnss
-  - sim.imu -> ins.imu
-  - sim.truth -> metrics.truth
-  - ins.nav -> metrics.nav
-)" + (init.find("input") != std::string::npos ? "  - sim.truth -> ins.init\n" : "");
+    return arrayGraph("three_layer_engine", init, init.find("input") != std::string::npos);
   };
   // As a user runs it (the log is read below).
   writeFile(dir / "aligned.yaml", graphFor("initialization: align"));
