@@ -17,13 +17,13 @@ nodes:
   gps_only: {plugin: gps_only}
   single_imu_gps:
     plugin: single_imu_gps
-    params: {calibration: "builtin:calibration/paper-table1.yaml", imu_index: 0, noise: "builtin:calibration/mems-noise-fifth.yaml", noise_scale: 1.0, gnss_gate_after_fixes: 0, gnss_gate_inflation: measured_states, error_states: navigation}
+    params: {calibration: "builtin:calibration/paper-table1.yaml", imu_index: 0, noise: "builtin:calibration/mems-noise-fifth.yaml", noise_scale: 1.0, gnss_gate_after_fixes: 0, gnss_gate_inflation: measured_states, error_states: navigation, covariance_interval: 0}
   single_imu_inertial:
     plugin: strapdown
     params: {imu_index: 0, calibration: "builtin:calibration/paper-table1.yaml"}
   virtual_imu:
     plugin: virtual_imu_gps
-    params: {calibration: "builtin:calibration/paper-table1.yaml", imu_count: "${imus}", gnss_gate_after_fixes: 0, gnss_gate_inflation: measured_states, error_states: navigation}
+    params: {calibration: "builtin:calibration/paper-table1.yaml", imu_count: "${imus}", gnss_gate_after_fixes: 0, gnss_gate_inflation: measured_states, error_states: navigation, covariance_interval: 0}
   # Three-layer fusion, closed loop (three_layer.yaml).
   ins_{i}:
     plugin: strapdown

@@ -11,7 +11,7 @@ nodes:
   single_imu_gps:
     plugin: single_imu_gps
     # Q from the data's own noise model (white noise already 1/5).
-    params: {calibration: "builtin:calibration/paper-table1.yaml", imu_index: 0, noise: "builtin:calibration/mems-noise-fifth.yaml", noise_scale: 1.0, gnss_gate_after_fixes: 0, gnss_gate_inflation: measured_states, error_states: navigation}
+    params: {calibration: "builtin:calibration/paper-table1.yaml", imu_index: 0, noise: "builtin:calibration/mems-noise-fifth.yaml", noise_scale: 1.0, gnss_gate_after_fixes: 0, gnss_gate_inflation: measured_states, error_states: navigation, covariance_interval: 0}
 connections:
   - sim.truth -> single_imu_gps.init
   - sim.gnss -> single_imu_gps.gnss

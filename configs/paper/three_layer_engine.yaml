@@ -11,7 +11,7 @@ graph: paper-three-layer-engine
 nodes:
   three_layer:
     plugin: three_layer_engine
-    params: {calibration: "builtin:calibration/paper-table1.yaml", imu_count: "${imus}", mode: closed_loop, gnss_gate_after_fixes: 0, gnss_gate_inflation: measured_states, error_states: navigation}
+    params: {calibration: "builtin:calibration/paper-table1.yaml", imu_count: "${imus}", mode: closed_loop, gnss_gate_after_fixes: 0, gnss_gate_inflation: measured_states, error_states: navigation, covariance_interval: 0}
 connections:
   - sim.truth -> three_layer.init
   - sim.gnss -> three_layer.gnss

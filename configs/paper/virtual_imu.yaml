@@ -9,7 +9,7 @@ graph: paper-virtual-imu
 nodes:
   virtual_imu:
     plugin: virtual_imu_gps
-    params: {calibration: "builtin:calibration/paper-table1.yaml", imu_count: "${imus}", gnss_gate_after_fixes: 0, gnss_gate_inflation: measured_states, error_states: navigation}
+    params: {calibration: "builtin:calibration/paper-table1.yaml", imu_count: "${imus}", gnss_gate_after_fixes: 0, gnss_gate_inflation: measured_states, error_states: navigation, covariance_interval: 0}
 connections:
   - sim.truth -> virtual_imu.init
   - sim.gnss -> virtual_imu.gnss

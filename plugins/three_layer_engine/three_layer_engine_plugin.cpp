@@ -46,6 +46,8 @@ class ThreeLayerNode final : public imanav::Node {
     if (p.has("joint_bias_window")) c.joint_bias_window = p.real("joint_bias_window");
     fn::applyGnssParams(p, c.joint);
     fn::applyErrorStateParams(p, c.joint);
+    // The faithful interpretation outputs layer 3's error state at every epoch: its covariance goes with it.
+    if (p.text("mode") == "faithful" && !p.has("covariance_interval")) c.joint.propagation_interval = 0.0;
     c.fault = fn::faultConfig(p);
     c.local_filter = fn::filterFactory(ctx);
     c.joint_filter = fn::filterFactory(ctx);

@@ -41,15 +41,18 @@ TEST_CASE("fusion: engines do not allocate on the hot path", "[fusion][allocatio
     CHECK(n == 0);
   }
   for (SensorStates states : {SensorStates::kNone, SensorStates::kBiases, SensorStates::kBiasesAndScales}) {
-    INFO("single IMU, " << toString(states));
+    for (double interval : {0.0, 0.05}) {
+    INFO("single IMU, " << toString(states) << ", covariance interval " << interval << " s");
     SingleImuConfig c = singleConfig(s.single_noise);
     c.filter.sensors.states = states;
+    c.filter.propagation_interval = interval;
     c.filter.lever_arm = Eigen::Vector3d(0.2, 1.0, 0.8);
     SingleImuEngine single(c);
     single.initialize(s.truth->front().nav);
     CHECK(countAllocations(
               s, [&](std::size_t k) { single.addImu(s.single[k]); },
               [&](const nav::GnssMeasurement& f) { single.addGnss(f); }) == 0);
+    }
   }
   {
     INFO("three-layer closed loop, 21 states in layer 3");

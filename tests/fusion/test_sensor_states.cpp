@@ -36,11 +36,13 @@ struct RunOptions {
   bool lever_arm = true;      // the true lever arm configured
   bool outages = true;
   std::string filter = "ukf";
+  double interval = 0.0;      // GnssInsConfig::propagation_interval [s]
 };
 
 DriveRun runDrive(const CarDrive& d, const RunOptions& o) {
   SingleImuConfig c = singleConfig(d.noise, o.filter);
   c.filter.sensors.states = o.states;
+  c.filter.propagation_interval = o.interval;
   if (o.lever_arm) c.filter.lever_arm = d.lever_arm;
   if (o.oracle) c.calibration = d.errors;
   SingleImuEngine engine(c);
@@ -119,6 +121,30 @@ TEST_CASE("sensor states: every filter plugin runs the 21 states", "[fusion][sen
     // The error-state model is close to linear over a step: the filters agree.
     CHECK(r.outage_hrmse == Approx(ukf.outage_hrmse).epsilon(0.05));
     CHECK(r.aided_hrmse < 0.05);
+  }
+}
+
+TEST_CASE("sensor states: the covariance propagated every 0.05 s keeps the outage accuracy", "[fusion][sensor_states]") {
+  // 5 IMU steps per propagation at 100 Hz (the plugins' default), against
+  // every step; and 0.25 s, a propagation per fix, as a bound on the effect.
+  for (std::uint64_t seed : {1, 2}) {
+    const CarDrive d = makeCarDrive({seed});
+    for (SensorStates states : {SensorStates::kBiases, SensorStates::kBiasesAndScales}) {
+      RunOptions o{states};
+      const DriveRun every = runDrive(d, o);
+      o.interval = 0.05;
+      const DriveRun joined = runDrive(d, o);
+      o.interval = 0.25;
+      const DriveRun per_fix = runDrive(d, o);
+      INFO("seed " << seed << ", " << toString(states) << ": outage horizontal RMSE every step " << every.outage_hrmse
+                   << " m, every 0.05 s " << joined.outage_hrmse << " m, every 0.25 s " << per_fix.outage_hrmse
+                   << " m; aided " << every.aided_hrmse << " / " << joined.aided_hrmse << " / " << per_fix.aided_hrmse);
+      CHECK(joined.outage_hrmse == Approx(every.outage_hrmse).epsilon(0.02));
+      CHECK(joined.aided_hrmse == Approx(every.aided_hrmse).epsilon(0.02));
+      CHECK(per_fix.outage_hrmse == Approx(every.outage_hrmse).epsilon(0.10));
+      const Eigen::Vector3d gyro_diff = (joined.correction.gyro_bias - every.correction.gyro_bias) / kDegPerHour;
+      CHECK(gyro_diff.norm() < 5.0);  // deg/h, of turn-on biases of hundreds
+    }
   }
 }
 

@@ -25,6 +25,9 @@ constexpr double kScoreAfter = 25.0;
 // band: the error model is a first-order one and the true sensor errors are
 // fixed, not drawn from P(0)); a wrong covariance update is off by far more.
 constexpr double kLow = 0.5, kHigh = 2.0;
+// The 21 states are also run with the covariance propagated over intervals
+// of this length (the plugins' default covariance_interval).
+constexpr double kInterval = 0.05;  // s
 
 nav::MotionDefinition drive() {
   nav::MotionDefinition d;
@@ -55,8 +58,15 @@ struct Tallies {
 
 // One seeded run with the given sensor states; the NEES of the 9 navigation
 // states after every accepted fix past kScoreAfter.
-void runOnce(const std::vector<nav::TruthSample>& truth, const filters::FilterFactory& make,
-             fusion::SensorStates states, std::uint64_t seed, Tallies& t) {
+// An error state of the check, and the covariance propagation interval.
+struct Variant {
+  fusion::SensorStates states;
+  double interval;  // s (GnssInsConfig::propagation_interval)
+};
+
+void runOnce(const std::vector<nav::TruthSample>& truth, const filters::FilterFactory& make, const Variant& v,
+             std::uint64_t seed, Tallies& t) {
+  const fusion::SensorStates states = v.states;
   nav::ImuDeterministicErrors errors;  // what the states model, nothing more
   if (states != fusion::SensorStates::kNone) {
     errors.gyro.bias = Eigen::Vector3d(100.0, -80.0, 60.0) * kDegPerHour;
@@ -73,6 +83,7 @@ void runOnce(const std::vector<nav::TruthSample>& truth, const filters::FilterFa
   c.imu_noise = noise;
   c.filter_factory = make;
   c.filter.sensors.states = states;
+  c.filter.propagation_interval = v.interval;
   c.filter.sensors.initial_gyro_bias_sigma = 100.0 * kDegPerHour;
   c.filter.sensors.initial_accel_bias_sigma = 4.0 * kMg;
   fusion::SingleImuEngine engine(c);
@@ -129,8 +140,8 @@ CheckLine gnssInsCheck(const PluginDescriptor& d, const filters::FilterFactory& 
   l.plugin = d.name;
   l.check = "gnss_ins_error_states";
   l.measure = "NEES/9";
-  char bound[48];
-  std::snprintf(bound, sizeof bound, "in [%.3g, %.3g] for 9, 15, 21 states", kLow, kHigh);
+  char bound[64];
+  std::snprintf(bound, sizeof bound, "in [%.3g, %.3g] for 9, 15, 21, 21@%.3gs states", kLow, kHigh, kInterval);
   l.bound = bound;
   l.threshold = kHigh;
   const std::vector<nav::TruthSample> truth = nav::generateTrajectory(drive());
@@ -139,29 +150,35 @@ CheckLine gnssInsCheck(const PluginDescriptor& d, const filters::FilterFactory& 
   l.pass = true;
   double worst = 1.0;  // the mean NEES per state farthest from 1
   std::string detail;
-  for (fusion::SensorStates s : {fusion::SensorStates::kNone, fusion::SensorStates::kBiases,
-                                 fusion::SensorStates::kBiasesAndScales}) {
+  for (const Variant& v : {Variant{fusion::SensorStates::kNone, 0.0}, Variant{fusion::SensorStates::kBiases, 0.0},
+                           Variant{fusion::SensorStates::kBiasesAndScales, 0.0},
+                           Variant{fusion::SensorStates::kBiasesAndScales, kInterval}}) {
     Tallies t;
     for (int r = 0; r < runs && t.failure.empty(); ++r) {
       try {
-        runOnce(truth, make, s, seed0 + 97 * static_cast<std::uint64_t>(r), t);
+        runOnce(truth, make, v, seed0 + 97 * static_cast<std::uint64_t>(r), t);
       } catch (const std::exception& e) {
         t.failure = std::string("threw: ") + e.what();
       }
     }
-    const int dim = 9 + fusion::sensorStateCount(s);
+    std::string name = std::to_string(9 + fusion::sensorStateCount(v.states)) + " states";
+    if (v.interval > 0.0) {
+      char every[48];
+      std::snprintf(every, sizeof every, " (covariance every %.3g s)", v.interval);
+      name += every;
+    }
     if (!t.failure.empty() || t.samples == 0) {
       l.pass = false;
-      detail += std::to_string(dim) + " states: " + (t.failure.empty() ? "no fix accepted" : t.failure) + "; ";
+      detail += name + ": " + (t.failure.empty() ? "no fix accepted" : t.failure) + "; ";
       continue;
     }
     const double nees = t.nees / t.samples / 9.0;
     const bool ok = nees >= kLow && nees <= kHigh;
     l.pass = l.pass && ok;
     if (std::abs(std::log(nees)) > std::abs(std::log(worst))) worst = nees;
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%d states %.3g%s; ", dim, nees, ok ? "" : " (out of band)");
-    detail += buf;
+    char buf[48];
+    std::snprintf(buf, sizeof buf, " %.3g%s; ", nees, ok ? "" : " (out of band)");
+    detail += name + buf;
   }
   l.measured = worst;
   l.detail = detail + std::to_string(runs) + " runs of a 70 s drive with the modelled IMU errors";

@@ -60,6 +60,7 @@ filters::FilterStatus GnssInsFilter::reset(const Eigen::Vector3d& llh) {
 
 filters::FilterStatus GnssInsFilter::reset(const Eigen::Vector3d& llh, const InitialUncertainty& sigma) {
   gate_.restart();
+  pending_.active = false;
   const double rm = nav::meridianRadius(llh.x()) + llh.z();
   const double rn = (nav::normalRadius(llh.x()) + llh.z()) * std::cos(llh.x());
   const Eigen::Vector3d& a = sigma.attitude;
@@ -89,6 +90,40 @@ void GnssInsFilter::boundAttitude(const filters::StateMatrix& before, filters::S
 
 filters::FilterStatus GnssInsFilter::predict(const nav::ErrorModelContext& start, const nav::ErrorModelContext& end,
                                              double dt) {
+  if (!(config_.propagation_interval > 0.0)) return propagate(start, end, dt);
+  if (!pending_.active) {
+    pending_.active = true;
+    pending_.start = start;
+    pending_.f_dt.setZero();
+    pending_.w_dt.setZero();
+    pending_.dt = 0.0;
+  }
+  pending_.end = end;
+  pending_.f_dt += end.f_b * dt;
+  pending_.w_dt += end.w_ib_b * dt;
+  pending_.dt += dt;
+  constexpr double kJitter = 1e-9;  // s: an interval of whole IMU steps is full at its last step
+  if (pending_.dt >= config_.propagation_interval - kJitter) return completePrediction();
+  return {};
+}
+
+filters::FilterStatus GnssInsFilter::completePrediction() {
+  if (!pending_.active) return {};
+  pending_.active = false;
+  if (!(pending_.dt > 0.0)) return {};
+  // One Heun step (eq. 6) over the interval, about the nominal at its ends,
+  // with the interval's mean specific force and rate.
+  const Eigen::Vector3d f = pending_.f_dt / pending_.dt, w = pending_.w_dt / pending_.dt;
+  for (nav::ErrorModelContext* c : {&pending_.start, &pending_.end}) {
+    c->f_b = f;
+    c->w_ib_b = w;
+    nav::prepareErrorContext(*c);
+  }
+  return propagate(pending_.start, pending_.end, pending_.dt);
+}
+
+filters::FilterStatus GnssInsFilter::propagate(const nav::ErrorModelContext& start, const nav::ErrorModelContext& end,
+                                               double dt) {
   process_.setContext(start, end);
   const filters::StateMatrix Q = discreteProcessNoise(process_.continuousJacobian(), qc_, dt);
   return filter_->predict(process_, Q, dt);
@@ -96,6 +131,13 @@ filters::FilterStatus GnssInsFilter::predict(const nav::ErrorModelContext& start
 
 GnssDecision GnssInsFilter::update(const nav::NavState& nominal, const nav::GnssMeasurement& fix,
                                    const Eigen::Vector3d& w_ib_b) {
+  const filters::FilterStatus propagated = completePrediction();
+  if (!propagated.ok()) {
+    GnssDecision d = decision(fix, GnssVerdict::kFilterError, "propagation before the update failed: %.80s",
+                              propagated.message());
+    d.epoch_t = nominal.t;
+    return d;
+  }
   GnssDecision d = updateAtEpoch(nominal, fixAtEpoch(fix, nominal), w_ib_b);
   d.epoch_t = nominal.t;
   return d;
@@ -220,6 +262,8 @@ filters::FilterStatus GnssInsFilter::updateLinear(const filters::MeasJacobian& H
                                         static_cast<int>(H.rows()), static_cast<int>(H.cols()),
                                         static_cast<int>(z.size()), static_cast<int>(R.rows()),
                                         static_cast<int>(R.cols()), dim_);
+  const filters::FilterStatus propagated = completePrediction();
+  if (!propagated.ok()) return propagated;
   if (!H.allFinite())
     return filters::FilterStatus::error(filters::StatusCode::NonFiniteInput, "non-finite measurement matrix H");
   measurement_.setH(H);

@@ -18,6 +18,10 @@ const char* ThreeLayerConfig::validate() const {
   if (!(recentre_period > 0.0)) return "recentre_period must be > 0";
   if (joint.sensors.states != SensorStates::kNone && interpretation != Interpretation::kClosedLoop)
     return "sensor error states in layer 3 need the closed-loop interpretation (error_states: navigation for faithful)";
+  if (!(joint.propagation_interval >= 0.0) || joint.propagation_interval > 1.0)
+    return "covariance_interval must be in [0, 1] s";
+  if (joint.propagation_interval > 0.0 && interpretation != Interpretation::kClosedLoop)
+    return "covariance_interval > 0 needs the closed-loop interpretation: the faithful one outputs the error state at every epoch";
   return "";
 }
 

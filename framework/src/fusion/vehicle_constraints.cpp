@@ -174,6 +174,13 @@ bool VehicleConstraints::due(Timestamp t, const std::optional<Timestamp>& last, 
 bool VehicleConstraints::update(GnssInsFilter& filter, double threshold, VehicleConstraintStep& step,
                                 std::uint64_t& count, std::uint64_t& gated) {
   const filters::MeasJacobian& H = meas_.H;
+  const filters::FilterStatus propagated = filter.completePrediction();
+  if (!propagated.ok()) {
+    step.failed = true;
+    step.status = propagated;
+    ++counts_.failed_updates;
+    return false;
+  }
   if (std::isfinite(threshold)) {
     // NIS = nu^T S^-1 nu, nu = z - H X, S = H P H^T + R (the predicted innovation).
     const filters::MeasVector nu = meas_.z - H * filter.filter().state();

@@ -10,11 +10,15 @@
 namespace imanav::io {
 namespace {
 
+// By character: string_view::find_first_of(" \t") calls memchr on the
+// two-character set once per character scanned.
+bool isBlank(char c) { return c == ' ' || c == '\t'; }
+
 std::string_view trimBlanks(std::string_view text) {
-  const auto first = text.find_first_not_of(" \t");
-  if (first == std::string_view::npos) return {};
-  const auto last = text.find_last_not_of(" \t");
-  return text.substr(first, last - first + 1);
+  std::size_t first = 0, last = text.size();
+  while (first < last && isBlank(text[first])) ++first;
+  while (last > first && isBlank(text[last - 1])) --last;
+  return text.substr(first, last - first);
 }
 
 std::string quoted(std::string_view text) {
@@ -57,14 +61,14 @@ void splitFields(std::string_view line, Delimiter delimiter, std::vector<std::st
     }
     return;
   }
+  const std::size_t n = line.size();
   std::size_t pos = 0;
   while (true) {
-    const auto begin = line.find_first_not_of(" \t", pos);
-    if (begin == std::string_view::npos) break;
-    auto end = line.find_first_of(" \t", begin);
-    if (end == std::string_view::npos) end = line.size();
-    fields.push_back(line.substr(begin, end - begin));
-    pos = end;
+    while (pos < n && isBlank(line[pos])) ++pos;
+    if (pos == n) break;
+    const std::size_t begin = pos;
+    while (pos < n && !isBlank(line[pos])) ++pos;
+    fields.push_back(line.substr(begin, pos - begin));
   }
 }
 

@@ -58,6 +58,11 @@ void declareErrorStateParams(ParamSchema& s) {
   s.reals("lever_arm").si("m").in(-100, 100).help("IMU to GNSS antenna in body_frame [m]; unset: zero");
   s.text("body_frame").def(std::string("rfu")).oneOf({"rfu", "frd"})
       .help("frame of lever_arm: rfu (right, forward, up: the framework's) or frd (forward, right, down: KF-GINS)");
+  s.real("covariance_interval").si("s").in(0.0, 1.0)
+      .help("the GNSS/INS covariance is propagated once per interval of IMU steps this long (eq. 6 about the "
+            "interval's ends with its mean specific force and rate) and before every update; 0: at every IMU step "
+            "(configs/paper). The mechanization runs at the IMU rate either way. Unset: 0.05 s (three_layer_engine "
+            "faithful: 0)");
 }
 
 void applyErrorStateParams(const ParamSet& p, fusion::GnssInsConfig& g) {
@@ -71,6 +76,7 @@ void applyErrorStateParams(const ParamSet& p, fusion::GnssInsConfig& g) {
   g.sensors.initial_accel_scale_sigma = p.real("initial_accel_scale_sigma");
   g.sensors.scale_noise.gyro_sigma = p.real("gyro_scale_sigma");
   g.sensors.scale_noise.accel_sigma = p.real("accel_scale_sigma");
+  g.propagation_interval = p.has("covariance_interval") ? p.real("covariance_interval") : kDefaultCovarianceInterval;
   if (p.has("lever_arm")) {
     const auto& v = threeValues(p, "lever_arm", "write [x, y, z] in body_frame");
     g.lever_arm = p.text("body_frame") == "frd" ? Eigen::Vector3d(v[1], v[0], -v[2])  // F R D -> R F U
@@ -102,6 +108,8 @@ std::string describeErrorState(const fusion::GnssInsConfig& g) {
                        s.initial_accel_scale_sigma * 1e6);
   }
   out += g.lever_arm.isZero() ? std::string(", no lever arm") : ", lever arm (R F U) " + triad(g.lever_arm, 1.0, "m");
+  if (g.propagation_interval > 0.0)
+    out += fmt::format(", covariance propagated every {:.3g} s and before each update", g.propagation_interval);
   return out;
 }
 

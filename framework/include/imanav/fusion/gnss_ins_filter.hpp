@@ -49,6 +49,11 @@ struct GnssInsConfig {
   // model of eq. 3 is a small-angle one, and a heading sigma of tens of
   // degrees lets a sigma-point filter turn the heading by whole radians.
   double max_raised_attitude_sigma = 0.0873;  // rad (5 deg)
+  // The covariance is propagated over intervals of at least this length
+  // (0: at every predict()): the IMU steps of an interval are joined into one
+  // step of eq. (6) about the nominal at its ends with the interval's mean
+  // specific force and rate. Any update first completes the interval.
+  double propagation_interval = 0.0;  // s
 };
 
 // 1-sigma uncertainty of an initial state (e.g. of an alignment), E N U.
@@ -70,7 +75,14 @@ class GnssInsFilter {
   // X(0) = 0, P(0) from the given 1-sigma uncertainty at llh.
   filters::FilterStatus reset(const Eigen::Vector3d& llh, const InitialUncertainty& sigma);
 
+  // One IMU step of the error state (eqs. 3, 6), or part of a propagation
+  // interval (config().propagation_interval): then the step is carried out
+  // when the interval is full, or at completePrediction().
   filters::FilterStatus predict(const nav::ErrorModelContext& start, const nav::ErrorModelContext& end, double dt);
+  // Propagates over the IMU steps given since the last propagation (nothing
+  // if none). update() and updateLinear() call it first; the accessors below
+  // report the state and covariance of the last propagation.
+  filters::FilterStatus completePrediction();
 
   // eq. (26) update about `nominal` (the solution the error refers to), at
   // its epoch: a fix stamped before it is carried to it (fixAtEpoch).
@@ -102,6 +114,16 @@ class GnssInsFilter {
   GnssDecision updateAtEpoch(const nav::NavState& nominal, const nav::GnssMeasurement& fix,
                              const Eigen::Vector3d& w_ib_b);
   void boundAttitude(const filters::StateMatrix& before, filters::StateMatrix& raised) const;
+  filters::FilterStatus propagate(const nav::ErrorModelContext& start, const nav::ErrorModelContext& end, double dt);
+
+  // IMU steps given to predict() and not yet propagated.
+  struct PendingInterval {
+    bool active = false;
+    nav::ErrorModelContext start, end;
+    Eigen::Vector3d f_dt = Eigen::Vector3d::Zero();  // sum of f_b dt
+    Eigen::Vector3d w_dt = Eigen::Vector3d::Zero();  // sum of w_ib_b dt
+    double dt = 0.0;
+  };
 
   GnssInsConfig config_;
   int dim_;
@@ -110,6 +132,7 @@ class GnssInsFilter {
   filters::LinearMeasurementModel measurement_;
   filters::StateVector qc_;
   GnssGate gate_;
+  PendingInterval pending_;
 };
 
 }  // namespace imanav::fusion

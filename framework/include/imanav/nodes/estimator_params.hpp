@@ -26,8 +26,12 @@ void declareCommonParams(ParamSchema& s);
 // The GNSS/INS error state of the inertial baselines (docs/fusion.md,
 // "Sensor error states"): error_states (navigation | biases | biases_scales),
 // the sensor states' initial sigmas and scale-factor sigmas, and the GNSS
-// antenna lever_arm in body_frame (rfu | frd).
+// antenna lever_arm in body_frame (rfu | frd), and covariance_interval.
 void declareErrorStateParams(ParamSchema& s);
+// covariance_interval when unset: the covariance propagated at 20 Hz (the
+// outage RMSE of the simulated car drive and of the paper's flight is
+// unchanged to the millimetre against every IMU step; docs/performance.md).
+inline constexpr double kDefaultCovarianceInterval = 0.05;  // s
 void applyErrorStateParams(const ParamSet& p, fusion::GnssInsConfig& g);
 // One line for the log at start: the error state, its sigmas and the lever arm.
 std::string describeErrorState(const fusion::GnssInsConfig& g);
