@@ -7,7 +7,6 @@
 
 #include "car_drive.hpp"
 #include "engines.hpp"
-#include "imanav/fusion/error_process_model.hpp"
 #include "imanav/fusion/process_noise.hpp"
 
 using namespace imanav;
@@ -28,7 +27,7 @@ GnssInsConfig config(const CarDrive& d, double interval) {
 // IMU step k (k >= 1) of the drive, about the true trajectory.
 void step(GnssInsFilter& f, const CarDrive& d, std::size_t k) {
   const double dt = toSeconds(d.imu[k].t - d.imu[k - 1].t);
-  f.predict(errorContext(d.truth[k - 1].nav, d.imu[k]), errorContext(d.truth[k].nav, d.imu[k]), dt);
+  f.predict(d.truth[k - 1].nav, d.truth[k].nav, d.imu[k], dt);
 }
 
 // A fix of the IMU's position and velocity (no lever arm in config()).

@@ -1,5 +1,8 @@
 #include <catch2/catch.hpp>
 
+#include <array>
+#include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -42,6 +45,39 @@ TEST_CASE("formatDouble round-trips every double bit for bit", "[io]") {
   }
   CHECK(formatDouble(0.1) == "0.1");
   CHECK_THROWS_AS(formatDouble(std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
+}
+
+TEST_CASE("appendFixed writes printf's fixed digits (std::to_chars fixed) for every magnitude", "[io]") {
+  auto reference = [](double v, int d) {
+    std::array<char, 400> b{};
+    return std::string(b.data(), std::to_chars(b.data(), b.data() + b.size(), v, std::chars_format::fixed, d).ptr);
+  };
+  auto fixed = [](double v, int d) {
+    std::string out = "x";  // appends
+    appendFixed(out, v, d);
+    return out.substr(1);
+  };
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> exponent(-40, 40), decimals(0, 9);
+  std::vector<double> values{0.0, -0.0, 1e-310, -1e-310, 0.5, 1.5, 2.5, -2.5, 8589934591.75, 8589934592.0,
+                             -8589934593.5, 1e300, 30.5, 114.3, 456300.01, std::numeric_limits<double>::min()};
+  for (int k = 0; k < 200000; ++k) values.push_back(std::ldexp(unit(random), exponent(random)));
+  // Exact ties at 9 and fewer decimals: k / 2^j with j <= 10 (half to even).
+  for (int k = -3000; k <= 3000; ++k) values.push_back(k / 1024.0);
+  long compared = 0;
+  for (const double v : values) {
+    for (int d : {decimals(random), 9}) {
+      REQUIRE(fixed(v, d) == reference(v, d));
+      ++compared;
+    }
+  }
+  CHECK(compared > 400000);
+  CHECK(fixed(0.0009765625, 9) == "0.000976562");  // a tie, to even (printf's digits)
+  CHECK(fixed(-1e-12, 9) == "-0.000000000");
+  CHECK(fixed(2.5, 0) == "2");
+  CHECK_THROWS_AS(fixed(std::numeric_limits<double>::infinity(), 9), std::invalid_argument);
+  CHECK_THROWS_AS(fixed(1.0, 10), std::invalid_argument);
 }
 
 TEST_CASE("formatSeconds writes nine decimals that parse back to the same nanoseconds", "[io]") {

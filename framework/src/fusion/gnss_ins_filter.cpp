@@ -88,9 +88,9 @@ void GnssInsFilter::boundAttitude(const filters::StateMatrix& before, filters::S
   raised = d.asDiagonal() * raised * d.asDiagonal();
 }
 
-filters::FilterStatus GnssInsFilter::predict(const nav::ErrorModelContext& start, const nav::ErrorModelContext& end,
-                                             double dt) {
-  if (!(config_.propagation_interval > 0.0)) return propagate(start, end, dt);
+filters::FilterStatus GnssInsFilter::predict(const nav::NavState& start, const nav::NavState& end,
+                                             const nav::ImuMeasurement& sample, double dt) {
+  if (!(config_.propagation_interval > 0.0)) return propagate(errorContext(start, sample), errorContext(end, sample), dt);
   if (!pending_.active) {
     pending_.active = true;
     pending_.start = start;
@@ -99,8 +99,8 @@ filters::FilterStatus GnssInsFilter::predict(const nav::ErrorModelContext& start
     pending_.dt = 0.0;
   }
   pending_.end = end;
-  pending_.f_dt += end.f_b * dt;
-  pending_.w_dt += end.w_ib_b * dt;
+  pending_.f_dt += sample.accel * dt;
+  pending_.w_dt += sample.gyro * dt;
   pending_.dt += dt;
   constexpr double kJitter = 1e-9;  // s: an interval of whole IMU steps is full at its last step
   if (pending_.dt >= config_.propagation_interval - kJitter) return completePrediction();
@@ -113,13 +113,10 @@ filters::FilterStatus GnssInsFilter::completePrediction() {
   if (!(pending_.dt > 0.0)) return {};
   // One Heun step (eq. 6) over the interval, about the nominal at its ends,
   // with the interval's mean specific force and rate.
-  const Eigen::Vector3d f = pending_.f_dt / pending_.dt, w = pending_.w_dt / pending_.dt;
-  for (nav::ErrorModelContext* c : {&pending_.start, &pending_.end}) {
-    c->f_b = f;
-    c->w_ib_b = w;
-    nav::prepareErrorContext(*c);
-  }
-  return propagate(pending_.start, pending_.end, pending_.dt);
+  nav::ImuMeasurement mean;
+  mean.accel = pending_.f_dt / pending_.dt;
+  mean.gyro = pending_.w_dt / pending_.dt;
+  return propagate(errorContext(pending_.start, mean), errorContext(pending_.end, mean), pending_.dt);
 }
 
 filters::FilterStatus GnssInsFilter::propagate(const nav::ErrorModelContext& start, const nav::ErrorModelContext& end,

@@ -60,7 +60,7 @@ void JointLayer::initialize(const nav::NavState& initial, const std::optional<In
 filters::FilterStatus JointLayer::predict(const nav::NavState& y_star_ima, const nav::ImuMeasurement& mean_sample,
                                           double dt) {
   const filters::FilterStatus s =
-      filter_.predict(errorContext(prev_nominal_, mean_sample), errorContext(y_star_ima, mean_sample), dt);  // eq. (25)
+      filter_.predict(prev_nominal_, y_star_ima, mean_sample, dt);  // eq. (25)
   prev_nominal_ = y_star_ima;
   last_rate_ = mean_sample.gyro;
   return s;

@@ -60,7 +60,7 @@ nav::StrapdownStatus SingleImuEngine::addImu(const nav::ImuMeasurement& raw) {
   if (st == nav::StrapdownStatus::kPrimed) primed_ = true;
   if (st != nav::StrapdownStatus::kUpdated) return st;
   const double dt = toSeconds(strapdown_.state().t - prev_.t);
-  filter_.predict(errorContext(prev_, m), errorContext(strapdown_.state(), m), dt);  // eqs. (3), (6)
+  filter_.predict(prev_, strapdown_.state(), m, dt);  // eqs. (3), (6)
   if (has_pending_ && pending_.t <= strapdown_.state().t) {
     has_pending_ = false;
     processGnss(pending_);

@@ -120,6 +120,43 @@ void appendDouble(std::string& out, double value) {
   out.append(buffer.data(), result.ptr);
 }
 
+void appendFixed(std::string& out, double value, int decimals) {
+  if (!std::isfinite(value)) throw std::invalid_argument("cannot write a NaN or infinite value");
+  if (decimals < 0 || decimals > 9) throw std::invalid_argument("appendFixed: decimals must be in [0, 9]");
+  constexpr std::uint64_t kPow10[] = {1,         10,         100,         1000,         10000,
+                                      100000,    1000000,    10000000,    100000000,    1000000000};
+  int exponent = 0;
+  const double fraction = std::frexp(std::abs(value), &exponent);  // |value| = fraction 2^exponent, fraction in [0.5, 1)
+  if (value == 0.0 || exponent <= 33) {
+    // |value| = m 2^-s exactly (m < 2^53), so |value| 10^d = m 10^d 2^-s:
+    // an integer below 2^83 shifted right by s, rounded half to even.
+    const auto mantissa = static_cast<std::uint64_t>(std::ldexp(fraction, 53));
+    const int shift = 53 - exponent;
+    const unsigned __int128 product = static_cast<unsigned __int128>(mantissa) * kPow10[decimals];
+    std::uint64_t scaled = 0;
+    if (value != 0.0 && shift < 128) {
+      const unsigned __int128 one = 1;
+      const unsigned __int128 rest = product & ((one << shift) - 1), half = one << (shift - 1);
+      scaled = static_cast<std::uint64_t>(product >> shift);
+      if (rest > half || (rest == half && (scaled & 1U) != 0)) ++scaled;
+    }
+    if (std::signbit(value)) out += '-';
+    std::array<char, 24> digits{};
+    const std::uint64_t unit = kPow10[decimals];
+    out.append(digits.data(), std::to_chars(digits.data(), digits.data() + digits.size(), scaled / unit).ptr);
+    if (decimals == 0) return;
+    out += '.';
+    std::uint64_t rest = scaled % unit;
+    const std::size_t at = out.size();
+    out.append(static_cast<std::size_t>(decimals), '0');
+    for (int k = decimals - 1; k >= 0 && rest != 0; --k, rest /= 10) out[at + static_cast<std::size_t>(k)] = static_cast<char>('0' + rest % 10);
+    return;
+  }
+  std::array<char, 400> buffer{};
+  out.append(buffer.data(),
+             std::to_chars(buffer.data(), buffer.data() + buffer.size(), value, std::chars_format::fixed, decimals).ptr);
+}
+
 std::string formatDouble(double value) {
   std::string out;
   appendDouble(out, value);

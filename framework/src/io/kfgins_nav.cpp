@@ -22,13 +22,12 @@ constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 constexpr std::size_t kNavColumns = 11;
 
 // KF-GINS writes every value as "%-15.9f " (left-aligned in 15 characters,
-// one blank after). std::to_chars with a precision gives exactly printf's
-// digits at a fraction of its cost (printf was a third of an imported run).
+// one blank after). appendFixed gives exactly printf's digits at a fraction
+// of its cost (printf was a third of an imported run).
 void appendColumn(std::string& line, double value) {
-  char digits[400];
-  const auto end = std::to_chars(digits, digits + sizeof digits, value, std::chars_format::fixed, 9).ptr;
-  const auto written = static_cast<std::size_t>(end - digits);
-  line.append(digits, written);
+  const std::size_t start = line.size();
+  appendFixed(line, value, 9);
+  const std::size_t written = line.size() - start;
   if (written < 15) line.append(15 - written, ' ');
   line += ' ';
 }

@@ -75,10 +75,12 @@ class GnssInsFilter {
   // X(0) = 0, P(0) from the given 1-sigma uncertainty at llh.
   filters::FilterStatus reset(const Eigen::Vector3d& llh, const InitialUncertainty& sigma);
 
-  // One IMU step of the error state (eqs. 3, 6), or part of a propagation
-  // interval (config().propagation_interval): then the step is carried out
-  // when the interval is full, or at completePrediction().
-  filters::FilterStatus predict(const nav::ErrorModelContext& start, const nav::ErrorModelContext& end, double dt);
+  // One IMU step of the error state (eqs. 3, 6) about the nominal solution
+  // from `start` to `end` with the step's compensated sample, or part of a
+  // propagation interval (config().propagation_interval): then the step is
+  // carried out when the interval is full, or at completePrediction().
+  filters::FilterStatus predict(const nav::NavState& start, const nav::NavState& end,
+                                const nav::ImuMeasurement& sample, double dt);
   // Propagates over the IMU steps given since the last propagation (nothing
   // if none). update() and updateLinear() call it first; the accessors below
   // report the state and covariance of the last propagation.
@@ -119,7 +121,7 @@ class GnssInsFilter {
   // IMU steps given to predict() and not yet propagated.
   struct PendingInterval {
     bool active = false;
-    nav::ErrorModelContext start, end;
+    nav::NavState start, end;
     Eigen::Vector3d f_dt = Eigen::Vector3d::Zero();  // sum of f_b dt
     Eigen::Vector3d w_dt = Eigen::Vector3d::Zero();  // sum of w_ib_b dt
     double dt = 0.0;

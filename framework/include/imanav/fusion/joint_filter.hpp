@@ -21,8 +21,9 @@ class JointFilter {
     return core_.reset(llh, sigma);
   }
   // eq. (25) (or eq. 3 with 9 states) about the layer-2 output.
-  filters::FilterStatus predict(const nav::ErrorModelContext& start, const nav::ErrorModelContext& end, double dt) {
-    return core_.predict(start, end, dt);
+  filters::FilterStatus predict(const nav::NavState& start, const nav::NavState& end,
+                                const nav::ImuMeasurement& mean_sample, double dt) {
+    return core_.predict(start, end, mean_sample, dt);
   }
   // eq. (26); w_ib_b: the mean sample's angular rate (lever arm).
   GnssDecision update(const nav::NavState& y_star_ima, const nav::GnssMeasurement& gps,

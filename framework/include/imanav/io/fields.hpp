@@ -34,6 +34,12 @@ Parsed<Timestamp> parseDecimalNanos(std::string_view text, std::int64_t nanos_pe
 std::string formatDouble(double value);
 void appendDouble(std::string& out, double value);
 
+// printf("%.*f", decimals, value) for decimals in [0, 9] (the same bytes as
+// std::to_chars fixed: the exact binary value rounded half to even), by
+// integer arithmetic for |value| < 2^33 (to_chars beyond). Throws
+// std::invalid_argument for NaN or infinity, or decimals out of range.
+void appendFixed(std::string& out, double value, int decimals);
+
 // Seconds with exactly nine decimals, e.g. -1.000000005; exact for every int64 ns.
 std::string formatSeconds(Timestamp t);
 void appendSeconds(std::string& out, Timestamp t);
