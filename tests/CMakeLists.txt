@@ -95,3 +95,6 @@ imanav_add_test_area(deploy LIBS imanav::core)
 if(TARGET test_deploy)
   add_dependencies(test_deploy imanav imanav_builtin_plugins test_ticker test_mixer test_recorder)
 endif()
+
+# Fuzz targets and their corpus replays (tests/fuzz).
+add_subdirectory(fuzz)

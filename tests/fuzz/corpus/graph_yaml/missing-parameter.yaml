@@ -1,0 +1,5 @@
+# expect: 4:3 missing required parameter 'path'
+graph: missing_parameter
+nodes:
+  replay:
+    plugin: csv_replay

@@ -1,0 +1,5 @@
+# expect: 3:1 unknown top-level key 'node'
+graph: top_level
+node:
+  sim:
+    plugin: sim_ima
