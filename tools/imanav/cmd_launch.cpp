@@ -19,6 +19,7 @@
 #include <set>
 #include <thread>
 
+#include "child_process.hpp"
 #include "commands.hpp"
 #include "imanav/runtime/deployment.hpp"
 #include "imanav/runtime/graph_spec.hpp"
@@ -50,13 +51,6 @@ struct Child {
   bool done = false;
 };
 
-std::string selfExe() {
-  std::error_code ec;
-  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) throw std::runtime_error("cannot find the imanav executable (/proc/self/exe): " + ec.message());
-  return p.string();
-}
-
 pid_t spawn(const LaunchArgs& a, const std::string& exe, const std::string& process, const fs::path& out,
             int domain) {
   std::vector<std::string> args = {exe, "run", a.file, "--process", process, "--out", out.string()};
@@ -80,12 +74,6 @@ pid_t spawn(const LaunchArgs& a, const std::string& exe, const std::string& proc
   execv(exe.c_str(), argv.data());
   std::fprintf(stderr, "exec %s failed: %s\n", exe.c_str(), std::strerror(errno));
   _exit(127);
-}
-
-std::string describeStatus(int status) {
-  if (WIFEXITED(status)) return "exit " + std::to_string(WEXITSTATUS(status));
-  if (WIFSIGNALED(status)) return std::string("killed by signal ") + std::to_string(WTERMSIG(status));
-  return "status " + std::to_string(status);
 }
 
 void writePids(const fs::path& out, const std::vector<Child>& children, int domain) {

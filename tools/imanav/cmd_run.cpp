@@ -15,6 +15,8 @@
 #include "imanav/runtime/graph.hpp"
 #include "imanav/runtime/logging.hpp"
 #include "imanav/runtime/run_summary.hpp"
+#include "imanav/runtime/seed_sweep.hpp"
+#include "seed_workers.hpp"
 
 namespace imanav::cli {
 
@@ -30,6 +32,8 @@ struct RunArgs {
   std::string executor;
   std::string process;  // --process: run only this part of a split graph, over DDS
   int runs = 1;
+  std::string seeds;  // --seeds A-B: a shard of a sweep
+  int jobs = 1;       // --jobs J: seeds in J processes at once
   bool print_table = true;
 };
 
@@ -111,31 +115,66 @@ int runGraph(const RunArgs& a) {
   return stats.interrupted ? 130 : kExitOk;
 }
 
-// --runs N: the graph N times with vars.seed = 1..N, each into DIR/run_K,
-// then DIR/summary.json holds the mean of every value and a `_std` twin.
+// The arguments of `imanav run` for seed k alone, into DIR/run_K.
+RunArgs seedArgs(const RunArgs& a, int k) {
+  RunArgs one = a;
+  one.runs = 1;
+  one.seeds.clear();
+  one.jobs = 1;
+  one.print_table = false;
+  one.out = (std::filesystem::path(a.out) / seedRunFolder(k)).string();
+  one.sets.push_back("vars.seed=" + std::to_string(k));
+  return one;
+}
+
+// The same run as a command line of this executable, for a worker process.
+SeedCommand seedCommand(const RunArgs& a, int k) {
+  const RunArgs one = seedArgs(a, k);
+  SeedCommand c{k, {"run", one.file, "--out", one.out, "--no-table"}, one.out};
+  for (const auto& s : one.sets) c.args.insert(c.args.end(), {"--set", s});
+  if (!one.log_level.empty()) c.args.insert(c.args.end(), {"--log-level", one.log_level});
+  if (!one.executor.empty()) c.args.insert(c.args.end(), {"--executor", one.executor});
+  return c;
+}
+
+// --runs N (seeds 1..N) or --seeds A-B: the graph once per seed K with
+// vars.seed = K, into DIR/run_K, one after another or in --jobs processes;
+// then the mean of every value with a `_std` twin, read back in seed order,
+// into DIR/summary.json (--runs) or DIR/summary-A-B.json (--seeds).
 int runSeeds(const RunArgs& a) {
-  if (a.out.empty()) throw std::invalid_argument("--runs needs --out DIR");
+  const bool shard = !a.seeds.empty();
+  const std::string flag = shard ? "--seeds " + a.seeds : "--runs " + std::to_string(a.runs);
+  if (a.out.empty()) throw std::invalid_argument(flag + " needs --out DIR");
+  if (!a.process.empty()) throw std::invalid_argument(flag + " cannot be combined with --process (run seeds of a whole graph)");
+  const SeedRange range = shard ? parseSeedRange(a.seeds) : SeedRange{1, a.runs};
   const GraphSpec probe = loadGraphSpec(a.file, a.sets);
   if (!probe.vars.count("seed")) {
-    throw ConfigError(probe.root->location(), "--runs " + std::to_string(a.runs) + " needs a `seed` variable in the graph",
+    throw ConfigError(probe.root->location(), flag + " needs a `seed` variable in the graph",
                       "declare `vars: {seed: 1}` and use ${seed} for every random seed");
   }
-  std::vector<RunSummary> summaries;
-  for (int k = 1; k <= a.runs; ++k) {
-    RunArgs one = a;
-    one.runs = 1;
-    one.print_table = false;
-    one.out = (std::filesystem::path(a.out) / ("run_" + std::to_string(k))).string();
-    one.sets.push_back("vars.seed=" + std::to_string(k));
-    const int rc = runGraph(one);
+  std::vector<std::string> config_sets = a.sets;
+  if (!a.executor.empty()) config_sets.push_back("executor.type=" + a.executor);
+  const std::string config_hash = sweepConfigHash(a.file, config_sets);
+  if (a.jobs > 1 && range.count() > 1) {
+    std::vector<SeedCommand> commands;
+    for (int k = range.first; k <= range.last; ++k) commands.push_back(seedCommand(a, k));
+    const int rc = runSeedCommands(commands, a.jobs);
     if (rc != kExitOk) return rc;
-    const auto path = std::filesystem::path(one.out) / "summary.json";
-    if (!std::filesystem::exists(path)) throw std::runtime_error(path.string() + " was not written: --runs needs a metrics node");
-    summaries.push_back(readRunSummary(path.string()));
+  } else {
+    for (int k = range.first; k <= range.last; ++k) {
+      const RunArgs one = seedArgs(a, k);
+      try {
+        const int rc = runGraph(one);
+        if (rc != kExitOk) return rc;
+      } catch (...) {
+        std::cerr << "imanav: seed " << k << " failed (its folder: " << one.out << "):\n";
+        throw;
+      }
+    }
   }
-  const RunSummary mean = aggregateRuns(summaries);
-  std::ofstream(std::filesystem::path(a.out) / "summary.json") << runSummaryJson(mean);
-  std::cout << "mean over " << a.runs << " seeds:\n" << formatTable2(mean);
+  const RunSummary mean = aggregateSeeds(a.out, range, config_hash);
+  std::ofstream(std::filesystem::path(a.out) / sweepSummaryName(range, shard)) << runSummaryJson(mean);
+  std::cout << "mean over " << range.count() << " seeds (" << formatSeedRange(range) << "):\n" << formatTable2(mean);
   return kExitOk;
 }
 
@@ -152,8 +191,26 @@ void addRunCommand(CLI::App& app, Action& action) {
   cmd->add_option("--executor", a->executor, "deterministic (default) or threaded");
   cmd->add_option("--process", a->process,
                   "Run only the nodes of this process of a split graph; links to the others over DDS (imanav launch)");
-  cmd->add_option("--runs", a->runs, "Run N times with vars.seed = 1..N and average summary.json")->check(CLI::Range(1, 1000));
-  cmd->callback([&action, a] { action = [a] { return a->runs > 1 ? runSeeds(*a) : runGraph(*a); }; });
+  auto* runs = cmd->add_option("--runs", a->runs, "Run N times with vars.seed = 1..N into DIR/run_K and average them in summary.json")
+                   ->check(CLI::Range(1, 1000));
+  cmd->add_option("--seeds", a->seeds,
+                  "Run seeds A to B only (A-B, or A), a shard of a sweep: DIR/run_K and their mean in DIR/summary-A-B.json "
+                  "(combine shards with `imanav report --merge`)")
+      ->check([](const std::string& text) {
+        try {
+          parseSeedRange(text);
+          return std::string();
+        } catch (const std::invalid_argument& e) {
+          return std::string(e.what());
+        }
+      })
+      ->excludes(runs);
+  cmd->add_option("--jobs", a->jobs, "With --runs or --seeds: run up to J seeds at once, each in its own process")
+      ->check(CLI::Range(1, 256));
+  cmd->add_flag("--no-table", [a](std::int64_t) { a->print_table = false; }, "Do not print the Table 2 layout")->group("");
+  cmd->callback([&action, a] {
+    action = [a] { return a->runs > 1 || !a->seeds.empty() ? runSeeds(*a) : runGraph(*a); };
+  });
 }
 
 }  // namespace

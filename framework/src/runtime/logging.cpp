@@ -13,7 +13,7 @@ namespace imanav::logging {
 namespace {
 struct State {
   std::mutex mutex;
-  std::vector<spdlog::sink_ptr> sinks;
+  std::vector<spdlog::sink_ptr> sinks;  // stderr, then the run's log file if any
   spdlog::level::level_enum level = spdlog::level::info;
 };
 State& state() {
@@ -40,7 +40,12 @@ void configure(const std::string& level, const std::string& file) {
   State& s = state();
   std::lock_guard lock(s.mutex);
   if (!level.empty()) s.level = parseLevel(level);
-  if (!file.empty()) s.sinks.push_back(std::make_shared<spdlog::sinks::basic_file_sink_mt>(file, true));
+  if (!file.empty()) {
+    // One run, one file: a later run of the same process (the seeds of a
+    // sweep) writes to its own file only.
+    s.sinks.resize(1);
+    s.sinks.push_back(std::make_shared<spdlog::sinks::basic_file_sink_mt>(file, true));
+  }
   spdlog::drop_all();
 }
 

@@ -26,6 +26,12 @@ RunSummary readRunSummary(const std::string& path) {
     }
     s.pipelines[pipeline.key] = ps;
   }
+  if (root.has("sweep")) {
+    const ConfigMap sweep = root.map("sweep");
+    sweep.rejectUnknownKeys({"config_hash", "first_seed", "last_seed"});
+    s.sweep = SweepRecord{sweep.text("config_hash"), static_cast<int>(sweep.integer("first_seed")),
+                          static_cast<int>(sweep.integer("last_seed"))};
+  }
   return s;
 }
 
@@ -50,7 +56,12 @@ std::string runSummaryJson(const RunSummary& s) {
     }
     out += "}";
   }
-  return out + "}}\n";
+  out += "}";
+  if (s.sweep) {
+    out += ", \"sweep\": {\"config_hash\": \"" + s.sweep->config_hash + "\", \"first_seed\": " +
+           std::to_string(s.sweep->first_seed) + ", \"last_seed\": " + std::to_string(s.sweep->last_seed) + "}";
+  }
+  return out + "}\n";
 }
 
 RunSummary aggregateRuns(const std::vector<RunSummary>& runs) {

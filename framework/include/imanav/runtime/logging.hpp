@@ -8,8 +8,9 @@
 
 namespace imanav::logging {
 
-// Sets the global default level and, when `file` is not empty, adds a file
-// sink that every logger created afterwards also writes to.
+// Sets the global default level and, when `file` is not empty, the file
+// sink (replacing an earlier one) that every logger created afterwards also
+// writes to.
 void configure(const std::string& level, const std::string& file = {});
 std::shared_ptr<spdlog::logger> get(const std::string& name, const std::string& level = {});
 spdlog::level::level_enum parseLevel(const std::string& level);  // throws std::invalid_argument

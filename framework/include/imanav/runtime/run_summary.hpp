@@ -1,7 +1,9 @@
 #pragma once
 // summary.json of a run: per pipeline the RMSE (and max, final) of the
 // attitude, velocity, position and horizontal position errors, in SI units.
-// Read back for `imanav report` and for aggregating several seeds.
+// Read back for `imanav report` and for aggregating several seeds; the
+// summary of a seed sweep (`imanav run --runs/--seeds`, `imanav report
+// --merge`) also names the seeds it covers and the configuration's hash.
 #include <map>
 #include <optional>
 #include <string>
@@ -13,8 +15,17 @@ struct PipelineSummary {
   std::map<std::string, double> values;  // e.g. "velocity_rmse" -> 1.27; null entries absent
 };
 
+// Which runs a mean summary covers: seeds first_seed..last_seed of the graph
+// whose resolved configuration (seed aside) hashes to config_hash.
+struct SweepRecord {
+  std::string config_hash;
+  int first_seed = 0;
+  int last_seed = 0;
+};
+
 struct RunSummary {
   std::map<std::string, PipelineSummary> pipelines;
+  std::optional<SweepRecord> sweep;  // written after "pipelines" as "sweep": {...}
 };
 
 // Throws std::runtime_error naming the file on a missing or malformed file.
