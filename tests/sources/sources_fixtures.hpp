@@ -15,6 +15,7 @@
 
 #include "imanav/runtime/executor.hpp"
 #include "imanav/runtime/graph.hpp"
+#include "imanav_cli.hpp"
 #include "test_files.hpp"
 
 namespace imanav::test {
@@ -44,15 +45,6 @@ inline RunStats runGraph(const fs::path& dir, const std::string& yaml, const fs:
   const GraphSpec spec = loadGraphSpec(file, sets);
   auto graph = Graph::build(spec, builtinPlugins(), BuildOptions{out.string(), "warn"});
   return makeExecutor(spec.executor)->run(*graph);
-}
-
-// Runs the imanav binary with `args`; returns the exit code, output in `output`.
-inline int runImanav(const std::string& args, std::string* output = nullptr) {
-  const fs::path log = freshDir("cli") / "output.txt";
-  const std::string cmd = std::string(IMANAV_BINARY_DIR) + "/bin/imanav " + args + " > " + log.string() + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  if (output) *output = readFile(log);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 // The numeric fields of a CSV file (header skipped), one vector per row.
