@@ -187,6 +187,9 @@ TEST_CASE("merging refuses overlapping, missing and foreign shards", "[sweep]") 
   CHECK(runImanav("report --merge " + (dir / "c").string() + " --out " + (dir / "out").string(), &output) == 1);
   CHECK_THAT(output, Catch::Contains("run_6/summary.json is missing"));
   CHECK(!fs::exists(dir / "out" / "summary.json"));
+  CHECK(runImanav("report --merge " + (dir / "a").string() + " --out " + (dir / "a").string(), &output) == 2);
+  CHECK_THAT(output, Catch::Contains("is one of the merged folders"));
+  CHECK(!fs::exists(dir / "a" / "summary.json"));
   CHECK(runImanav("report --merge " + (dir / "a").string(), &output) == 2);
   CHECK_THAT(output, Catch::Contains("--merge requires --out"));
 }

@@ -28,6 +28,14 @@ int printReport(const ReportArgs& a) {
 
 // The shards' seeds averaged as one `imanav run --runs` of them all, into OUT/summary.json.
 int mergeReport(const ReportArgs& a) {
+  for (const auto& dir : a.merge) {
+    std::error_code ec;
+    if (std::filesystem::equivalent(dir, a.out, ec)) {
+      std::cerr << "imanav report: --out " << a.out << " is one of the merged folders; choose another folder "
+                << "(a summary.json among the shards would cover their seeds twice in a later merge)\n";
+      return kExitConfigError;
+    }
+  }
   const RunSummary merged = mergeSweeps(a.merge);
   std::filesystem::create_directories(a.out);
   const auto path = std::filesystem::path(a.out) / "summary.json";
