@@ -43,6 +43,13 @@ add_test(NAME bench_json COMMAND imanav bench --imus 3 --duration 5 --json)
 set_tests_properties(bench_json PROPERTIES
   PASS_REGULAR_EXPRESSION "^\\{\"imus\": 3, \"wall_s\": [0-9.]+, \"real_time_factor\": [0-9.]+")
 
+# Hand-over costs (docs/performance.md): threads, then DDS between two processes by phase.
+add_test(NAME bench_handover_json
+  COMMAND imanav bench --handover --imus 3 --duration 2 --count 50 --rate 500 --burst 500 --json)
+set_tests_properties(bench_handover_json PROPERTIES
+  PASS_REGULAR_EXPRESSION "^\\{\"handover\": \"threads\", \"imus\": 3, \"messages\": [1-9][0-9]*, .*\\{\"handover\": \"dds\", \"type\": \"imu\", \"bytes\": [0-9]+, \"encode_us\": [0-9.]+, .*\"type\": \"nav\".*\"type\": \"error_state\", .*\"take_us\": [0-9.]+, \"latency_p50_us\": [0-9.]+"
+  TIMEOUT 300)
+
 add_test(NAME out_of_tree_plugin
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree/check.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/out-of-tree)
 set_tests_properties(out_of_tree_plugin PROPERTIES TIMEOUT 600)
@@ -80,12 +87,10 @@ endif()
 
 imanav_add_test_area(dds LIBS imanav::dds imanav::core)
 if(TARGET test_dds)
-  # A second process for the multi-process tests, and the latency benchmark.
+  # A second process for the multi-process tests.
   add_executable(dds_echo dds/helpers/dds_echo.cpp)
   target_link_libraries(dds_echo PRIVATE imanav::dds imanav::core)
   set_target_properties(dds_echo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/dds)
-  add_executable(imanav_dds_bench dds/bench/imanav_dds_bench.cpp)
-  target_link_libraries(imanav_dds_bench PRIVATE imanav::dds imanav::core)
   add_dependencies(test_dds dds_echo)
   target_compile_definitions(test_dds PRIVATE IMANAV_DDS_ECHO="$<TARGET_FILE:dds_echo>")
 endif()

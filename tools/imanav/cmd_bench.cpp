@@ -3,12 +3,17 @@
 // filter a UKF -> metrics) for several array sizes, the fusion cost per IMU
 // epoch with the simulator's own cost subtracted, and the time per epoch of
 // each layer (mechanizations, layer 1, layer 2, layer 3) from a profiled run.
+// `--handover`: the cost of handing a message over instead, between threads
+// (the same pipeline on the threaded executor against the deterministic
+// one, per delivered message) and between processes over DDS, by phase
+// (bench_handover.hpp).
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 
+#include "bench_handover.hpp"
 #include "commands.hpp"
 #include "imanav/runtime/data_files.hpp"
 #include "imanav/runtime/executor.hpp"
@@ -27,6 +32,9 @@ struct BenchArgs {
   std::string filter = "ukf";
   std::vector<std::string> sets;  // --set on the pipeline (after --filter)
   bool json = false;
+  bool handover = false;
+  HandoverOptions dds;
+  std::vector<std::string> publisher;  // --handover-publisher: the writer process of the DDS part
 };
 
 // The layers of Fig. 2 by plugin, in the order they are reported (layer 1:
@@ -64,7 +72,47 @@ Timing timeGraph(const std::string& file, const std::vector<std::string>& sets, 
   return t;
 }
 
+// The paper pipeline on the threaded executor (a thread per node, a bounded
+// queue per connection, watermarks) against the deterministic one (one
+// thread, one queue): the difference per delivered message is what handing a
+// message to another thread costs on this machine, net of any parallelism.
+void benchThreadHandover(const std::string& pipeline, const std::vector<int>& sizes, const BenchArgs& a,
+                         PluginRegistry& registry) {
+  if (!a.json) {
+    std::printf("hand-over in one process: paper pipeline (%s), %.0f s of data, threaded vs deterministic executor\n",
+                a.filter.c_str(), a.duration);
+    std::printf("%6s %10s %14s %14s %16s %22s\n", "imus", "messages", "determ. [s]", "threaded [s]",
+                "determ. [us/msg]", "hand-over [us/msg]");
+  }
+  for (int n : sizes) {
+    std::vector<std::string> sets = {"vars.imus=" + std::to_string(n), "vars.duration=" + std::to_string(a.duration),
+                                     "nodes.three_layer.params.filter=" + a.filter,
+                                     "nodes.local_{i+1}.params.filter=" + a.filter};
+    sets.insert(sets.end(), a.sets.begin(), a.sets.end());
+    const Timing det = timeGraph(pipeline, sets, registry);
+    sets.push_back("executor.type=threaded");
+    const Timing thr = timeGraph(pipeline, sets, registry);
+    if (thr.delivered != det.delivered) {
+      throw std::runtime_error("bench: the threaded run delivered " + std::to_string(thr.delivered) +
+                               " messages, the deterministic one " + std::to_string(det.delivered));
+    }
+    const double msgs = static_cast<double>(det.delivered);
+    const double det_us = msgs > 0 ? det.wall_s / msgs * 1e6 : 0.0;
+    const double handover_us = msgs > 0 ? (thr.wall_s - det.wall_s) / msgs * 1e6 : 0.0;
+    if (a.json) {
+      std::printf("{\"handover\": \"threads\", \"imus\": %d, \"messages\": %llu, \"deterministic_s\": %.6f, "
+                  "\"threaded_s\": %.6f, \"deterministic_us_per_message\": %.4f, \"handover_us_per_message\": %.4f}\n",
+                  n, static_cast<unsigned long long>(det.delivered), det.wall_s, thr.wall_s, det_us, handover_us);
+    } else {
+      std::printf("%6d %10llu %14.3f %14.3f %16.3f %22.3f\n", n, static_cast<unsigned long long>(det.delivered),
+                  det.wall_s, thr.wall_s, det_us, handover_us);
+    }
+    std::fflush(stdout);
+  }
+}
+
 int runBench(const BenchArgs& a) {
+  if (!a.publisher.empty()) return runHandoverPublisher(a.publisher);
   const std::string pipeline = findConfigFile("paper/three_layer.yaml");
   if (pipeline.empty()) throw std::runtime_error("configs/paper/three_layer.yaml not found (" + configSearchPathText() + ")");
   const fs::path scratch = fs::temp_directory_path() / ("imanav-bench-" + std::to_string(::getpid()));
@@ -76,6 +124,14 @@ int runBench(const BenchArgs& a) {
   PluginRegistry registry;
   loadDefaultPlugins(registry, true);
   const std::vector<int> sizes = a.imus.empty() ? std::vector<int>{5, 16, 32} : a.imus;
+  if (a.handover) {
+    benchThreadHandover(pipeline, a.imus.empty() ? std::vector<int>{5} : a.imus, a, registry);
+    std::error_code ec;
+    fs::remove_all(scratch, ec);
+    HandoverOptions dds = a.dds;
+    dds.json = a.json;
+    return runDdsHandoverBench(dds);
+  }
   if (!a.json) {
     std::printf("paper pipeline (%s in every layer), %.0f s of data at 100 Hz, one thread\n", a.filter.c_str(), a.duration);
     std::printf("%6s %10s %12s %14s %18s | %s\n", "imus", "wall [s]", "real time x", "simulator [s]", "fusion [us/epoch]",
@@ -115,13 +171,27 @@ void addBenchCommand(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("bench", "Time the paper pipeline for several IMU counts");
   auto a = std::make_shared<BenchArgs>();
   cmd->add_option("--imus", a->imus, "IMU counts to time (default: 5 16 32)")->check(CLI::Range(2, 64));
-  cmd->add_option("--duration", a->duration, "Seconds of the paper flight (default 600)")->check(CLI::Range(1.0, 600.0));
+  auto* duration = cmd->add_option("--duration", a->duration, "Seconds of the paper flight (default 600; 60 with --handover)")
+                       ->check(CLI::Range(1.0, 600.0));
   cmd->add_option("--filter", a->filter, "Filter plugin of every layer (default ukf)");
   cmd->add_option("--set", a->sets,
                   "KEY=VALUE override of configs/paper/three_layer.yaml, repeatable (e.g. "
                   "\"nodes.local_{i+1}.params.filter_params={closed_form_linear_update: false}\")");
   cmd->add_flag("--json", a->json, "One JSON object per IMU count");
-  cmd->callback([&action, a] { action = [a] { return runBench(*a); }; });
+  cmd->add_flag("--handover", a->handover,
+                "Per-message hand-over cost instead: between threads (threaded vs deterministic executor, --imus "
+                "default 5) and between two processes over DDS by phase (codec, write, take, waiting)");
+  cmd->add_option("--count", a->dds.count, "With --handover: DDS samples per latency and take test (default 2000)")
+      ->check(CLI::Range(10, 1000000));
+  cmd->add_option("--rate", a->dds.rate, "With --handover: Hz of the DDS latency tests (default 1000)")
+      ->check(CLI::Range(1.0, 100000.0));
+  cmd->add_option("--burst", a->dds.burst, "With --handover: samples of the DDS throughput test (default 50000)")
+      ->check(CLI::Range(10, 10000000));
+  cmd->add_option("--handover-publisher", a->publisher, "The writer process of --handover")->expected(8)->group("");
+  cmd->callback([&action, a, duration] {
+    if (a->handover && duration->count() == 0) a->duration = 60;
+    action = [a] { return runBench(*a); };
+  });
 }
 
 const CommandRegistration kRegistration{"bench", addBenchCommand};
