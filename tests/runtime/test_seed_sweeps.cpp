@@ -70,7 +70,7 @@ TEST_CASE("seed ranges: A-B or A, 1 <= A <= B", "[sweep]") {
   CHECK(sweepSummaryName({5, 8}, true) == "summary-5-8.json");
 }
 
-TEST_CASE("the sweep record round-trips; a summary without one is written as before", "[sweep]") {
+TEST_CASE("the sweep record round-trips, and a summary without one is written as before", "[sweep]") {
   RunSummary s;
   s.pipelines["p"].values = {{"v", 0.5}};
   CHECK(runSummaryJson(s) == "{\"pipelines\": {\"p\": {\"v\": 0.5}}}\n");
@@ -95,7 +95,7 @@ TEST_CASE("the configuration hash ignores the seed and sees every other value", 
   CHECK(sweepConfigHash(kGraph, {"vars.duration=10", "executor.type=threaded"}) != h);
 }
 
-TEST_CASE("--runs 4 --jobs 2 writes the bytes of --runs 4", "[sweep]") {
+TEST_CASE("seed sweeps: --runs 4 --jobs 2 writes the bytes of --runs 4", "[sweep]") {
   const auto dir = freshDir("sweep-jobs");
   REQUIRE(sweep(dir / "serial", "--runs 4") == 0);
   std::string output;
