@@ -106,45 +106,58 @@ int runSeedCommands(const std::vector<SeedCommand>& commands, int jobs) {
     stopping = true;
   };
   std::vector<char> buffer(1 << 16);
-  for (;;) {
-    while (!stopping && running.size() < static_cast<std::size_t>(jobs) && next < commands.size()) {
-      running.push_back(start(exe, commands[next], next));
-      ++next;
-    }
-    if (running.empty()) break;
-    std::vector<pollfd> fds;
-    for (const auto& w : running) fds.push_back({w.fd, POLLIN, 0});
-    if (poll(fds.data(), fds.size(), -1) < 0 && errno != EINTR) {
-      stopAll(SIGTERM);
-      throw std::runtime_error(std::string("waiting for the seeds' processes: ") + std::strerror(errno));
-    }
-    if (g_signal && !stopping) stopAll(SIGINT);
-    for (std::size_t i = fds.size(); i-- > 0;) {
-      if (!(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
-      Worker w = running[i];
-      const ssize_t got = read(w.fd, buffer.data(), buffer.size());
-      if (got > 0) {
-        outcomes[w.index].output.append(buffer.data(), static_cast<std::size_t>(got));
-        continue;
+  try {
+    for (;;) {
+      while (!stopping && running.size() < static_cast<std::size_t>(jobs) && next < commands.size()) {
+        running.push_back(start(exe, commands[next], next));
+        ++next;
       }
-      if (got < 0 && errno == EINTR) continue;
-      close(w.fd);  // end of its output: the child is exiting
+      if (running.empty()) break;
+      std::vector<pollfd> fds;
+      for (const auto& w : running) fds.push_back({w.fd, POLLIN, 0});
+      if (poll(fds.data(), fds.size(), -1) < 0 && errno != EINTR) {
+        throw std::runtime_error(std::string("waiting for the seeds' processes: ") + std::strerror(errno));
+      }
+      if (g_signal && !stopping) stopAll(SIGINT);
+      for (std::size_t i = fds.size(); i-- > 0;) {
+        if (!(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+        Worker w = running[i];
+        const ssize_t got = read(w.fd, buffer.data(), buffer.size());
+        if (got > 0) {
+          outcomes[w.index].output.append(buffer.data(), static_cast<std::size_t>(got));
+          continue;
+        }
+        if (got < 0 && errno == EINTR) continue;
+        close(w.fd);  // end of its output: the child is exiting
+        int status = 0;
+        while (waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
+        }
+        outcomes[w.index].done = true;
+        outcomes[w.index].status = status;
+        running.erase(running.begin() + static_cast<std::ptrdiff_t>(i));
+        const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == kExitOk;
+        if (!ok && !stopping) {
+          failed = static_cast<std::ptrdiff_t>(w.index);
+          stopAll(SIGTERM);
+        }
+      }
+      while (failed < 0 && printed < commands.size() && outcomes[printed].done) {
+        printBlock(commands[printed].seed, outcomes[printed].output);
+        ++printed;
+      }
+    }
+  } catch (...) {
+    // Leave no child behind: stop and reap every running seed, then report.
+    for (const auto& w : running) {
+      kill(w.pid, SIGTERM);
+      close(w.fd);
       int status = 0;
       while (waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
       }
-      outcomes[w.index].done = true;
-      outcomes[w.index].status = status;
-      running.erase(running.begin() + static_cast<std::ptrdiff_t>(i));
-      const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == kExitOk;
-      if (!ok && !stopping) {
-        failed = static_cast<std::ptrdiff_t>(w.index);
-        stopAll(SIGTERM);
-      }
     }
-    while (failed < 0 && printed < commands.size() && outcomes[printed].done) {
-      printBlock(commands[printed].seed, outcomes[printed].output);
-      ++printed;
-    }
+    std::signal(SIGINT, old_int);
+    std::signal(SIGTERM, old_term);
+    throw;
   }
   std::signal(SIGINT, old_int);
   std::signal(SIGTERM, old_term);
