@@ -206,7 +206,9 @@ TEST_CASE("a failing seed fails the sweep with its error, serial and in jobs", "
     INFO(output);
     CHECK_THAT(output, Catch::Contains("seed 3 failed") && Catch::Contains("(sim_ima) is out of range: 0") &&
                            Catch::Contains(seedRunFolder(3)));
-    CHECK(fs::exists(out / "run_1" / "summary.json"));
+    // Serially, seeds 1 and 2 ran before; with jobs, seed 3 may start (and
+    // stop the others) before either of them finished.
+    if (std::string(jobs).empty()) CHECK(fs::exists(out / "run_2" / "summary.json"));
     CHECK(!fs::exists(out / "summary.json"));
   }
   std::string output;
