@@ -1,6 +1,7 @@
 // IMUs mounted in other orientations (raw axes, eq. 1 with R != I): the
-// coarse rotation is found, reported as rotation_from_reference, and the
-// fine parameters are as accurate as with aligned IMUs; implausible
+// coarse rotation (signed axis permutation or general rotation) is found,
+// reported as rotation_from_reference, and the fine parameters are as
+// accurate as with aligned IMUs; implausible
 // estimates and data in the wrong units are errors naming the IMU.
 #include <catch2/catch.hpp>
 #include <Eigen/Geometry>
@@ -113,12 +114,94 @@ TEST_CASE("calibration: mixed mountings without segments (raw axes, no labels) c
   CHECK(e.at("gyro_nonorth") < 2e-4);
 }
 
-TEST_CASE("calibration: a mounting that is no axis permutation is an error naming the IMU", "[mounting][bad]") {
-  SessionSimConfig c = calib_test::table1Config(35);
-  c.calibration.names[3] = "bottom_left";
-  c.calibration.imus[3].rotation_from_reference = about(30, Eigen::Vector3d::UnitZ());
-  CHECK_THROWS_WITH(calibrateArray(simulateSession(c).session),
-                    Catch::Contains("bottom_left") && Catch::Contains("no axis permutation"));
+namespace {
+
+// The truth re-expressed with the estimated rotation_from_reference of each
+// IMU: for a general rotation the split between R and the fine misalignment
+// is the Kabsch fit's; (I - [theta x]) R_true = (I - [(theta - phi) x]) R_est
+// to first order, phi the rotation vector of R_true R_est^T.
+imanav::nav::ImuArrayCalibration withMountings(imanav::nav::ImuArrayCalibration truth,
+                                               const imanav::nav::ImuArrayCalibration& est) {
+  for (std::size_t j = 0; j < truth.imus.size(); ++j) {
+    const Eigen::AngleAxisd d(truth.imus[j].rotation_from_reference * est.imus[j].rotation_from_reference.transpose());
+    for (auto* t : {&truth.imus[j].accel, &truth.imus[j].gyro}) t->misalignment -= d.angle() * d.axis();
+    truth.imus[j].rotation_from_reference = est.imus[j].rotation_from_reference;
+  }
+  return truth;
+}
+
+}  // namespace
+
+TEST_CASE("calibration: general mountings (30 deg about z, an oblique rotation) calibrate as accurately as aligned "
+          "IMUs, 3 seeds", "[mounting]") {
+  GroupErrors worst_general, worst_aligned;
+  for (std::uint64_t seed = 41; seed <= 43; ++seed) {
+    SessionSimConfig c = calib_test::table1Config(seed);
+    c.calibration.names[3] = "bottom_left";
+    c.calibration.imus[3].rotation_from_reference = about(30, Eigen::Vector3d::UnitZ());
+    c.calibration.imus[4].rotation_from_reference = about(137, Eigen::Vector3d(0.3, -1.0, 0.6)) * about(180, Eigen::Vector3d::UnitX());
+    c.calibration.imus[1].rotation_from_reference = about(180, Eigen::Vector3d::UnitX());
+    const SimulatedSession a = simulateSession(calib_test::table1Config(seed)), g = simulateSession(c);
+    const CalibrationResult ra = calibrateArray(a.session), rg = calibrateArray(g.session);
+    REQUIRE(rg.mountings.size() == 4);
+    CHECK(rg.mountings[2].find("bottom_left") == 0);
+    CHECK(rg.mountings[2].find("a general rotation") != std::string::npos);
+    CHECK(rg.mountings[0].find("a general rotation") == std::string::npos);
+    CHECK((rg.estimate.imus[1].rotation_from_reference - c.calibration.imus[1].rotation_from_reference).norm() < 1e-12);
+    for (int j : {3, 4}) {
+      INFO("IMU" << j);
+      // The coarse rotation within 1 deg of the true one: the Kabsch fit also
+      // takes up the triads' small rotations (Table 1: up to 0.012 rad here);
+      // R and theta together are checked below.
+      CHECK(rotationAngle(rg.estimate.imus[j].rotation_from_reference, c.calibration.imus[j].rotation_from_reference) <
+            M_PI / 180.0);
+    }
+    CHECK(rg.used_positions == 20);
+    CHECK(rg.used_rotations == 19);
+    const GroupErrors ea = compareCalibrations(ra.estimate, a.effective);
+    const GroupErrors eg = compareCalibrations(rg.estimate, withMountings(g.effective, rg.estimate));
+    WARN("seed " << seed << " aligned " << groupErrorsJson(ea) << "\n        general " << groupErrorsJson(eg));
+    for (const auto& [k, v] : ea) worst_aligned[k] = std::max(worst_aligned[k], v);
+    for (const auto& [k, v] : eg) worst_general[k] = std::max(worst_general[k], v);
+  }
+  for (const auto& [group, err] : worst_general) {
+    INFO(group << " general " << err << " aligned " << worst_aligned[group]);
+    CHECK(err < 1.5 * worst_aligned[group] + 2e-5);
+  }
+  CHECK(worst_general["accel_scale"] < 2e-4);
+  CHECK(worst_general["gyro_scale"] < 2e-4);
+  CHECK(worst_general["misalignment"] < 2e-4);
+  CHECK(worst_general["accel_bias"] < 1e-3);
+  CHECK(worst_general["gyro_bias"] < 1e-4);
+}
+
+TEST_CASE("calibration: a general mounting in raw axes without segments calibrates; the YAML keeps the rotation",
+          "[mounting][detection]") {
+  SessionSimConfig c = mixedMountings(44);
+  c.calibration.imus[2].rotation_from_reference = about(-35, Eigen::Vector3d(1, 1, 0)) * about(90, Eigen::Vector3d::UnitZ());
+  const SimulatedSession m = simulateSession(c);
+  CalibrationSession s = m.session;
+  s.segments.clear();
+  const CalibrationResult r = calibrateArray(s);
+  CHECK(r.segments_detected);
+  CHECK(r.used_rotations == 19);
+  const GroupErrors e = compareCalibrations(r.estimate, withMountings(calib_test::inReferenceAccelFrame(m.effective), r.estimate));
+  WARN("mixed and general mountings, detected segments: " << groupErrorsJson(e));
+  CHECK(e.at("accel_scale") < 2e-4);
+  CHECK(e.at("gyro_scale") < 2e-4);
+  CHECK(e.at("misalignment") < 2e-4);
+  CHECK(e.at("gyro_nonorth") < 2e-4);
+  const std::filesystem::path file = std::filesystem::path(IMANAV_BINARY_DIR) / "test-calibration-general-mounting.yaml";
+  writeCalibrationYaml(file, r);
+  const auto back = imanav::io::loadImuArrayCalibration(file.string());
+  for (int j = 0; j < 5; ++j) {
+    INFO("IMU" << j);
+    CHECK((back.imus[j].rotation_from_reference - r.estimate.imus[j].rotation_from_reference).norm() < 1e-9);
+  }
+  for (const auto& [group, err] : compareCalibrations(back, r.estimate)) {
+    INFO(group);
+    CHECK(err < 1e-8);
+  }
 }
 
 TEST_CASE("calibration: implausible estimates are an error naming the IMU and the reason", "[mounting][bad]") {

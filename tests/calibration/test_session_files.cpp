@@ -2,11 +2,13 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 
 #include "imanav/calibration/calibration_yaml.hpp"
 #include "imanav/calibration/session.hpp"
 #include "imanav/calibration/solids.hpp"
+#include "imanav/io/dataset.hpp"
 #include "imanav/io/nav_yaml.hpp"
 #include "imanav/nav/earth.hpp"
 #include "support.hpp"
@@ -116,4 +118,95 @@ TEST_CASE("calibration: session.yaml without segments and gravity, rate checked"
     CHECK_THROWS_WITH(readSession(dir), Catch::Contains("session.yaml:") &&
                                             Catch::Contains("face_normal_std must be between 1e-6 and 0.5 rad"));
   }
+}
+
+TEST_CASE("calibration: a plain imanav dataset folder with the session file elsewhere", "[files]") {
+  SessionSimConfig c = calib_test::table1Config(23);
+  c.imu_count = 3;
+  const SimulatedSession sim = simulateSession(c);
+  const std::filesystem::path dir = std::filesystem::path(IMANAV_BINARY_DIR) / "test-calibration-dataset-session";
+  std::filesystem::remove_all(dir);
+  writeSession(dir, sim.session);
+  // The folder as `imanav sim` writes it (meta.yaml, imu_k.csv, gnss.csv,
+  // truth.csv); the session file without imu_count, imu_rate and segments.
+  const std::filesystem::path yaml = dir.parent_path() / "test-calibration-dataset-session.yaml";
+  std::string text = readText(sessionFile(dir));
+  std::filesystem::remove(sessionFile(dir));
+  text = replaceLine(replaceLine(text, "imu_count", ""), "imu_rate", "");
+  text = text.substr(0, text.find("segments:"));
+  writeText(yaml, text);
+  CHECK_THROWS_WITH(readSession(dir), Catch::Contains("no session file"));
+  const CalibrationSession s = readSession(dir, yaml);
+  REQUIRE(s.imu.size() == 3);
+  CHECK(s.imu_rate_hz == Approx(100.0));
+  CHECK(s.segments.empty());
+  const CalibrationResult r = calibrateArray(s);
+  CHECK(r.segments_detected);
+  CHECK(r.used_positions == 20);
+  const GroupErrors e = compareCalibrations(r.estimate, calib_test::inReferenceAccelFrame(sim.effective));
+  CHECK(e.at("accel_scale") < 2e-4);
+  CHECK(e.at("gyro_scale") < 2e-4);
+  writeText(yaml, text + "imu_count: 4\n");
+  CHECK_THROWS_WITH(readSession(dir, yaml), Catch::Contains("imu_count 4 but") && Catch::Contains("meta.yaml has 3"));
+  std::filesystem::remove(imanav::io::datasetMetaFile(dir));
+  writeText(yaml, text);
+  CHECK_THROWS_WITH(readSession(dir, yaml), Catch::Contains("imu_count is missing"));
+}
+
+TEST_CASE("calibration: user CSV files in deg/s and g with an options file (imu_csv:)", "[files]") {
+  SessionSimConfig c = calib_test::table1Config(24);
+  c.imu_count = 3;
+  const SimulatedSession sim = simulateSession(c);
+  const std::filesystem::path dir = std::filesystem::path(IMANAV_BINARY_DIR) / "test-calibration-csv-session";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  // One wide file, time in ms, gyro in deg/s, accel in g; IMU2 logged with
+  // its y and z axes inverted (declared once in the options).
+  const double g0 = 9.80665, deg = 180.0 / M_PI;
+  {
+    std::ofstream csv(dir / "array.csv");
+    csv << std::setprecision(12) << "time_ms";
+    for (int j = 0; j < 3; ++j) csv << ",gx" << j << ",gy" << j << ",gz" << j << ",ax" << j << ",ay" << j << ",az" << j;
+    csv << "\n";
+    for (std::size_t k = 0; k < sim.session.imu[0].size(); ++k) {
+      csv << imanav::toSeconds(sim.session.imu[0][k].t) * 1e3;
+      for (int j = 0; j < 3; ++j) {
+        const auto& m = sim.session.imu[j][k];
+        const Eigen::Vector3d flip = j == 2 ? Eigen::Vector3d(1, -1, -1) : Eigen::Vector3d(1, 1, 1);
+        const Eigen::Vector3d w = flip.cwiseProduct(m.gyro) * deg, a = flip.cwiseProduct(m.accel) / g0;
+        csv << "," << w.x() << "," << w.y() << "," << w.z() << "," << a.x() << "," << a.y() << "," << a.z();
+      }
+      csv << "\n";
+    }
+  }
+  std::string imus;
+  for (int j = 0; j < 3; ++j) {
+    const std::string n = std::to_string(j);
+    imus += "  - {index: " + n + ", gyro: [gx" + n + ", gy" + n + ", gz" + n + "], accel: [ax" + n + ", ay" + n +
+            ", az" + n + "]" + (j == 2 ? ", axes: [x, -y, -z]" : "") + "}\n";
+  }
+  writeText(dir / "imu.yaml", "file: array.csv\ntime_column: time_ms\ntime_unit: ms\ngyro_unit: deg/s\naccel_unit: g\n"
+                              "imus:\n" + imus);
+  const std::string session = "imu_csv: imu.yaml\nimu_rate: 100 Hz\nlatitude: 0.5461 rad\nreference_imu: 0\n";
+  writeText(sessionFile(dir), session);
+  const CalibrationSession s = readSession(dir);
+  REQUIRE(s.imu.size() == 3);
+  REQUIRE(s.imu[2].size() == sim.session.imu[2].size());
+  CHECK((s.imu[2][5].gyro - sim.session.imu[2][5].gyro).norm() < 1e-9);
+  CHECK((s.imu[1][7].accel - sim.session.imu[1][7].accel).norm() < 1e-9);
+  const CalibrationResult r = calibrateArray(s);
+  CHECK(r.segments_detected);
+  CHECK(r.used_positions == 20);
+  const GroupErrors e = compareCalibrations(r.estimate, calib_test::inReferenceAccelFrame(sim.effective));
+  CHECK(e.at("accel_scale") < 2e-4);
+  CHECK(e.at("gyro_scale") < 2e-4);
+  CHECK(e.at("misalignment") < 2e-4);
+
+  writeText(sessionFile(dir), replaceLine(session, "imu_csv", "imu_csv: missing.yaml"));
+  CHECK_THROWS_WITH(readSession(dir), Catch::Contains("session.yaml:") && Catch::Contains("imu_csv: no file"));
+  writeText(sessionFile(dir), session + "imu_count: 2\n");
+  CHECK_THROWS_WITH(readSession(dir), Catch::Contains("imu_count 2 but") && Catch::Contains("has 3 IMUs"));
+  writeText(dir / "imu.yaml", "file: array.csv\ntime_column: time_ms\ngyro_unit: degrees\n");
+  writeText(sessionFile(dir), session);
+  CHECK_THROWS_WITH(readSession(dir), Catch::Contains("imu.yaml:") && Catch::Contains("gyro_unit"));
 }

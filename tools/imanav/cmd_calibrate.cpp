@@ -1,4 +1,4 @@
-// `imanav calibrate SESSION_DIR --out CALIB.yaml [--truth TRUTH.yaml]`:
+// `imanav calibrate SESSION_DIR [--session FILE] --out CALIB.yaml [--truth TRUTH.yaml]`:
 // off-line IMU-array calibration (docs/calibration.md).
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +15,7 @@ namespace {
 
 struct CalibrateArgs {
   std::string session;
+  std::string session_file;
   std::string out;
   std::string truth;
 };
@@ -38,7 +39,7 @@ bool prepareOutput(const std::string& out) {
 
 int runCalibrate(const CalibrateArgs& a) {
   if (!prepareOutput(a.out)) return kExitFailure;
-  const calibration::CalibrationSession session = calibration::readSession(a.session);
+  const calibration::CalibrationSession session = calibration::readSession(a.session, a.session_file);
   std::fprintf(stderr, "imanav calibrate: gravity %.6f m/s^2 (%s)\n", session.gravity, session.gravity_source.c_str());
   calibration::CalibrationResult r;
   try {
@@ -67,7 +68,13 @@ int runCalibrate(const CalibrateArgs& a) {
 void addCalibrateCommand(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("calibrate", "Estimate the eq. (1) calibration of an IMU array from a session folder");
   auto a = std::make_shared<CalibrateArgs>();
-  cmd->add_option("session", a->session, "Session folder (imu_k.csv + session.yaml)")->required()->check(CLI::ExistingDirectory);
+  cmd->add_option("session", a->session,
+                  "Session folder: imu_k.csv (imanav dataset, e.g. from imanav sim) + session.yaml, or session.yaml "
+                  "with imu_csv: naming user CSV options")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--session", a->session_file, "Session file to use instead of SESSION/session.yaml")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--out", a->out, "Calibration YAML to write (pipeline schema + std + report)")->required();
   cmd->add_option("--truth", a->truth, "Known calibration: print the largest error per parameter group as JSON")
       ->check(CLI::ExistingFile);

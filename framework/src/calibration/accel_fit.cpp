@@ -1,7 +1,7 @@
 // Multi-position accelerometer calibration of the whole array at once
 // (Panahandeh/Skog multi-position ML, Nilsson/Skog/Handel force alignment):
-//   a_jp = diag(k_j) (I - [theta_j x]) g u_p + b_j + v,
-// u_p the unknown unit gravity-opposite direction of position p in the array
+//   a_jp = diag(k_j) (I - [theta_j x]) R_j g u_p + b_j + v,
+// R_j the IMU's coarse mounting (fixed), u_p the unknown unit gravity-opposite direction of position p in the array
 // frame (2 nuisance parameters each). theta_ref is fixed to 0 unless face
 // normals tie u_p to the fixture: then residuals (u_p - n_p) / normal_std.
 #include <Eigen/Geometry>
@@ -52,7 +52,8 @@ Eigen::Matrix3d triadModel(const Vector3d& k, const Vector3d& theta) {
   return k.asDiagonal() * (Eigen::Matrix3d::Identity() - nav::skew(theta));
 }
 
-AccelFit fitAccelerometers(const std::vector<const StaticStats*>& pos, int ref, double g, double normal_std) {
+AccelFit fitAccelerometers(const std::vector<const StaticStats*>& pos, int ref, double g, double normal_std,
+                           const std::vector<Eigen::Matrix3d>& mounting) {
   const int imus = static_cast<int>(pos.front()->accel.size());
   const int np = static_cast<int>(pos.size());
   int normals = 0;
@@ -81,7 +82,7 @@ AccelFit fitAccelerometers(const std::vector<const StaticStats*>& pos, int ref, 
     for (int p = 0; p < np; ++p) {
       const Vector3d u = up(x, p);
       for (int j = 0; j < imus; ++j) {
-        const Vector3d e = pos[p]->accel[j] - (triadModel(L.k(x, j), L.theta(x, j)) * (g * u) + L.bias(x, j));
+        const Vector3d e = pos[p]->accel[j] - (triadModel(L.k(x, j), L.theta(x, j)) * mounting[j] * (g * u) + L.bias(x, j));
         r.segment<3>(i) = e / sigma[j];
         i += 3;
       }
@@ -93,7 +94,12 @@ AccelFit fitAccelerometers(const std::vector<const StaticStats*>& pos, int ref, 
   };
   Eigen::VectorXd x0 = Eigen::VectorXd::Zero(L.size);
   for (int j = 0; j < imus; ++j) x0.segment<3>(L.imu_offset[j]).setOnes();
-  const LsqResult sol = solveLsq(m, f, x0);
+  std::vector<int> epoch;
+  for (int p = 0; p < np; ++p) {
+    epoch.insert(epoch.end(), 3 * imus, p);
+    if (L.free_reference && pos[p]->has_normal) epoch.insert(epoch.end(), 3, -1);
+  }
+  const LsqResult sol = solveLsq(m, f, x0, epoch, serialLags(np));
   if (!sol.x.allFinite()) throw CalibrationError("accelerometer fit diverged (non-finite parameters)");
 
   AccelFit out;
@@ -102,11 +108,10 @@ AccelFit fitAccelerometers(const std::vector<const StaticStats*>& pos, int ref, 
     out.k.push_back(L.k(sol.x, j));
     out.theta.push_back(L.theta(sol.x, j));
     out.bias.push_back(L.bias(sol.x, j));
-    const Eigen::VectorXd d = sol.covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
     TriadStd s;
-    s.scale = d.segment<3>(L.imu_offset[j]);
-    if (L.hasTheta(j)) s.rotation = d.segment<3>(L.imu_offset[j] + 3);
-    s.bias = d.segment<3>(L.biasIndex(j));
+    s.scale = sol.serial_std.segment<3>(L.imu_offset[j]);
+    if (L.hasTheta(j)) s.rotation = sol.serial_std.segment<3>(L.imu_offset[j] + 3);
+    s.bias = sol.short_std.segment<3>(L.biasIndex(j));
     out.std.push_back(s);
   }
   for (int p = 0; p < np; ++p) {
@@ -114,7 +119,7 @@ AccelFit fitAccelerometers(const std::vector<const StaticStats*>& pos, int ref, 
     out.up.push_back(u);
     double e2 = 0.0, n2 = 0.0;
     for (int j = 0; j < imus; ++j) {
-      const Vector3d e = pos[p]->accel[j] - (triadModel(out.k[j], out.theta[j]) * (g * u) + out.bias[j]);
+      const Vector3d e = pos[p]->accel[j] - (triadModel(out.k[j], out.theta[j]) * mounting[j] * (g * u) + out.bias[j]);
       e2 += e.squaredNorm();
       n2 += e.squaredNorm() / (sigma[j] * sigma[j]);
     }

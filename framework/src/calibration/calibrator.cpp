@@ -184,7 +184,8 @@ void selectRotations(const CalibrationSession& s, const CalibrationOptions& o, c
 }
 
 // Each IMU's gyroscope, weighted by the noise of the static segments.
-void fitGyroscopes(const CalibrationSession& s, double dt, const detail::EarthRate& earth, Fit& fit) {
+void fitGyroscopes(const CalibrationSession& s, double dt, const detail::EarthRate& earth,
+                   const std::vector<Eigen::Matrix3d>& mounting, Fit& fit) {
   const int imus = static_cast<int>(s.imu.size());
   std::vector<double> dir_sig;
   std::vector<double> arw;
@@ -197,7 +198,8 @@ void fitGyroscopes(const CalibrationSession& s, double dt, const detail::EarthRa
   const double dsig = detail::median(dir_sig) * std::max(1.0, fit.accel.sigma) / std::sqrt(static_cast<double>(imus));
   fit.gyro.clear();
   for (int j = 0; j < imus; ++j) {
-    fit.gyro.push_back(detail::fitGyroscope(j, fit.pos, fit.accel.up, fit.rot[j], dsig, detail::median(arw), earth));
+    fit.gyro.push_back(
+        detail::fitGyroscope(j, fit.pos, fit.accel.up, fit.rot[j], dsig, detail::median(arw), earth, mounting[j]));
   }
 }
 
@@ -328,8 +330,10 @@ std::string degrees(const Eigen::Vector3d& v) {
   return o.str();
 }
 
-// Per IMU, R = R_(i)^(j) of eq. (1): the signed axis permutation nearest to the
-// Kabsch fit of its static mean specific forces to the reference IMU's.
+// Per IMU, R = R_(i)^(j) of eq. (1) from the Kabsch fit of its static mean
+// specific forces to the reference IMU's: the nearest signed axis permutation
+// when the fit is within max_mounting_deviation of it, else the fit itself
+// (a general rotation; the fine misalignment is then relative to it).
 std::vector<Eigen::Matrix3d> coarseMountings(const CalibrationSession& s, const CalibrationOptions& o,
                                              CalibrationResult& res) {
   const int imus = static_cast<int>(s.imu.size()), ref = s.reference_imu;
@@ -345,17 +349,17 @@ std::vector<Eigen::Matrix3d> coarseMountings(const CalibrationSession& s, const 
   for (int j = 0; j < imus; ++j) {
     if (j == ref) continue;
     const MountingEstimate m = estimateMounting(means[ref], means[j]);
-    if (m.distance > o.max_mounting_deviation) {
-      throw CalibrationError(imuName(s, j) + ": its axes are rotated relative to " + imuName(s, ref) +
-                             " by a rotation that is no axis permutation (the nearest of the 24 signed permutations "
-                             "is " + std::to_string(m.distance * 180.0 / M_PI) + " deg away, limit " +
-                             std::to_string(o.max_mounting_deviation * 180.0 / M_PI) +
-                             " deg); hint: rotate its data into axes parallel to the reference IMU's");
+    const bool permutation = m.distance <= o.max_mounting_deviation;
+    out[j] = permutation ? m.nearest : m.fit;
+    std::ostringstream line;
+    line << imuName(s, j) << ": rotation_from_reference [yaw, pitch, roll] = " << degrees(mountingAngles(out[j]));
+    if (permutation) {
+      line << " (least-squares fit " << m.distance * 180.0 / M_PI << " deg from it)";
+    } else {
+      line << " (a general rotation: the nearest signed axis permutation is " << m.distance * 180.0 / M_PI
+           << " deg away, more than " << o.max_mounting_deviation * 180.0 / M_PI << " deg)";
     }
-    out[j] = m.nearest;
-    res.mountings.push_back(imuName(s, j) + ": rotation_from_reference [yaw, pitch, roll] = " +
-                            degrees(mountingAngles(m.nearest)) + " (least-squares fit " +
-                            std::to_string(m.distance * 180.0 / M_PI) + " deg from it)");
+    res.mountings.push_back(line.str());
   }
   return out;
 }
@@ -391,25 +395,6 @@ void checkPlausibility(const CalibrationSession& s, const CalibrationOptions& o,
   }
 }
 
-// The estimate of a triad fitted in the reference-parallel axes R^T raw back
-// to the raw axes: R^T diag(k)(I - [theta x]) R = diag(|R|^T k)(I - [R^T theta x])
-// for a signed permutation R, so k = |R| k', theta = R theta', b = R b'.
-void toRawAxes(const Eigen::Matrix3d& r, nav::ImuDeterministicErrors& e, TriadStd& accel_std, TriadStd& gyro_std) {
-  const Eigen::Matrix3d a = r.cwiseAbs();
-  for (nav::SensorTriadErrors* t : {&e.accel, &e.gyro}) {
-    t->scale = a * t->scale;
-    t->nonorthogonality = r * t->nonorthogonality;
-    t->misalignment = r * t->misalignment;
-    t->bias = r * t->bias;
-  }
-  for (TriadStd* sd : {&accel_std, &gyro_std}) {
-    sd->scale = a * sd->scale;
-    sd->rotation = a * sd->rotation;
-    sd->bias = a * sd->bias;
-  }
-  e.rotation_from_reference = r;
-}
-
 }  // namespace
 
 // Fits, flags outliers and fits again, at most five times.
@@ -430,25 +415,22 @@ CalibrationResult calibrateArray(const CalibrationSession& given, const Calibrat
     res.detection = d.summary;
   }
   const std::vector<Eigen::Matrix3d> mounting = coarseMountings(s, o, res);
-  for (std::size_t j = 0; j < s.imu.size(); ++j) {
-    for (nav::ImuMeasurement& m : s.imu[j]) {
-      m.accel = mounting[j].transpose() * m.accel;
-      m.gyro = mounting[j].transpose() * m.gyro;
-    }
-  }
   const double dt = 1.0 / s.imu_rate_hz;
   Positions p = staticPositions(s, o);
-  const detail::EarthRate earth{s.has_latitude ? nav::wgs84::kOmegaIe * std::sin(s.latitude) : 0.0,
-                                nav::wgs84::kOmegaIe * (s.has_latitude ? std::cos(s.latitude) : 1.0) / std::sqrt(2.0)};
+  detail::EarthRate earth;
+  earth.known = s.has_latitude;
+  earth.vertical = s.has_latitude ? nav::wgs84::kOmegaIe * std::sin(s.latitude) : 0.0;
+  earth.horizontal = s.has_latitude ? nav::wgs84::kOmegaIe * std::cos(s.latitude) : 0.0;
+  earth.unmodelled = nav::wgs84::kOmegaIe / std::sqrt(2.0);
   Fit fit;
   fit.rot_index.assign(p.size(), -1);
   for (int iteration = 0;; ++iteration) {
     selectPositions(s, o, p, fit);
-    fit.accel = detail::fitAccelerometers(fit.pos, s.reference_imu, s.gravity, s.normal_std);
+    fit.accel = detail::fitAccelerometers(fit.pos, s.reference_imu, s.gravity, s.normal_std, mounting);
     bool changed = flagAccelOutliers(fit, o, p);
     if (changed && iteration < 4) continue;
     selectRotations(s, o, p, dt, fit);
-    fitGyroscopes(s, dt, earth, fit);
+    fitGyroscopes(s, dt, earth, mounting, fit);
     changed = flagGyroOutliers(fit, o, p) || changed;
     if (!changed) break;
     if (iteration >= 4) {
@@ -457,9 +439,9 @@ CalibrationResult calibrateArray(const CalibrationSession& given, const Calibrat
     }
   }
   reportEstimate(s, p, fit, res);
+  for (std::size_t j = 0; j < s.imu.size(); ++j) res.estimate.imus[j].rotation_from_reference = mounting[j];
   reportPositions(s, p, fit, res);
   checkPlausibility(s, o, res);
-  for (std::size_t j = 0; j < s.imu.size(); ++j) toRawAxes(mounting[j], res.estimate.imus[j], res.accel_std[j], res.gyro_std[j]);
   return res;
 }
 

@@ -10,16 +10,33 @@
 namespace imanav::calibration::detail {
 
 // Weighted nonlinear least squares: minimise |r(x)|^2 (r already whitened)
-// with Eigen's Levenberg-Marquardt; covariance = s^2 (J^T J)^-1,
-// s^2 = |r|^2 / (m - n), J by central differences at the solution.
+// with Eigen's Levenberg-Marquardt, J by central differences at the solution,
+// H = J^T J. Uncertainties (docs/calibration.md, "Uncertainties"):
+//  - std: s^2 H^-1, s^2 = |r|^2 / (m - n) (the fit quality);
+//  - with epoch (one per residual: the static position it belongs to in time
+//    order, -1 for independent errors), errors correlated in time across
+//    positions (bias drift) are allowed for: serial_std is the larger of std
+//    and the Newey-West (heteroscedasticity- and autocorrelation-consistent)
+//    sandwich H^-1 S H^-1 over the per-position scores g_p = J_p^T r_p, with
+//    Bartlett weights up to `lags` positions apart, times m / (m - n). It is
+//    the one for scale factors and angles: the drift, correlated with the
+//    changing orientation, moves them;
+//  - short_std: s_d^2 H^-1, s_d^2 from the successive differences of each
+//    residual series across positions (insensitive to a slow drift). It is
+//    the one for biases: a bias is the session's mean, the drift about it is
+//    no error of it.
+// Without epoch all three are std.
 struct LsqResult {
   Eigen::VectorXd x;
-  Eigen::MatrixXd covariance;
+  Eigen::VectorXd std, serial_std, short_std;  // 1-sigma per parameter
   double sigma2 = 0.0;
   bool converged = false;
 };
 using Residuals = std::function<void(const Eigen::VectorXd& x, Eigen::VectorXd& r)>;
-LsqResult solveLsq(int residual_count, const Residuals& f, const Eigen::VectorXd& x0);
+LsqResult solveLsq(int residual_count, const Residuals& f, const Eigen::VectorXd& x0,
+                   const std::vector<int>& epoch = {}, int lags = 0);
+// The lags of the sandwich for a session of `positions` static positions.
+int serialLags(int positions);
 
 // Per static segment and IMU: means and white-noise sigmas.
 struct StaticStats {
@@ -51,7 +68,10 @@ struct AccelFit {
   std::vector<double> rms, normalized;  // per used position
   double sigma = 0.0;
 };
-AccelFit fitAccelerometers(const std::vector<const StaticStats*>& pos, int reference, double gravity, double normal_std);
+// mounting: per IMU its coarse rotation R (mounting.hpp); the model of IMU j
+// is diag(k)(I - [theta x]) R_j in its raw axes (eq. 1).
+AccelFit fitAccelerometers(const std::vector<const StaticStats*>& pos, int reference, double gravity, double normal_std,
+                           const std::vector<Eigen::Matrix3d>& mounting);
 
 // Gyroscope of one IMU from the static means and the rotations.
 struct Rotation {
@@ -65,13 +85,19 @@ struct GyroFit {
   std::vector<double> rotation_rms, rotation_normalized;  // per rotation [rad]
   double sigma = 0.0;
 };
+// Earth rate seen by the static gyroscopes. With the latitude known, the
+// horizontal part is modelled too: its heading is one unknown angle per chain
+// of positions joined by rotations (the gyro carries it from one position to
+// the next). Without it, the earth rate enters as noise of the static means.
 struct EarthRate {
-  double vertical = 0.0;    // modelled along the up direction [rad/s]
-  double unmodelled = 0.0;  // horizontal part, per-axis sigma [rad/s]
+  bool known = false;       // latitude given
+  double vertical = 0.0;    // along the up direction [rad/s]
+  double horizontal = 0.0;  // magnitude of the horizontal part [rad/s] (known)
+  double unmodelled = 0.0;  // per-axis sigma when not known [rad/s]
 };
 GyroFit fitGyroscope(int imu, const std::vector<const StaticStats*>& pos, const std::vector<Eigen::Vector3d>& up,
                      const std::vector<Rotation>& rotations, double accel_direction_sigma, double arw,
-                     const EarthRate& earth);
+                     const EarthRate& earth, const Eigen::Matrix3d& mounting);
 
 double median(std::vector<double> v);
 

@@ -9,9 +9,12 @@
 #include "imanav/base/config_reader.hpp"
 #include "imanav/io/data_error.hpp"
 #include "imanav/io/dataset.hpp"
+#include "imanav/io/imu_csv.hpp"
 #include "imanav/io/text_table.hpp"
 #include "imanav/nav/earth.hpp"
 #include <algorithm>
+#include <optional>
+#include <set>
 
 namespace imanav::calibration {
 
@@ -110,6 +113,92 @@ void checkRate(const ConfigMap& root, double declared, const std::vector<nav::Im
   }
 }
 
+// Where the IMU samples come from: imu_k.csv of the imanav dataset format in
+// the session folder (imu_count and imu_rate from session.yaml, else from
+// meta.yaml), or the user CSV files of an io::ImuCsvOptions YAML (`imu_csv:`).
+struct ImuFiles {
+  std::int64_t count = 0;
+  double rate = 0.0;
+  std::vector<io::ImuCsvOptions> csv;  // empty: dataset files
+  std::string csv_yaml;
+};
+
+ImuFiles imuFiles(const ConfigMap& root, const std::filesystem::path& folder, const std::filesystem::path& yaml_dir) {
+  ImuFiles f;
+  std::optional<io::DatasetMeta> meta;
+  if (root.has("imu_csv")) {
+    const std::filesystem::path rel = root.text("imu_csv");
+    f.csv_yaml = (rel.is_absolute() ? rel : yaml_dir / rel).string();
+    if (!std::filesystem::is_regular_file(f.csv_yaml)) {
+      root.failAtKey("imu_csv", "imu_csv: no file " + f.csv_yaml,
+                     "the IMU CSV options YAML (docs/data-formats.md, \"IMU CSV\"), relative to session.yaml");
+    }
+    f.csv = io::loadImuCsvOptions(f.csv_yaml);
+    std::set<int> indices;
+    for (const auto& o : f.csv) {
+      for (const auto& imu : o.imus) {
+        if (!indices.insert(imu.imu_index).second) {
+          root.failAtKey("imu_csv", "IMU index " + std::to_string(imu.imu_index) + " appears twice in " + f.csv_yaml,
+                         "give every IMU its own index 0..N-1");
+        }
+      }
+    }
+    f.count = indices.empty() ? 0 : *indices.rbegin() + 1;
+    if (indices.empty() || static_cast<std::size_t>(f.count) != indices.size()) {
+      root.failAtKey("imu_csv", "the IMU indices of " + f.csv_yaml + " are not 0..N-1", "number the IMUs 0, 1, ... without gaps");
+    }
+  } else if (std::filesystem::is_regular_file(io::datasetMetaFile(folder))) {
+    meta = io::readDatasetMeta(io::datasetMetaFile(folder));
+    f.count = meta->imu_count;
+  }
+  if (root.has("imu_count")) {
+    const std::int64_t given = root.integer("imu_count");
+    if (given < 1 || given > 4096) root.failAtKey("imu_count", "imu_count must be between 1 and 4096");
+    if (f.count > 0 && given != f.count) {
+      root.failAtKey("imu_count", "imu_count " + std::to_string(given) + " but " +
+                                      (f.csv.empty() ? io::datasetMetaFile(folder).string() : f.csv_yaml) + " has " +
+                                      std::to_string(f.count) + " IMUs", "leave imu_count out: it is taken from there");
+    }
+    f.count = given;
+  } else if (f.count < 1) {
+    root.fail(nullptr, "calibration session: imu_count is missing",
+              "give imu_count, or the folder's meta.yaml (imanav dataset) or imu_csv: (user CSV options) tells it");
+  }
+  if (root.has("imu_rate")) {
+    f.rate = root.quantity("imu_rate", "Hz");
+    if (!(f.rate > 0.0)) root.failAtKey("imu_rate", "imu_rate must be positive");
+  } else if (meta && meta->imu_rate_hz > 0.0) {
+    f.rate = meta->imu_rate_hz;
+  } else {
+    root.fail(nullptr, "calibration session: imu_rate is missing", "give the IMU sample rate, e.g. imu_rate: 100 Hz");
+  }
+  return f;
+}
+
+std::vector<std::vector<nav::ImuMeasurement>> readImu(const ConfigMap& root, const ImuFiles& f,
+                                                      const std::filesystem::path& folder, double rate) {
+  std::vector<std::vector<nav::ImuMeasurement>> imu(f.count);
+  if (f.csv.empty()) {
+    io::ValidationOptions v = io::ValidationOptions::forImu();
+    v.nominal_interval_s = 1.0 / rate;
+    for (int k = 0; k < static_cast<int>(f.count); ++k) {
+      io::DatasetImuFileReader reader(io::datasetImuFile(folder, k), k, v);
+      imu[k] = io::readAll(reader);
+      checkRate(root, rate, imu[k], io::datasetImuFile(folder, k).string());
+    }
+    return imu;
+  }
+  std::vector<std::string> file(f.count);
+  for (io::ImuCsvOptions o : f.csv) {
+    if (o.validation.nominal_interval_s <= 0.0) o.validation.nominal_interval_s = 1.0 / rate;
+    for (const auto& c : o.imus) file[c.imu_index] = o.file.string();
+    io::ImuCsvReader reader(std::move(o));
+    while (const auto m = reader.next()) imu[m->imu_index].push_back(*m);
+  }
+  for (std::size_t k = 0; k < imu.size(); ++k) checkRate(root, rate, imu[k], file[k]);
+  return imu;
+}
+
 }  // namespace
 
 void writeSession(const std::filesystem::path& folder, const CalibrationSession& s) {
@@ -127,15 +216,16 @@ void writeSession(const std::filesystem::path& folder, const CalibrationSession&
   if (!out) throw io::DataError(sessionFile(folder).string(), 0, 0, "cannot write the session file");
 }
 
-CalibrationSession readSession(const std::filesystem::path& folder) {
-  const std::string file = sessionFile(folder).string();
+CalibrationSession readSession(const std::filesystem::path& folder, const std::filesystem::path& session_file) {
+  const std::string file = (session_file.empty() ? sessionFile(folder) : session_file).string();
   if (!std::filesystem::is_regular_file(file)) {
-    throw io::DataError(file, 0, 0, "no session.yaml", "label the static and rotation segments, see docs/calibration.md");
+    throw io::DataError(file, 0, 0, "no session file",
+                        "write session.yaml (rate, gravity or latitude, reference IMU), see docs/calibration.md");
   }
   const ConfigMap root(ConfigNode::loadFile(file), "calibration session");
   root.rejectUnknownKeys({"format", "version", "solid", "imu_count", "imu_rate", "gravity", "latitude", "height",
                           "accel_range", "gyro_range", "face_normal_std", "reference_imu", "imu_names", "segments",
-                          "detection"});
+                          "detection", "imu_csv"});
   if (root.has("format") && root.text("format") != kSessionFormatName) {
     root.failAtKey("format", std::string("format must be ") + kSessionFormatName);
   }
@@ -145,10 +235,9 @@ CalibrationSession readSession(const std::filesystem::path& folder) {
   }
   CalibrationSession s;
   s.solid = root.text("solid", "unknown");
-  const std::int64_t count = root.integer("imu_count");
-  if (count < 1 || count > 4096) root.failAtKey("imu_count", "imu_count must be between 1 and 4096");
-  s.imu_rate_hz = root.quantity("imu_rate", "Hz");
-  if (!(s.imu_rate_hz > 0.0)) root.failAtKey("imu_rate", "imu_rate must be positive");
+  const ImuFiles files = imuFiles(root, folder, std::filesystem::path(file).parent_path());
+  const std::int64_t count = files.count;
+  s.imu_rate_hz = files.rate;
   if (root.has("latitude")) {
     s.has_latitude = true;
     s.latitude = root.quantity("latitude", "rad");
@@ -197,13 +286,7 @@ CalibrationSession readSession(const std::filesystem::path& folder) {
     }
   }
   if (root.has("detection")) s.detection = readDetection(root.map("detection"));
-  io::ValidationOptions v = io::ValidationOptions::forImu();
-  v.nominal_interval_s = 1.0 / s.imu_rate_hz;
-  for (int k = 0; k < static_cast<int>(count); ++k) {
-    io::DatasetImuFileReader reader(io::datasetImuFile(folder, k), k, v);
-    s.imu.push_back(io::readAll(reader));
-    checkRate(root, s.imu_rate_hz, s.imu.back(), io::datasetImuFile(folder, k).string());
-  }
+  s.imu = readImu(root, files, folder, s.imu_rate_hz);
   return s;
 }
 

@@ -31,8 +31,9 @@ struct CalibrationOptions {
   double min_spread = 0.05;       // smallest eigenvalue of mean(u u^T) over positions
   int min_positions = 7;          // static positions needed without face normals (6 with)
   double max_gap = 60.0;          // longest rotation integrated between two positions [s]
-  // Coarse mounting (mounting.hpp): the least-squares rotation must be within
-  // this of one of the 24 signed axis permutations.
+  // Coarse mounting (mounting.hpp): a least-squares rotation within this of
+  // one of the 24 signed axis permutations is snapped to it; else it is used
+  // as it is (a general rotation).
   double max_mounting_deviation = 0.0873;  // [rad] (5 deg)
   // Plausibility of the estimate after the coarse mounting (an error naming the IMU):
   double max_scale_error = 0.1;     // |k - 1|
@@ -76,11 +77,11 @@ std::string imuName(const CalibrationSession& session, int j);
 
 // Throws CalibrationError when the session cannot give a trustworthy answer
 // (too few usable positions, degenerate orientations, no usable rotation,
-// data in the wrong units, a mounting that is no axis permutation, an
-// implausible estimate). Without segments the static positions are detected
-// (segment_detection.hpp). Each IMU's coarse mounting is estimated from the
-// static positions and reported as rotation_from_reference; scale, theta and
-// bias are in the IMU's raw axes (eq. 1 with R).
+// data in the wrong units, an implausible estimate). Without segments the
+// static positions are detected (segment_detection.hpp). Each IMU's coarse
+// mounting (a signed axis permutation or a general rotation) is estimated
+// from the static positions and reported as rotation_from_reference; scale,
+// theta and bias are in the IMU's raw axes (eq. 1 with R).
 CalibrationResult calibrateArray(const CalibrationSession& session, const CalibrationOptions& options = {});
 
 }  // namespace imanav::calibration

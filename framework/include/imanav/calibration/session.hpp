@@ -60,8 +60,12 @@ std::filesystem::path sessionFile(const std::filesystem::path& folder);
 // imu_k.csv, empty gnss.csv and truth.csv). Throws io::DataError.
 void writeSession(const std::filesystem::path& folder, const CalibrationSession& session);
 
-// Reads session.yaml and imu_k.csv; throws imanav::ConfigError (YAML, with
-// file:line:column) or io::DataError (CSV).
-CalibrationSession readSession(const std::filesystem::path& folder);
+// Reads the session file (default folder/session.yaml) and the IMU samples:
+// imu_k.csv of the imanav dataset format in the folder (imu_count and
+// imu_rate may then come from its meta.yaml: a plain dataset folder), or the
+// user CSV files named by the io::ImuCsvOptions YAML of `imu_csv:` (units and
+// axes declared there, docs/data-formats.md). Throws imanav::ConfigError
+// (YAML, with file:line:column) or io::DataError (CSV).
+CalibrationSession readSession(const std::filesystem::path& folder, const std::filesystem::path& session_file = {});
 
 }  // namespace imanav::calibration
