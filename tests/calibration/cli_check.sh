@@ -78,4 +78,48 @@ bad = {k: (e[k], v) for k, v in limits.items() if not e[k] <= v}
 print("mixed mountings, no segments:", e)
 sys.exit(1 if bad else 0)
 PY
+# A plain imanav dataset folder (meta.yaml + imu_k.csv, no session.yaml) with
+# the session file given by --session: imu_count and imu_rate from meta.yaml.
+mkdir -p "$work/plain"
+cp "$work/session"/meta.yaml "$work/session"/imu_*.csv "$work/plain/"
+printf 'latitude: 31.29 deg\nreference_imu: 0\n' > "$work/plain-session.yaml"
+"$imanav" calibrate "$work/plain" --session "$work/plain-session.yaml" --out "$work/plain-calib.yaml" \
+  --truth "$work/session/truth-effective.yaml" > "$work/plain-errors.json" 2> "$work/plain.log"
+grep -q "found 20 static positions" "$work/plain.log"
+# User CSV files: one wide file in ms, deg/s and g, declared once in an options file (imu_csv:).
+mkdir -p "$work/csv"
+python3 - "$work/session" "$work/csv" <<'PY'
+import math, sys
+src, dst = sys.argv[1], sys.argv[2]
+files = [open("%s/imu_%d.csv" % (src, k)).read().split("\n")[1:] for k in range(5)]
+with open(dst + "/array.csv", "w") as out:
+    out.write("time_ms," + ",".join("g%dx,g%dy,g%dz,a%dx,a%dy,a%dz" % ((k,) * 6) for k in range(5)) + "\n")
+    for rows in zip(*files):
+        if not rows[0]:
+            continue
+        f = [r.split(",") for r in rows]
+        vals = []
+        for r in f:
+            vals += ["%.12g" % (float(v) * 180 / math.pi) for v in r[1:4]] + ["%.12g" % (float(v) / 9.80665) for v in r[4:7]]
+        out.write("%.9f," % (float(f[0][0]) * 1e3) + ",".join(vals) + "\n")
+with open(dst + "/imu.yaml", "w") as o:
+    o.write("file: array.csv\ntime_column: time_ms\ntime_unit: ms\ngyro_unit: deg/s\naccel_unit: g\nimus:\n")
+    for k in range(5):
+        o.write("  - {index: %d, gyro: [g%dx, g%dy, g%dz], accel: [a%dx, a%dy, a%dz]}\n" % ((k,) * 7))
+with open(dst + "/session.yaml", "w") as o:
+    o.write("imu_csv: imu.yaml\nimu_rate: 100 Hz\nlatitude: 31.29 deg\nreference_imu: 0\n")
+PY
+"$imanav" calibrate "$work/csv" --out "$work/csv-calib.yaml" --truth "$work/session/truth-effective.yaml" \
+  > "$work/csv-errors.json" 2> "$work/csv.log"
+grep -q "found 20 static positions" "$work/csv.log"
+for f in plain-errors csv-errors; do
+python3 - "$work/$f.json" "$f" <<'PY'
+import json, sys
+e = json.load(open(sys.argv[1]))
+limits = {"accel_scale": 2e-4, "accel_bias": 1e-3, "gyro_scale": 2e-4, "gyro_bias": 1e-4}
+bad = {k: (e[k], v) for k, v in limits.items() if not e[k] <= v}
+print(sys.argv[2], e)
+sys.exit(1 if bad else 0)
+PY
+done
 echo "calibration CLI: session -> calibrate -> pipeline ok"
