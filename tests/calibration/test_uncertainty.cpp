@@ -80,8 +80,9 @@ std::map<std::string, double> ratios(const SessionSimConfig& base, int seeds, co
   return out;
 }
 
-void checkHonest(const std::map<std::string, double>& r) {
+void checkHonest(const std::map<std::string, double>& r, const std::string& skip = "") {
   for (const auto& [name, v] : r) {
+    if (name == skip) continue;
     INFO(name << " reported / observed = " << v);
     CHECK(v > 1.0 / 1.5);
     CHECK(v < 1.5);
@@ -102,4 +103,19 @@ TEST_CASE("calibration: reported 1-sigma within 1.5x of the spread over seeds, w
     t->random_walk = 0.0;
   }
   checkHonest(ratios(c, 30, "white noise only"));
+}
+TEST_CASE("calibration: reported 1-sigma within 1.5x of the spread over seeds, 3x the bias instability",
+          "[uncertainty]") {
+  // The drift dominates the white noise of a 10 s position here. Known
+  // limit (docs/calibration.md, "Uncertainties"): the accelerometer bias 1-sigma
+  // counts the drift from one position to the next, no error of the
+  // session's mean bias, and is conservative (measured 1.56 x): checked to be
+  // not too small and within 2 x.
+  SessionSimConfig c = calib_test::table1Config(0);
+  c.noise.accel.bias_instability *= 3.0;
+  c.noise.gyro.bias_instability *= 3.0;
+  const std::map<std::string, double> r = ratios(c, 30, "3 x bias instability");
+  checkHonest(r, "accel_bias");
+  CHECK(r.at("accel_bias") > 1.0 / 1.5);
+  CHECK(r.at("accel_bias") < 2.0);
 }

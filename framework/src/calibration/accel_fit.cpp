@@ -28,14 +28,23 @@ struct Layout {
   bool free_reference = false;
   std::vector<int> imu_offset;  // k(3) [theta(3)] b(3)
   int up_offset = 0;
+  int drift_offset = -1;  // d(3) per IMU when the drift is modelled
   int size = 0;
-  Layout(int j, int ref, int p, bool free_ref) : imus(j), reference(ref), positions(p), free_reference(free_ref) {
+  Layout(int j, int ref, int p, bool free_ref, bool drift)
+      : imus(j), reference(ref), positions(p), free_reference(free_ref) {
     for (int i = 0; i < j; ++i) {
       imu_offset.push_back(size);
       size += (i == ref && !free_ref) ? 6 : 9;
     }
     up_offset = size;
     size += 2 * p;
+    if (drift) {
+      drift_offset = size;
+      size += 3 * j;
+    }
+  }
+  Vector3d drift(const Eigen::VectorXd& x, int j) const {
+    return drift_offset >= 0 ? Vector3d(x.segment<3>(drift_offset + 3 * j)) : Vector3d::Zero();
   }
   bool hasTheta(int j) const { return j != reference || free_reference; }
   Vector3d k(const Eigen::VectorXd& x, int j) const { return x.segment<3>(imu_offset[j]); }
@@ -53,12 +62,18 @@ Eigen::Matrix3d triadModel(const Vector3d& k, const Vector3d& theta) {
 }
 
 AccelFit fitAccelerometers(const std::vector<const StaticStats*>& pos, int ref, double g, double normal_std,
-                           const std::vector<Eigen::Matrix3d>& mounting) {
+                           const std::vector<Eigen::Matrix3d>& mounting, bool drift) {
   const int imus = static_cast<int>(pos.front()->accel.size());
   const int np = static_cast<int>(pos.size());
   int normals = 0;
   for (const StaticStats* p : pos) normals += p->has_normal ? 1 : 0;
-  const Layout L(imus, ref, np, normals >= 3);
+  const Layout L(imus, ref, np, normals >= 3, drift);
+  // Position times relative to their mean, in units of the session's span.
+  std::vector<double> tau(np);
+  double t_mean = 0.0;
+  for (const StaticStats* p : pos) t_mean += p->time / np;
+  const double span = std::max(pos.back()->time - pos.front()->time, 1.0);
+  for (int p = 0; p < np; ++p) tau[p] = (pos[p]->time - t_mean) / span;
 
   // Per-IMU sigma of a position mean: median over positions of sigma / sqrt(n).
   std::vector<double> sigma(imus);
@@ -82,7 +97,8 @@ AccelFit fitAccelerometers(const std::vector<const StaticStats*>& pos, int ref, 
     for (int p = 0; p < np; ++p) {
       const Vector3d u = up(x, p);
       for (int j = 0; j < imus; ++j) {
-        const Vector3d e = pos[p]->accel[j] - (triadModel(L.k(x, j), L.theta(x, j)) * mounting[j] * (g * u) + L.bias(x, j));
+        const Vector3d e = pos[p]->accel[j] - (triadModel(L.k(x, j), L.theta(x, j)) * mounting[j] * (g * u) + L.bias(x, j) +
+                                               tau[p] * L.drift(x, j));
         r.segment<3>(i) = e / sigma[j];
         i += 3;
       }
@@ -94,12 +110,20 @@ AccelFit fitAccelerometers(const std::vector<const StaticStats*>& pos, int ref, 
   };
   Eigen::VectorXd x0 = Eigen::VectorXd::Zero(L.size);
   for (int j = 0; j < imus; ++j) x0.segment<3>(L.imu_offset[j]).setOnes();
-  std::vector<int> epoch;
+  // Variance groups: each IMU's residuals, the face-normal residuals.
+  ResidualLayout layout;
+  layout.lags = serialLags(np);
   for (int p = 0; p < np; ++p) {
-    epoch.insert(epoch.end(), 3 * imus, p);
-    if (L.free_reference && pos[p]->has_normal) epoch.insert(epoch.end(), 3, -1);
+    for (int j = 0; j < imus; ++j) {
+      layout.epoch.insert(layout.epoch.end(), 3, p);
+      layout.group.insert(layout.group.end(), 3, j);
+    }
+    if (L.free_reference && pos[p]->has_normal) {
+      layout.epoch.insert(layout.epoch.end(), 3, -1);
+      layout.group.insert(layout.group.end(), 3, imus);
+    }
   }
-  const LsqResult sol = solveLsq(m, f, x0, epoch, serialLags(np));
+  const LsqResult sol = solveLsq(m, f, x0, &layout);
   if (!sol.x.allFinite()) throw CalibrationError("accelerometer fit diverged (non-finite parameters)");
 
   AccelFit out;
@@ -119,7 +143,8 @@ AccelFit fitAccelerometers(const std::vector<const StaticStats*>& pos, int ref, 
     out.up.push_back(u);
     double e2 = 0.0, n2 = 0.0;
     for (int j = 0; j < imus; ++j) {
-      const Vector3d e = pos[p]->accel[j] - (triadModel(out.k[j], out.theta[j]) * mounting[j] * (g * u) + out.bias[j]);
+      const Vector3d e = pos[p]->accel[j] - (triadModel(out.k[j], out.theta[j]) * mounting[j] * (g * u) + out.bias[j] +
+                                             tau[p] * L.drift(sol.x, j));
       e2 += e.squaredNorm();
       n2 += e.squaredNorm() / (sigma[j] * sigma[j]);
     }

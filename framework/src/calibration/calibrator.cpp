@@ -426,7 +426,8 @@ CalibrationResult calibrateArray(const CalibrationSession& given, const Calibrat
   fit.rot_index.assign(p.size(), -1);
   for (int iteration = 0;; ++iteration) {
     selectPositions(s, o, p, fit);
-    fit.accel = detail::fitAccelerometers(fit.pos, s.reference_imu, s.gravity, s.normal_std, mounting);
+    fit.accel = detail::fitAccelerometers(fit.pos, s.reference_imu, s.gravity, s.normal_std, mounting,
+                                         static_cast<int>(fit.pos.size()) >= o.drift_positions);
     bool changed = flagAccelOutliers(fit, o, p);
     if (changed && iteration < 4) continue;
     selectRotations(s, o, p, dt, fit);

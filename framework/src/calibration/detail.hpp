@@ -12,29 +12,37 @@ namespace imanav::calibration::detail {
 // Weighted nonlinear least squares: minimise |r(x)|^2 (r already whitened)
 // with Eigen's Levenberg-Marquardt, J by central differences at the solution,
 // H = J^T J. Uncertainties (docs/calibration.md, "Uncertainties"):
-//  - std: s^2 H^-1, s^2 = |r|^2 / (m - n) (the fit quality);
-//  - with epoch (one per residual: the static position it belongs to in time
-//    order, -1 for independent errors), errors correlated in time across
-//    positions (bias drift) are allowed for: serial_std is the larger of std
-//    and the Newey-West (heteroscedasticity- and autocorrelation-consistent)
-//    sandwich H^-1 S H^-1 over the per-position scores g_p = J_p^T r_p, with
-//    Bartlett weights up to `lags` positions apart, times m / (m - n). It is
-//    the one for scale factors and angles: the drift, correlated with the
-//    changing orientation, moves them;
-//  - short_std: s_d^2 H^-1, s_d^2 from the successive differences of each
-//    residual series across positions (insensitive to a slow drift). It is
-//    the one for biases: a bias is the session's mean, the drift about it is
+//  - std: s^2 H^-1, s^2 = |r|^2 / (m - n) (the fit quality); with a layout,
+//    one s_g^2 per residual group (|r_g|^2 over the group's redundancy, the
+//    sum of 1 - leverage) and H^-1 (sum_g s_g^2 J_g^T J_g) H^-1;
+//  - serial_std (layout): errors correlated in time across positions (bias
+//    drift) allowed for, the larger of std and the Newey-West
+//    (heteroscedasticity- and autocorrelation-consistent) sandwich
+//    H^-1 S H^-1 over the per-position scores g_p = J_p^T r_p with Bartlett
+//    weights up to `lags` positions apart, times m / (m - n). The one for
+//    scale factors and angles: the drift, correlated with the changing
+//    orientation, moves them;
+//  - short_std (layout): as std with s_g^2 from the successive differences
+//    of each residual series across positions (insensitive to a slow drift).
+//    The one for biases: a bias is the session's mean, the drift about it is
 //    no error of it.
-// Without epoch all three are std.
+// Without a layout all three are std.
 struct LsqResult {
   Eigen::VectorXd x;
   Eigen::VectorXd std, serial_std, short_std;  // 1-sigma per parameter
   double sigma2 = 0.0;
   bool converged = false;
 };
+// Per residual: epoch = the static position it belongs to in time order (-1:
+// independent errors); group = its variance group (0, 1, ...). A series is
+// the residuals of one group at the same place in consecutive positions' blocks.
+struct ResidualLayout {
+  std::vector<int> epoch, group;
+  int lags = 1;
+};
 using Residuals = std::function<void(const Eigen::VectorXd& x, Eigen::VectorXd& r)>;
 LsqResult solveLsq(int residual_count, const Residuals& f, const Eigen::VectorXd& x0,
-                   const std::vector<int>& epoch = {}, int lags = 0);
+                   const ResidualLayout* layout = nullptr);
 // The lags of the sandwich for a session of `positions` static positions.
 int serialLags(int positions);
 
@@ -44,6 +52,7 @@ struct StaticStats {
   std::vector<Eigen::Vector3d> accel, gyro;        // means per IMU
   std::vector<double> accel_sigma, gyro_sigma;     // per-sample sigma (from first differences)
   std::vector<int> samples;
+  double time = 0.0;  // mid-time of the segment [s]
   bool has_normal = false;
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();
   std::string flag;
@@ -70,8 +79,10 @@ struct AccelFit {
 };
 // mounting: per IMU its coarse rotation R (mounting.hpp); the model of IMU j
 // is diag(k)(I - [theta x]) R_j in its raw axes (eq. 1).
+// drift: each triad's bias also drifts linearly in time over the session
+// (b_j + d_j (t_p - mean t), d_j estimated, b_j the session's mean bias).
 AccelFit fitAccelerometers(const std::vector<const StaticStats*>& pos, int reference, double gravity, double normal_std,
-                           const std::vector<Eigen::Matrix3d>& mounting);
+                           const std::vector<Eigen::Matrix3d>& mounting, bool drift);
 
 // Gyroscope of one IMU from the static means and the rotations.
 struct Rotation {

@@ -133,11 +133,15 @@ GyroFit fitGyroscope(int j, const std::vector<const StaticStats*>& pos, const st
       }
     }
   }
-  std::vector<int> epoch(3 * np);
-  for (int p = 0; p < np; ++p) epoch[3 * p] = epoch[3 * p + 1] = epoch[3 * p + 2] = p;
-  for (int k = 0; k < nr; ++k) epoch.insert(epoch.end(), 2, rot[k].from);
+  // Variance groups: the static means, the rotations.
+  ResidualLayout layout;
+  layout.lags = serialLags(np);
+  for (int p = 0; p < np; ++p) layout.epoch.insert(layout.epoch.end(), 3, p);
+  layout.group.assign(3 * np, 0);
+  for (int k = 0; k < nr; ++k) layout.epoch.insert(layout.epoch.end(), 2, rot[k].from);
+  layout.group.resize(3 * np + 2 * nr, 1);
   const int m = 3 * np + 2 * nr;
-  const LsqResult sol = solveLsq(m, f, x0, epoch, serialLags(np));
+  const LsqResult sol = solveLsq(m, f, x0, &layout);
   if (!sol.x.allFinite()) throw CalibrationError("gyroscope fit of IMU" + std::to_string(j) + " diverged");
 
   GyroFit out;

@@ -65,6 +65,7 @@ StaticStats staticStats(const CalibrationSession& s, int segment, const Calibrat
   const SessionSegment& g = s.segments[segment];
   StaticStats st;
   st.segment = segment;
+  st.time = 0.5 * (toSeconds(g.start) + toSeconds(g.end));
   st.has_normal = g.has_normal;
   st.normal = g.up_normal;
   std::ostringstream why;

@@ -31,6 +31,10 @@ struct CalibrationOptions {
   double min_spread = 0.05;       // smallest eigenvalue of mean(u u^T) over positions
   int min_positions = 7;          // static positions needed without face normals (6 with)
   double max_gap = 60.0;          // longest rotation integrated between two positions [s]
+  // With at least this many usable positions the accelerometer biases drift
+  // linearly in time over the session (3 more parameters per IMU; the bias
+  // reported is the session's mean, docs/calibration.md "Uncertainties").
+  int drift_positions = 12;
   // Coarse mounting (mounting.hpp): a least-squares rotation within this of
   // one of the 24 signed axis permutations is snapped to it; else it is used
   // as it is (a general rotation).
