@@ -23,9 +23,10 @@ TEST_CASE("calibration: Table 1 errors recovered from an icosahedron session, 4 
   }
   // Scale factors, rotations (dA of the reference, dA + xi of the others)
   // and biases of the static-mean ("effective") truth: the estimator itself.
-  // Measured worst over these seeds: accel scale 1.3e-4 (limited by the
-  // 0.1 mg Gauss-Markov bias drifting during the session), gyro scale 1.0e-4,
-  // rotations 1.2e-4 rad, accel bias 2.8e-4 m/s^2, gyro bias 3.7e-5 rad/s.
+  // Measured worst over these seeds: accel scale 8.2e-5 (limited by the
+  // 0.1 mg Gauss-Markov bias drifting during the session, modelled to first
+  // order), gyro scale 9.9e-5, rotations 1.2e-4 rad, accel bias 2.8e-4 m/s^2,
+  // gyro bias 1.4e-5 rad/s.
   CHECK(worst_eff["accel_scale"] < 2e-4);
   CHECK(worst_eff["gyro_scale"] < 2e-4);
   CHECK(worst_eff["accel_nonorth"] < 1e-4);

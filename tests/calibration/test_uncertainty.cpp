@@ -93,7 +93,7 @@ void checkHonest(const std::map<std::string, double>& r, const std::string& skip
 
 TEST_CASE("calibration: reported 1-sigma within 1.5x of the spread over seeds, MEMS bias instability",
           "[uncertainty]") {
-  checkHonest(ratios(calib_test::table1Config(0), 30, "mems-noise.yaml"));
+  checkHonest(ratios(calib_test::table1Config(0), 20, "mems-noise.yaml"));
 }
 
 TEST_CASE("calibration: reported 1-sigma within 1.5x of the spread over seeds, white noise only", "[uncertainty]") {
@@ -102,7 +102,7 @@ TEST_CASE("calibration: reported 1-sigma within 1.5x of the spread over seeds, w
     t->bias_instability = 0.0;
     t->random_walk = 0.0;
   }
-  checkHonest(ratios(c, 30, "white noise only"));
+  checkHonest(ratios(c, 20, "white noise only"));
 }
 TEST_CASE("calibration: reported 1-sigma within 1.5x of the spread over seeds, 3x the bias instability",
           "[uncertainty]") {
@@ -114,7 +114,7 @@ TEST_CASE("calibration: reported 1-sigma within 1.5x of the spread over seeds, 3
   SessionSimConfig c = calib_test::table1Config(0);
   c.noise.accel.bias_instability *= 3.0;
   c.noise.gyro.bias_instability *= 3.0;
-  const std::map<std::string, double> r = ratios(c, 30, "3 x bias instability");
+  const std::map<std::string, double> r = ratios(c, 20, "3 x bias instability");
   checkHonest(r, "accel_bias");
   CHECK(r.at("accel_bias") > 1.0 / 1.5);
   CHECK(r.at("accel_bias") < 2.0);

@@ -46,7 +46,7 @@ void writeText(const std::filesystem::path& file, const std::string& text) {
 void triad(std::ostream& o, const char* name, const nav::SensorTriadErrors& t, const TriadStd& sd, bool reference,
            const char* bias_unit) {
   values(o, name, t, bias_unit);
-  o << "      std:  # 1 sigma, inverse Gauss-Newton Hessian x residual variance\n";
+  o << "      std:  # 1 sigma, from the residuals (bias drift allowed for; docs/calibration.md, Uncertainties)\n";
   o << "        scale: " << vec(sd.scale) << "\n";
   o << "        " << (reference ? "nonorthogonality" : "misalignment") << ": {value: " << vec(sd.rotation)
     << ", unit: rad}\n";
