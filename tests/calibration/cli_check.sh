@@ -45,11 +45,12 @@ test -s "$work/new/folder/calib.yaml"
 if "$imanav" calibrate "$work/bare" --out /proc/imanav-no-such/calib.yaml 2> "$work/refused.log"; then exit 1; fi
 grep -q "cannot create the folder" "$work/refused.log"
 if grep -q "gravity" "$work/refused.log"; then exit 1; fi  # refused before reading the session
-# Mixed mountings in raw axes (upside down, turned 90 deg), no segments: the
+# Mixed mountings in raw axes (upside down, turned 90 deg, IMU2 at a general
+# angle), no segments, a folder holding only imu_k.csv and session.yaml: the
 # rotations are found and the fine parameters match the truth.
 python3 - "$root/configs/calibration/paper-table1.yaml" "$work/mixed-truth.yaml" <<'PY'
 import sys
-mount = {"IMU1": "[0, 0, 180]", "IMU2": "[90, 0, 0]", "IMU3": "[-90, 0, 180]", "IMU4": "[90, 90, 0]"}
+mount = {"IMU1": "[0, 0, 180]", "IMU2": "[30, 20, 0]", "IMU3": "[-90, 0, 180]", "IMU4": "[90, 90, 0]"}
 out = []
 for l in open(sys.argv[1]):
     out.append(l)
@@ -59,15 +60,19 @@ for l in open(sys.argv[1]):
 open(sys.argv[2], "w").write("".join(out))
 PY
 "$imanav" sim --calibration-session --seed 4 --calibration "$work/mixed-truth.yaml" --out "$work/mixed" >/dev/null
+mv "$work/mixed/truth-effective.yaml" "$work/mixed-truth-effective.yaml"
+rm "$work/mixed"/meta.yaml "$work/mixed"/gnss.csv "$work/mixed"/truth.csv "$work/mixed"/truth.yaml
+test "$(ls "$work/mixed" | grep -v '^imu_[0-9]*\.csv$')" = "session.yaml"
 python3 - "$work/mixed/session.yaml" <<'PY'
 import sys
 p = sys.argv[1]
 text = open(p).read()
 open(p, "w").write(text[:text.index("segments:")])
 PY
-"$imanav" calibrate "$work/mixed" --out "$work/mixed-calib.yaml" --truth "$work/mixed/truth-effective.yaml" \
+"$imanav" calibrate "$work/mixed" --out "$work/mixed-calib.yaml" --truth "$work/mixed-truth-effective.yaml" \
   > "$work/mixed-errors.json" 2> "$work/mixed.log"
 grep -q "IMU4: rotation_from_reference \[yaw, pitch, roll\] = \[90, 90, 0\] deg" "$work/mixed.log"
+grep -q "IMU2: rotation_from_reference \[yaw, pitch, roll\] = \[3[01]\..*(a general rotation" "$work/mixed.log"
 grep -q "rotation_from_reference: {value: \[-90, 0, 180\], unit: deg}" "$work/mixed-calib.yaml"
 python3 - "$work/mixed-errors.json" <<'PY'
 import json, sys
