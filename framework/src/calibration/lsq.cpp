@@ -96,7 +96,7 @@ LsqResult solveLsq(int m, const Residuals& f, const Eigen::VectorXd& x0, const R
   std::vector<double> rss(groups, 0.0), redundancy(groups, 0.0), d2(groups, 0.0);
   std::vector<int> pairs(groups, 0);
   const Eigen::MatrixXd jh = jac * h_inv;
-  std::vector<int> place(m, 0), used(static_cast<std::size_t>(std::max(positions, 0)) + 1, 0);
+  std::vector<int> used(static_cast<std::size_t>(std::max(positions, 0)) + 1, 0);
   std::map<std::pair<int, int>, std::map<int, double>> series;  // (group, place) -> epoch -> r
   for (int i = 0; i < m; ++i) {
     rss[group[i]] += r(i) * r(i);
