@@ -83,6 +83,39 @@ bad = {k: (e[k], v) for k, v in limits.items() if not e[k] <= v}
 print("mixed mountings, no segments:", e)
 sys.exit(1 if bad else 0)
 PY
+# The same session with the rotations copied from that calib.yaml into
+# session.yaml (IMU3 as a matrix): used as given; a wrong one is an error
+# naming the IMU, a reflection a located ConfigError.
+cp "$work/mixed/session.yaml" "$work/mixed-session.yaml"
+python3 - "$work/mixed-calib.yaml" "$work/mixed/session.yaml" <<'PY'
+import sys
+names, rot = [], {}
+for l in open(sys.argv[1]):
+    if l.startswith("  - name: "):
+        names.append(l.split(":", 1)[1].strip())
+    elif l.strip().startswith("rotation_from_reference:"):
+        rot[names[-1]] = l.split(":", 1)[1].split("#")[0].strip()
+rot["IMU3"] = "[[0, -1, 0], [-1, 0, 0], [0, 0, -1]]"
+with open(sys.argv[2], "a") as o:
+    o.write("rotation_from_reference:\n" + "".join("  %s: %s\n" % (n, rot[n]) for n in names))
+PY
+"$imanav" calibrate "$work/mixed" --out "$work/given-calib.yaml" --truth "$work/mixed-truth-effective.yaml" \
+  > "$work/given-errors.json" 2> "$work/given.log"
+test "$(grep -c "given in the session (the static data agree within" "$work/given.log")" = 4
+grep -q "rotation_from_reference: {value: \[-90, 0, 180\], unit: deg}" "$work/given-calib.yaml"
+python3 - "$work/given-errors.json" "$work/mixed-errors.json" <<'PY'
+import json, sys
+g, d = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+print("mixed mountings given in the session:", g)
+sys.exit(0 if all(g[k] <= 1.5 * d[k] + 2e-5 for k in d) else 1)
+PY
+sed -i 's/^  IMU1: .*/  IMU1: [0, 0, 0]/' "$work/mixed/session.yaml"
+if "$imanav" calibrate "$work/mixed" --out "$work/wrong-calib.yaml" 2> "$work/wrong.log"; then exit 1; fi
+grep -q "IMU1: the static data contradict the rotation_from_reference given in the session: the measured rotation is 1[78][0-9]\.[0-9] deg" "$work/wrong.log"
+sed -i 's/^  IMU1: .*/  IMU1: [[1, 0, 0], [0, 1, 0], [0, 0, -1]]/' "$work/mixed/session.yaml"
+if "$imanav" calibrate "$work/mixed" --out "$work/wrong-calib.yaml" 2> "$work/reflection.log"; then exit 1; fi
+grep -q "session.yaml:[0-9]*:[0-9]*: .*reflection (determinant -1)" "$work/reflection.log"
+cp "$work/mixed-session.yaml" "$work/mixed/session.yaml"
 # A plain imanav dataset folder (meta.yaml + imu_k.csv, no session.yaml) with
 # the session file given by --session: imu_count and imu_rate from meta.yaml.
 mkdir -p "$work/plain"

@@ -225,3 +225,104 @@ TEST_CASE("calibration: data in deg/s or g get a hint on units", "[units][bad]")
   for (auto& m : g.imu[0]) m.accel /= 9.81;
   CHECK_THROWS_WITH(calibrateArray(g), Catch::Contains("IMU0") && Catch::Contains("look like g"));
 }
+
+namespace {
+
+// Mixed mountings with a general rotation of IMU4 (an oblique 25 deg after the cyclic permutation).
+SessionSimConfig mixedAndGeneral(std::uint64_t seed) {
+  SessionSimConfig c = mixedMountings(seed);
+  c.calibration.names[2] = "bottom_right";
+  c.calibration.imus[4].rotation_from_reference = about(25, Eigen::Vector3d(0.3, -1.0, 0.6)) * about(120, Eigen::Vector3d(1, 1, 1));
+  return c;
+}
+
+// The angle [deg] the contradiction message gives: "... the measured rotation is X deg from the given one".
+double contradictionAngle(const std::string& message) {
+  const std::string key = "the measured rotation is ";
+  const std::size_t at = message.find(key);
+  return at == std::string::npos ? -1.0 : std::stod(message.substr(at + key.size()));
+}
+
+}  // namespace
+
+TEST_CASE("calibration: rotations given in the session (mixed and general) calibrate as accurately as detected "
+          "ones, 3 seeds", "[mounting]") {
+  GroupErrors worst_given, worst_detected;
+  for (std::uint64_t seed = 51; seed <= 53; ++seed) {
+    const SessionSimConfig c = mixedAndGeneral(seed);
+    const SimulatedSession m = simulateSession(c);
+    CalibrationSession s = m.session;
+    s.rotation_from_reference.resize(5);
+    for (int j = 1; j < 5; ++j) s.rotation_from_reference[j] = c.calibration.imus[j].rotation_from_reference;
+    const CalibrationResult rd = calibrateArray(m.session), rg = calibrateArray(s);
+    REQUIRE(rg.mountings.size() == 4);
+    for (int j = 1; j < 5; ++j) {
+      INFO("IMU" << j << ": " << rg.mountings[j - 1]);
+      CHECK(rg.mountings[j - 1].find("given in the session") != std::string::npos);
+      CHECK(rd.mountings[j - 1].find("given in the session") == std::string::npos);
+      CHECK(rg.estimate.imus[j].rotation_from_reference == c.calibration.imus[j].rotation_from_reference);
+    }
+    CHECK(rg.mountings[1].find("bottom_right") == 0);
+    CHECK(rd.mountings[3].find("a general rotation") != std::string::npos);
+    CHECK(rg.used_positions == 20);
+    CHECK(rg.used_rotations == 19);
+    // Given = the true R: compared with the truth as it is; the detected
+    // general rotation splits R and theta its own way (withMountings).
+    const GroupErrors eg = compareCalibrations(rg.estimate, m.effective);
+    const GroupErrors ed = compareCalibrations(rd.estimate, withMountings(m.effective, rd.estimate));
+    WARN("seed " << seed << " given    " << groupErrorsJson(eg) << "\n        detected " << groupErrorsJson(ed));
+    for (const auto& [k, v] : eg) worst_given[k] = std::max(worst_given[k], v);
+    for (const auto& [k, v] : ed) worst_detected[k] = std::max(worst_detected[k], v);
+  }
+  for (const auto& [group, err] : worst_given) {
+    INFO(group << " given " << err << " detected " << worst_detected[group]);
+    CHECK(err < 1.5 * worst_detected[group] + 2e-5);
+  }
+  CHECK(worst_given["accel_scale"] < 2e-4);
+  CHECK(worst_given["gyro_scale"] < 2e-4);
+  CHECK(worst_given["misalignment"] < 2e-4);
+  CHECK(worst_given["accel_bias"] < 1e-3);
+  CHECK(worst_given["gyro_bias"] < 1e-4);
+}
+
+TEST_CASE("calibration: a given rotation the static data contradict is an error naming the IMU and the angle",
+          "[mounting][bad]") {
+  const SessionSimConfig c = mixedAndGeneral(54);
+  const SimulatedSession m = simulateSession(c);
+  const Eigen::Vector3d axis(1.0, 2.0, -3.0);
+  const auto calibrateWith = [&](int j, const Matrix3d& r) {
+    CalibrationSession s = m.session;
+    s.rotation_from_reference.resize(5);
+    s.rotation_from_reference[j] = r;
+    return calibrateArray(s);
+  };
+  const auto errorOf = [&](int j, const Matrix3d& r) -> std::string {
+    try {
+      calibrateWith(j, r);
+    } catch (const CalibrationError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  // 10 deg off: measured within the triad's small rotation (< 1 deg, Table 1) of 10 deg.
+  const std::string off10 = errorOf(2, about(10, axis) * c.calibration.imus[2].rotation_from_reference);
+  INFO(off10);
+  CHECK(off10.find("bottom_right: the static data contradict the rotation_from_reference given in the session") == 0);
+  CHECK(off10.find("hint:") != std::string::npos);
+  CHECK(std::abs(contradictionAngle(off10) - 10.0) < 1.0);
+  // Upside down forgotten (identity given): 180 deg.
+  const std::string flipped = errorOf(1, Matrix3d::Identity());
+  INFO(flipped);
+  CHECK(flipped.find("IMU1:") == 0);
+  CHECK(std::abs(contradictionAngle(flipped) - 180.0) < 1.0);
+  // A general rotation given as the nearest axis permutation (25 deg off).
+  const std::string general = errorOf(4, about(120, Eigen::Vector3d(1, 1, 1)));
+  INFO(general);
+  CHECK(std::abs(contradictionAngle(general) - 25.0) < 1.0);
+  // 2 deg off is within the 5 deg snapping threshold: used as given.
+  const CalibrationResult near = calibrateWith(3, about(2, axis) * c.calibration.imus[3].rotation_from_reference);
+  REQUIRE(near.mountings.size() == 4);
+  CHECK(near.mountings[2].find("given in the session") != std::string::npos);
+  CHECK(rotationAngle(near.estimate.imus[3].rotation_from_reference, c.calibration.imus[3].rotation_from_reference) ==
+        Approx(2.0 * M_PI / 180.0).epsilon(1e-9));
+}

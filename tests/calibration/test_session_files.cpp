@@ -1,11 +1,16 @@
 // Session folder round trip and the output YAML read by the pipelines' loader.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
 
+#include <Eigen/Geometry>
+
+#include "imanav/base/config_error.hpp"
 #include "imanav/calibration/calibration_yaml.hpp"
+#include "imanav/calibration/mounting.hpp"
 #include "imanav/calibration/session.hpp"
 #include "imanav/calibration/solids.hpp"
 #include "imanav/io/dataset.hpp"
@@ -209,4 +214,86 @@ TEST_CASE("calibration: user CSV files in deg/s and g with an options file (imu_
   writeText(dir / "imu.yaml", "file: array.csv\ntime_column: time_ms\ngyro_unit: degrees\n");
   writeText(sessionFile(dir), session);
   CHECK_THROWS_WITH(readSession(dir), Catch::Contains("imu.yaml:") && Catch::Contains("gyro_unit"));
+}
+
+TEST_CASE("calibration: rotation_from_reference in session.yaml, as the calibration YAML writes it or as a matrix; "
+          "malformed ones are located errors", "[files][mounting]") {
+  SessionSimConfig c = calib_test::table1Config(24);
+  c.imu_count = 3;
+  const Eigen::Matrix3d upside_down = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Matrix3d turned = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  c.calibration.imus[1].rotation_from_reference = upside_down;
+  c.calibration.imus[2].rotation_from_reference = turned;
+  SimulatedSession sim = simulateSession(c);
+  const std::filesystem::path dir = std::filesystem::path(IMANAV_BINARY_DIR) / "test-calibration-given-rotation";
+  std::filesystem::remove_all(dir);
+
+  // writeSession keeps given rotations (as matrix rows).
+  sim.session.rotation_from_reference = {std::nullopt, upside_down, std::nullopt};
+  writeSession(dir, sim.session);
+  const CalibrationSession round = readSession(dir);
+  REQUIRE(round.rotation_from_reference.size() == 3);
+  CHECK(!round.rotation_from_reference[0]);
+  REQUIRE(round.rotation_from_reference[1]);
+  CHECK((*round.rotation_from_reference[1] - upside_down).norm() < 1e-15);
+  CHECK(!round.rotation_from_reference[2]);
+
+  // The line the calibration YAML writes for IMU1, copied; IMU2 as a matrix (4 decimals, by index).
+  sim.session.rotation_from_reference.clear();
+  const std::string calib = calibrationYaml(calibrateArray(sim.session));
+  const std::size_t imu1 = calib.find("name: IMU1");
+  const std::size_t at = calib.find("rotation_from_reference: ", imu1) + std::string("rotation_from_reference: ").size();
+  const std::string copied = calib.substr(at, calib.find('\n', at) - at);
+  INFO(copied);
+  writeSession(dir, sim.session);
+  const std::filesystem::path yaml = sessionFile(dir);
+  std::string text = readText(yaml);
+  text = text.substr(0, text.find("segments:"));
+  writeText(yaml, text + "rotation_from_reference:\n  IMU1: " + copied +
+                      "\n  2: [[0.0001, -1, 0], [1, 0.0001, 0], [0, 0, 1]]\n");
+  const CalibrationSession s = readSession(dir);
+  REQUIRE(s.rotation_from_reference.size() == 3);
+  CHECK(!s.rotation_from_reference[0]);
+  REQUIRE(s.rotation_from_reference[1]);
+  REQUIRE(s.rotation_from_reference[2]);
+  CHECK((*s.rotation_from_reference[1] - upside_down).norm() < 1e-8);
+  CHECK(rotationAngle(*s.rotation_from_reference[2], turned) < 2e-4);  // row i: IMU axis i in the reference axes
+  CHECK((*s.rotation_from_reference[2] * s.rotation_from_reference[2]->transpose() - Eigen::Matrix3d::Identity()).norm() <
+        1e-12);
+  const CalibrationResult r = calibrateArray(s);
+  REQUIRE(r.mountings.size() == 2);
+  for (const std::string& m : r.mountings) CHECK(m.find("given in the session (the static data agree within") != std::string::npos);
+  CHECK(r.estimate.imus[2].rotation_from_reference == *s.rotation_from_reference[2]);
+
+  // Malformed: a ConfigError at the value (or key) of the entry, line after "rotation_from_reference:".
+  const int line = static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 2;
+  const std::pair<const char*, const char*> bad[] = {
+      {"IMU1: [[1, 0, 0], [0, 1, 0]]", "a matrix needs 3 rows, got 2"},
+      {"IMU1: [[1, 0, 0], [0, 1, 0], [0, 0]]", "every row of the matrix needs 3 numbers"},
+      {"IMU1: [[1, 0, 0], [0, 1, 0], [0, 0, -1]]", "is a reflection (determinant -1), not a rotation"},
+      {"IMU1: [[1, 0.1, 0], [0, 1, 0], [0, 0, 1]]", "is not a rotation: R R^T differs from the identity by up to 0.1"},
+      {"IMU1: [[0.7, 0.7, 0], [-0.7, 0.7, 0], [0, 0, 1]]", "is not a rotation"},
+      {"IMU1: [90, 0]", "expected 3 Euler angles or a 3x3 matrix"},
+      {"IMU1: 90 deg", "expected 3 Euler angles or a 3x3 matrix"},
+      {"IMU1: [[1, 0, 0], [0, 1, 0], [0, 0, x]]", "x"},
+      {"IMU9: [0, 0, 0]", "no IMU 'IMU9'"},
+      {"IMU0: {value: [90, 0, 0], unit: deg}", "the reference IMU, must be the identity"},
+  };
+  for (const auto& [entry, message] : bad) {
+    INFO(entry);
+    writeText(yaml, text + "rotation_from_reference:\n  " + entry + "\n");
+    try {
+      readSession(dir);
+      FAIL("no error");
+    } catch (const imanav::ConfigError& e) {
+      INFO(e.what());
+      CHECK(e.file() == yaml.string());
+      CHECK(e.line() == line);
+      CHECK(e.column() > 2);
+      CHECK(std::string(e.what()).find(message) != std::string::npos);
+    }
+  }
+  writeText(yaml, text + "rotation_from_reference:\n  IMU1: [0, 0, 180 deg]\n  1: [0, 0, 180 deg]\n");
+  CHECK_THROWS_WITH(readSession(dir), Catch::Contains("session.yaml:" + std::to_string(line + 1)) &&
+                                          Catch::Contains("IMU '1' is given twice"));
 }

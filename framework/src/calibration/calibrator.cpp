@@ -2,6 +2,8 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <iomanip>
+#include <optional>
 #include <sstream>
 
 #include "detail.hpp"
@@ -325,19 +327,26 @@ void checkUnits(const CalibrationSession& s) {
 
 std::string degrees(const Eigen::Vector3d& v) {
   std::ostringstream o;
-  const Eigen::Vector3d d = v * (180.0 / M_PI);
+  const Eigen::Vector3d d = (v * (180.0 / M_PI)).unaryExpr([](double x) { return std::abs(x) < 1e-9 ? 0.0 : x; });
   o << "[" << d.x() << ", " << d.y() << ", " << d.z() << "] deg";
   return o.str();
 }
 
-// Per IMU, R = R_(i)^(j) of eq. (1) from the Kabsch fit of its static mean
-// specific forces to the reference IMU's: the nearest signed axis permutation
-// when the fit is within max_mounting_deviation of it, else the fit itself
-// (a general rotation; the fine misalignment is then relative to it).
+// Per IMU, R = R_(i)^(j) of eq. (1): given in the session, or from the Kabsch
+// fit of its static mean specific forces to the reference IMU's: the nearest
+// signed axis permutation when the fit is within max_mounting_deviation of it,
+// else the fit itself (a general rotation; the fine misalignment is then
+// relative to it). A given rotation the data contradict by more than
+// max_mounting_deviation is an error.
 std::vector<Eigen::Matrix3d> coarseMountings(const CalibrationSession& s, const CalibrationOptions& o,
                                              CalibrationResult& res) {
   const int imus = static_cast<int>(s.imu.size()), ref = s.reference_imu;
+  const auto given = [&](int j) -> const std::optional<Eigen::Matrix3d>& {
+    static const std::optional<Eigen::Matrix3d> none;
+    return j < static_cast<int>(s.rotation_from_reference.size()) ? s.rotation_from_reference[j] : none;
+  };
   std::vector<Eigen::Matrix3d> out(imus, Eigen::Matrix3d::Identity());
+  for (int j = 0; j < imus; ++j) out[j] = given(j).value_or(Eigen::Matrix3d::Identity());
   std::vector<std::vector<Vector3d>> means(imus);
   for (int i = 0; i < static_cast<int>(s.segments.size()); ++i) {
     if (s.segments[i].kind != SegmentKind::kStatic) continue;
@@ -346,18 +355,37 @@ std::vector<Eigen::Matrix3d> coarseMountings(const CalibrationSession& s, const 
     for (int j = 0; j < imus; ++j) means[j].push_back(st.accel[j]);
   }
   if (means[ref].size() < 3 || smallestEigenvalue(means[ref]) < 0.5 * o.min_spread) return out;
+  const double deg = 180.0 / M_PI;
   for (int j = 0; j < imus; ++j) {
     if (j == ref) continue;
     const MountingEstimate m = estimateMounting(means[ref], means[j]);
-    const bool permutation = m.distance <= o.max_mounting_deviation;
-    out[j] = permutation ? m.nearest : m.fit;
     std::ostringstream line;
-    line << imuName(s, j) << ": rotation_from_reference [yaw, pitch, roll] = " << degrees(mountingAngles(out[j]));
-    if (permutation) {
-      line << " (least-squares fit " << m.distance * 180.0 / M_PI << " deg from it)";
+    if (given(j)) {
+      const double off = rotationAngle(*given(j), m.fit);
+      if (off > o.max_mounting_deviation) {
+        std::ostringstream why;
+        why << std::fixed << std::setprecision(1) << imuName(s, j)
+            << ": the static data contradict the rotation_from_reference given in the session: the measured rotation "
+               "is " << off * deg << " deg from the given one (more than " << o.max_mounting_deviation * deg
+            << " deg; given [yaw, pitch, roll] = " << degrees(mountingAngles(*given(j))) << ", measured "
+            << degrees(mountingAngles(m.fit)) << "); hint: check " << imuName(s, j)
+            << "'s rotation_from_reference in session.yaml (R maps reference axes to IMU axes: row i is the IMU's "
+               "axis i in the reference axes; angles as the calibration YAML writes them), or leave it out to have it "
+               "found from the data";
+        throw CalibrationError(why.str());
+      }
+      line << imuName(s, j) << ": rotation_from_reference [yaw, pitch, roll] = " << degrees(mountingAngles(out[j]))
+           << " given in the session (the static data agree within " << off * deg << " deg)";
     } else {
-      line << " (a general rotation: the nearest signed axis permutation is " << m.distance * 180.0 / M_PI
-           << " deg away, more than " << o.max_mounting_deviation * 180.0 / M_PI << " deg)";
+      const bool permutation = m.distance <= o.max_mounting_deviation;
+      out[j] = permutation ? m.nearest : m.fit;
+      line << imuName(s, j) << ": rotation_from_reference [yaw, pitch, roll] = " << degrees(mountingAngles(out[j]));
+      if (permutation) {
+        line << " (least-squares fit " << m.distance * deg << " deg from it)";
+      } else {
+        line << " (a general rotation: the nearest signed axis permutation is " << m.distance * deg
+             << " deg away, more than " << o.max_mounting_deviation * deg << " deg)";
+      }
     }
     res.mountings.push_back(line.str());
   }

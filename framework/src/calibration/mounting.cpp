@@ -45,6 +45,10 @@ Eigen::Vector3d mountingAngles(const Eigen::Matrix3d& r) {
   });
 }
 
+Eigen::Matrix3d mountingFromAngles(const Eigen::Vector3d& ypr) {
+  return nav::dcmFromEuler(nav::EulerAngles{ypr.x(), ypr.y(), ypr.z()}).transpose();
+}
+
 double rotationAngle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   const double c = 0.5 * ((a.transpose() * b).trace() - 1.0);
   return std::acos(std::clamp(c, -1.0, 1.0));

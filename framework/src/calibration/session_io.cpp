@@ -6,7 +6,11 @@
 
 #include "imanav/calibration/session.hpp"
 
+#include <Eigen/LU>
+#include <Eigen/SVD>
+
 #include "imanav/base/config_reader.hpp"
+#include "imanav/calibration/mounting.hpp"
 #include "imanav/io/data_error.hpp"
 #include "imanav/io/dataset.hpp"
 #include "imanav/io/imu_csv.hpp"
@@ -21,6 +25,9 @@ namespace imanav::calibration {
 std::filesystem::path sessionFile(const std::filesystem::path& folder) { return folder / "session.yaml"; }
 
 namespace {
+
+// Largest deviation of R R^T from I for a given rotation matrix (4-decimal entries pass).
+constexpr double kRotationTolerance = 1e-3;
 
 std::string sessionYaml(const CalibrationSession& s) {
   std::ostringstream o;
@@ -39,6 +46,16 @@ std::string sessionYaml(const CalibrationSession& s) {
   if (!s.imu_names.empty()) {
     o << "imu_names: [";
     for (std::size_t k = 0; k < s.imu_names.size(); ++k) o << (k ? ", " : "") << s.imu_names[k];
+    o << "]\n";
+  }
+  bool given = false;
+  for (std::size_t k = 0; k < s.rotation_from_reference.size(); ++k) {
+    if (!s.rotation_from_reference[k]) continue;
+    if (!given) o << "rotation_from_reference:  # R per IMU index, rows = the IMU's axes in the reference axes\n";
+    given = true;
+    const Eigen::Matrix3d& r = *s.rotation_from_reference[k];
+    o << "  " << k << ": [";
+    for (int i = 0; i < 3; ++i) o << (i ? ", " : "") << "[" << r(i, 0) << ", " << r(i, 1) << ", " << r(i, 2) << "]";
     o << "]\n";
   }
   if (!s.segments.empty()) o << "segments:\n";
@@ -95,6 +112,78 @@ DetectionParams readDetection(const ConfigMap& map) {
   if (!(p.min_static > 0.0)) map.failAtKey("min_static", "detection: min_static must be positive", "default 5 s");
   if (!(p.margin >= 0.0)) map.failAtKey("margin", "detection: margin must not be negative", "default 0.5 s");
   return p;
+}
+
+// One IMU's rotation_from_reference: [yaw, pitch, roll] as the calibration
+// YAML writes it ({value: [...], unit: deg}, docs/imu-error-model.md), or R
+// itself as three rows (row i: the IMU's axis i in the reference axes),
+// checked to be a rotation and orthonormalised.
+Eigen::Matrix3d readRotation(const ConfigNode& node, const std::string& who) {
+  const std::string forms =
+      "write [yaw, pitch, roll] as the calibration YAML does ({value: [90, 0, 180], unit: deg}) or R as three rows "
+      "([[0, 1, 0], [1, 0, 0], [0, 0, -1]], row i = the IMU's axis i in the reference axes)";
+  const bool rows = node.isSequence() && !node.items().empty() && node.items()[0]->isSequence();
+  if (!rows) {
+    if (!node.isMap() && !(node.isSequence() && node.items().size() == 3)) {
+      failAt(node, "rotation_from_reference of " + who + ": expected 3 Euler angles or a 3x3 matrix", forms);
+    }
+    const Eigen::Vector3d ypr = configVector3(node, "rad");
+    if (!ypr.allFinite()) failAt(node, "rotation_from_reference of " + who + ": the angles must be finite", forms);
+    return mountingFromAngles(ypr);
+  }
+  if (node.items().size() != 3) {
+    failAt(node, "rotation_from_reference of " + who + ": a matrix needs 3 rows, got " +
+                     std::to_string(node.items().size()), forms);
+  }
+  Eigen::Matrix3d r;
+  for (int i = 0; i < 3; ++i) {
+    const ConfigNode& row = *node.items()[static_cast<std::size_t>(i)];
+    if (!row.isSequence() || row.items().size() != 3) {
+      failAt(row, "rotation_from_reference of " + who + ": every row of the matrix needs 3 numbers", forms);
+    }
+    const std::vector<double> v = configNumberList(row, 3);
+    r.row(i) = Eigen::Vector3d(v[0], v[1], v[2]).transpose();
+  }
+  const double off = (r * r.transpose() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  if (!(off <= kRotationTolerance)) {
+    std::ostringstream o;
+    o << "rotation_from_reference of " << who << " is not a rotation: R R^T differs from the identity by up to " << off
+      << " (tolerance " << kRotationTolerance << ")";
+    failAt(node, o.str(), "the rows must be orthogonal unit vectors (at least 4 decimals, e.g. 0.7071); " + forms);
+  }
+  if (r.determinant() < 0.0) {
+    failAt(node, "rotation_from_reference of " + who + " is a reflection (determinant -1), not a rotation",
+           "one axis has the wrong sign (a left-handed frame): flip the sign of the row of the axis that is mirrored");
+  }
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(r, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  return svd.matrixU() * svd.matrixV().transpose();
+}
+
+// session.yaml `rotation_from_reference:`, a map from IMU (its name as in the
+// messages, imu_names or IMU<k>, or its index) to its rotation.
+std::vector<std::optional<Eigen::Matrix3d>> readRotations(const ConfigMap& root, const CalibrationSession& s,
+                                                          std::int64_t count) {
+  const ConfigMap map = root.map("rotation_from_reference");
+  std::vector<std::optional<Eigen::Matrix3d>> out(static_cast<std::size_t>(count));
+  for (const auto& e : map.node()->entries()) {
+    int k = -1;
+    for (std::int64_t j = 0; j < count && k < 0; ++j) {
+      const std::string name = j < static_cast<std::int64_t>(s.imu_names.size()) ? s.imu_names[j] : "IMU" + std::to_string(j);
+      if (e.key == name || e.key == std::to_string(j)) k = static_cast<int>(j);
+    }
+    if (k < 0) {
+      throw ConfigError(e.key_location, "rotation_from_reference: no IMU '" + e.key + "'",
+                        "use an IMU's name (imu_names, else IMU0..IMU" + std::to_string(count - 1) + ") or its index");
+    }
+    if (out[k]) throw ConfigError(e.key_location, "rotation_from_reference: IMU '" + e.key + "' is given twice");
+    const std::string who = e.key;
+    out[k] = readRotation(*e.value, who);
+    if (k == s.reference_imu && rotationAngle(*out[k], Eigen::Matrix3d::Identity()) > kRotationTolerance) {
+      failAt(*e.value, "rotation_from_reference of " + who + ", the reference IMU, must be the identity",
+             "the rotations are relative to reference_imu: leave it out, or give [0, 0, 0]");
+    }
+  }
+  return out;
 }
 
 // The declared imu_rate against the median sample interval of one IMU file.
@@ -225,7 +314,7 @@ CalibrationSession readSession(const std::filesystem::path& folder, const std::f
   const ConfigMap root(ConfigNode::loadFile(file), "calibration session");
   root.rejectUnknownKeys({"format", "version", "solid", "imu_count", "imu_rate", "gravity", "latitude", "height",
                           "accel_range", "gyro_range", "face_normal_std", "reference_imu", "imu_names", "segments",
-                          "detection", "imu_csv"});
+                          "detection", "imu_csv", "rotation_from_reference"});
   if (root.has("format") && root.text("format") != kSessionFormatName) {
     root.failAtKey("format", std::string("format must be ") + kSessionFormatName);
   }
@@ -285,6 +374,7 @@ CalibrationSession readSession(const std::filesystem::path& folder, const std::f
       }
     }
   }
+  if (root.has("rotation_from_reference")) s.rotation_from_reference = readRotations(root, s, count);
   if (root.has("detection")) s.detection = readDetection(root.map("detection"));
   s.imu = readImu(root, files, folder, s.imu_rate_hz);
   return s;

@@ -27,6 +27,9 @@ Eigen::Matrix3d nearestAxisPermutation(const Eigen::Matrix3d& r);
 // (-pi, pi] and without -0, as io::loadImuArrayCalibration reads them back.
 Eigen::Vector3d mountingAngles(const Eigen::Matrix3d& r);
 
+// The inverse of mountingAngles: R from [yaw, pitch, roll] [rad].
+Eigen::Matrix3d mountingFromAngles(const Eigen::Vector3d& yaw_pitch_roll);
+
 // Rotation angle of a^T b [rad].
 double rotationAngle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b);
 

@@ -1,9 +1,11 @@
 #pragma once
 // A calibration session (format: docs/calibration.md): a folder with the
-// raw IMU files imu_0.csv ... imu_{N-1}.csv of the imanav dataset format and
-// session.yaml labelling the static positions and the rotations between them.
+// raw IMU files imu_0.csv ... imu_{N-1}.csv of the imanav dataset format (or
+// user CSV files) and session.yaml: rate, place, reference IMU, optionally the
+// static positions and rotations between them and the IMUs' coarse rotations.
 #include <Eigen/Core>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,6 +51,11 @@ struct CalibrationSession {
   double normal_std = 1e-3;   // accuracy of the face normals [rad]
   int reference_imu = 0;
   std::vector<std::string> imu_names;
+  // Per IMU, the coarse rotation R = R_(i)^(j) of eq. (1) (reference axes ->
+  // IMU axes) given in session.yaml (`rotation_from_reference:`); empty or
+  // nullopt: found from the static data (mounting.hpp). The calibrator checks
+  // a given one against the data.
+  std::vector<std::optional<Eigen::Matrix3d>> rotation_from_reference;
   std::vector<SessionSegment> segments;               // in time order; empty = found by the tool
   DetectionParams detection;
   std::vector<std::vector<nav::ImuMeasurement>> imu;  // raw samples, imu[k] from imu_k.csv
