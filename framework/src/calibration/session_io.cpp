@@ -167,16 +167,19 @@ std::vector<std::optional<Eigen::Matrix3d>> readRotations(const ConfigMap& root,
   std::vector<std::optional<Eigen::Matrix3d>> out(static_cast<std::size_t>(count));
   for (const auto& e : map.node()->entries()) {
     int k = -1;
+    std::string who;
     for (std::int64_t j = 0; j < count && k < 0; ++j) {
       const std::string name = j < static_cast<std::int64_t>(s.imu_names.size()) ? s.imu_names[j] : "IMU" + std::to_string(j);
-      if (e.key == name || e.key == std::to_string(j)) k = static_cast<int>(j);
+      if (e.key == name || e.key == std::to_string(j)) {
+        k = static_cast<int>(j);
+        who = name;
+      }
     }
     if (k < 0) {
       throw ConfigError(e.key_location, "rotation_from_reference: no IMU '" + e.key + "'",
                         "use an IMU's name (imu_names, else IMU0..IMU" + std::to_string(count - 1) + ") or its index");
     }
     if (out[k]) throw ConfigError(e.key_location, "rotation_from_reference: IMU '" + e.key + "' is given twice");
-    const std::string who = e.key;
     out[k] = readRotation(*e.value, who);
     if (k == s.reference_imu && rotationAngle(*out[k], Eigen::Matrix3d::Identity()) > kRotationTolerance) {
       failAt(*e.value, "rotation_from_reference of " + who + ", the reference IMU, must be the identity",
