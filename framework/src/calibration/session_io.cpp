@@ -6,18 +6,28 @@
 
 #include "imanav/calibration/session.hpp"
 
+#include <Eigen/LU>
+#include <Eigen/SVD>
+
 #include "imanav/base/config_reader.hpp"
+#include "imanav/calibration/mounting.hpp"
 #include "imanav/io/data_error.hpp"
 #include "imanav/io/dataset.hpp"
+#include "imanav/io/imu_csv.hpp"
 #include "imanav/io/text_table.hpp"
 #include "imanav/nav/earth.hpp"
 #include <algorithm>
+#include <optional>
+#include <set>
 
 namespace imanav::calibration {
 
 std::filesystem::path sessionFile(const std::filesystem::path& folder) { return folder / "session.yaml"; }
 
 namespace {
+
+// Largest deviation of R R^T from I for a given rotation matrix (4-decimal entries pass).
+constexpr double kRotationTolerance = 1e-3;
 
 std::string sessionYaml(const CalibrationSession& s) {
   std::ostringstream o;
@@ -36,6 +46,16 @@ std::string sessionYaml(const CalibrationSession& s) {
   if (!s.imu_names.empty()) {
     o << "imu_names: [";
     for (std::size_t k = 0; k < s.imu_names.size(); ++k) o << (k ? ", " : "") << s.imu_names[k];
+    o << "]\n";
+  }
+  bool given = false;
+  for (std::size_t k = 0; k < s.rotation_from_reference.size(); ++k) {
+    if (!s.rotation_from_reference[k]) continue;
+    if (!given) o << "rotation_from_reference:  # R per IMU index, rows = the IMU's axes in the reference axes\n";
+    given = true;
+    const Eigen::Matrix3d& r = *s.rotation_from_reference[k];
+    o << "  " << k << ": [";
+    for (int i = 0; i < 3; ++i) o << (i ? ", " : "") << "[" << r(i, 0) << ", " << r(i, 1) << ", " << r(i, 2) << "]";
     o << "]\n";
   }
   if (!s.segments.empty()) o << "segments:\n";
@@ -94,6 +114,81 @@ DetectionParams readDetection(const ConfigMap& map) {
   return p;
 }
 
+// One IMU's rotation_from_reference: [yaw, pitch, roll] as the calibration
+// YAML writes it ({value: [...], unit: deg}, docs/imu-error-model.md), or R
+// itself as three rows (row i: the IMU's axis i in the reference axes),
+// checked to be a rotation and orthonormalised.
+Eigen::Matrix3d readRotation(const ConfigNode& node, const std::string& who) {
+  const std::string forms =
+      "write [yaw, pitch, roll] as the calibration YAML does ({value: [90, 0, 180], unit: deg}) or R as three rows "
+      "([[0, 1, 0], [1, 0, 0], [0, 0, -1]], row i = the IMU's axis i in the reference axes)";
+  const bool rows = node.isSequence() && !node.items().empty() && node.items()[0]->isSequence();
+  if (!rows) {
+    if (!node.isMap() && !(node.isSequence() && node.items().size() == 3)) {
+      failAt(node, "rotation_from_reference of " + who + ": expected 3 Euler angles or a 3x3 matrix", forms);
+    }
+    const Eigen::Vector3d ypr = configVector3(node, "rad");
+    if (!ypr.allFinite()) failAt(node, "rotation_from_reference of " + who + ": the angles must be finite", forms);
+    return mountingFromAngles(ypr);
+  }
+  if (node.items().size() != 3) {
+    failAt(node, "rotation_from_reference of " + who + ": a matrix needs 3 rows, got " +
+                     std::to_string(node.items().size()), forms);
+  }
+  Eigen::Matrix3d r;
+  for (int i = 0; i < 3; ++i) {
+    const ConfigNode& row = *node.items()[static_cast<std::size_t>(i)];
+    if (!row.isSequence() || row.items().size() != 3) {
+      failAt(row, "rotation_from_reference of " + who + ": every row of the matrix needs 3 numbers", forms);
+    }
+    const std::vector<double> v = configNumberList(row, 3);
+    r.row(i) = Eigen::Vector3d(v[0], v[1], v[2]).transpose();
+  }
+  const double off = (r * r.transpose() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  if (!(off <= kRotationTolerance)) {
+    std::ostringstream o;
+    o << "rotation_from_reference of " << who << " is not a rotation: R R^T differs from the identity by up to " << off
+      << " (tolerance " << kRotationTolerance << ")";
+    failAt(node, o.str(), "the rows must be orthogonal unit vectors (at least 4 decimals, e.g. 0.7071); " + forms);
+  }
+  if (r.determinant() < 0.0) {
+    failAt(node, "rotation_from_reference of " + who + " is a reflection (determinant -1), not a rotation",
+           "one axis has the wrong sign (a left-handed frame): flip the sign of the row of the axis that is mirrored");
+  }
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(r, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  return svd.matrixU() * svd.matrixV().transpose();
+}
+
+// session.yaml `rotation_from_reference:`, a map from IMU (its name as in the
+// messages, imu_names or IMU<k>, or its index) to its rotation.
+std::vector<std::optional<Eigen::Matrix3d>> readRotations(const ConfigMap& root, const CalibrationSession& s,
+                                                          std::int64_t count) {
+  const ConfigMap map = root.map("rotation_from_reference");
+  std::vector<std::optional<Eigen::Matrix3d>> out(static_cast<std::size_t>(count));
+  for (const auto& e : map.node()->entries()) {
+    int k = -1;
+    std::string who;
+    for (std::int64_t j = 0; j < count && k < 0; ++j) {
+      const std::string name = j < static_cast<std::int64_t>(s.imu_names.size()) ? s.imu_names[j] : "IMU" + std::to_string(j);
+      if (e.key == name || e.key == std::to_string(j)) {
+        k = static_cast<int>(j);
+        who = name;
+      }
+    }
+    if (k < 0) {
+      throw ConfigError(e.key_location, "rotation_from_reference: no IMU '" + e.key + "'",
+                        "use an IMU's name (imu_names, else IMU0..IMU" + std::to_string(count - 1) + ") or its index");
+    }
+    if (out[k]) throw ConfigError(e.key_location, "rotation_from_reference: IMU '" + e.key + "' is given twice");
+    out[k] = readRotation(*e.value, who);
+    if (k == s.reference_imu && rotationAngle(*out[k], Eigen::Matrix3d::Identity()) > kRotationTolerance) {
+      failAt(*e.value, "rotation_from_reference of " + who + ", the reference IMU, must be the identity",
+             "the rotations are relative to reference_imu: leave it out, or give [0, 0, 0]");
+    }
+  }
+  return out;
+}
+
 // The declared imu_rate against the median sample interval of one IMU file.
 void checkRate(const ConfigMap& root, double declared, const std::vector<nav::ImuMeasurement>& v, const std::string& file) {
   if (v.size() < 3) return;
@@ -108,6 +203,92 @@ void checkRate(const ConfigMap& root, double declared, const std::vector<nav::Im
       << std::setprecision(6) << measured << " Hz)";
     root.failAtKey("imu_rate", o.str(), "declare the rate the sensor really samples at");
   }
+}
+
+// Where the IMU samples come from: imu_k.csv of the imanav dataset format in
+// the session folder (imu_count and imu_rate from session.yaml, else from
+// meta.yaml), or the user CSV files of an io::ImuCsvOptions YAML (`imu_csv:`).
+struct ImuFiles {
+  std::int64_t count = 0;
+  double rate = 0.0;
+  std::vector<io::ImuCsvOptions> csv;  // empty: dataset files
+  std::string csv_yaml;
+};
+
+ImuFiles imuFiles(const ConfigMap& root, const std::filesystem::path& folder, const std::filesystem::path& yaml_dir) {
+  ImuFiles f;
+  std::optional<io::DatasetMeta> meta;
+  if (root.has("imu_csv")) {
+    const std::filesystem::path rel = root.text("imu_csv");
+    f.csv_yaml = (rel.is_absolute() ? rel : yaml_dir / rel).string();
+    if (!std::filesystem::is_regular_file(f.csv_yaml)) {
+      root.failAtKey("imu_csv", "imu_csv: no file " + f.csv_yaml,
+                     "the IMU CSV options YAML (docs/data-formats.md, \"IMU CSV\"), relative to session.yaml");
+    }
+    f.csv = io::loadImuCsvOptions(f.csv_yaml);
+    std::set<int> indices;
+    for (const auto& o : f.csv) {
+      for (const auto& imu : o.imus) {
+        if (!indices.insert(imu.imu_index).second) {
+          root.failAtKey("imu_csv", "IMU index " + std::to_string(imu.imu_index) + " appears twice in " + f.csv_yaml,
+                         "give every IMU its own index 0..N-1");
+        }
+      }
+    }
+    f.count = indices.empty() ? 0 : *indices.rbegin() + 1;
+    if (indices.empty() || static_cast<std::size_t>(f.count) != indices.size()) {
+      root.failAtKey("imu_csv", "the IMU indices of " + f.csv_yaml + " are not 0..N-1", "number the IMUs 0, 1, ... without gaps");
+    }
+  } else if (std::filesystem::is_regular_file(io::datasetMetaFile(folder))) {
+    meta = io::readDatasetMeta(io::datasetMetaFile(folder));
+    f.count = meta->imu_count;
+  }
+  if (root.has("imu_count")) {
+    const std::int64_t given = root.integer("imu_count");
+    if (given < 1 || given > 4096) root.failAtKey("imu_count", "imu_count must be between 1 and 4096");
+    if (f.count > 0 && given != f.count) {
+      root.failAtKey("imu_count", "imu_count " + std::to_string(given) + " but " +
+                                      (f.csv.empty() ? io::datasetMetaFile(folder).string() : f.csv_yaml) + " has " +
+                                      std::to_string(f.count) + " IMUs", "leave imu_count out: it is taken from there");
+    }
+    f.count = given;
+  } else if (f.count < 1) {
+    root.fail(nullptr, "calibration session: imu_count is missing",
+              "give imu_count, or the folder's meta.yaml (imanav dataset) or imu_csv: (user CSV options) tells it");
+  }
+  if (root.has("imu_rate")) {
+    f.rate = root.quantity("imu_rate", "Hz");
+    if (!(f.rate > 0.0)) root.failAtKey("imu_rate", "imu_rate must be positive");
+  } else if (meta && meta->imu_rate_hz > 0.0) {
+    f.rate = meta->imu_rate_hz;
+  } else {
+    root.fail(nullptr, "calibration session: imu_rate is missing", "give the IMU sample rate, e.g. imu_rate: 100 Hz");
+  }
+  return f;
+}
+
+std::vector<std::vector<nav::ImuMeasurement>> readImu(const ConfigMap& root, const ImuFiles& f,
+                                                      const std::filesystem::path& folder, double rate) {
+  std::vector<std::vector<nav::ImuMeasurement>> imu(f.count);
+  if (f.csv.empty()) {
+    io::ValidationOptions v = io::ValidationOptions::forImu();
+    v.nominal_interval_s = 1.0 / rate;
+    for (int k = 0; k < static_cast<int>(f.count); ++k) {
+      io::DatasetImuFileReader reader(io::datasetImuFile(folder, k), k, v);
+      imu[k] = io::readAll(reader);
+      checkRate(root, rate, imu[k], io::datasetImuFile(folder, k).string());
+    }
+    return imu;
+  }
+  std::vector<std::string> file(f.count);
+  for (io::ImuCsvOptions o : f.csv) {
+    if (o.validation.nominal_interval_s <= 0.0) o.validation.nominal_interval_s = 1.0 / rate;
+    for (const auto& c : o.imus) file[c.imu_index] = o.file.string();
+    io::ImuCsvReader reader(std::move(o));
+    while (const auto m = reader.next()) imu[m->imu_index].push_back(*m);
+  }
+  for (std::size_t k = 0; k < imu.size(); ++k) checkRate(root, rate, imu[k], file[k]);
+  return imu;
 }
 
 }  // namespace
@@ -127,15 +308,16 @@ void writeSession(const std::filesystem::path& folder, const CalibrationSession&
   if (!out) throw io::DataError(sessionFile(folder).string(), 0, 0, "cannot write the session file");
 }
 
-CalibrationSession readSession(const std::filesystem::path& folder) {
-  const std::string file = sessionFile(folder).string();
+CalibrationSession readSession(const std::filesystem::path& folder, const std::filesystem::path& session_file) {
+  const std::string file = (session_file.empty() ? sessionFile(folder) : session_file).string();
   if (!std::filesystem::is_regular_file(file)) {
-    throw io::DataError(file, 0, 0, "no session.yaml", "label the static and rotation segments, see docs/calibration.md");
+    throw io::DataError(file, 0, 0, "no session file",
+                        "write session.yaml (rate, gravity or latitude, reference IMU), see docs/calibration.md");
   }
   const ConfigMap root(ConfigNode::loadFile(file), "calibration session");
   root.rejectUnknownKeys({"format", "version", "solid", "imu_count", "imu_rate", "gravity", "latitude", "height",
                           "accel_range", "gyro_range", "face_normal_std", "reference_imu", "imu_names", "segments",
-                          "detection"});
+                          "detection", "imu_csv", "rotation_from_reference"});
   if (root.has("format") && root.text("format") != kSessionFormatName) {
     root.failAtKey("format", std::string("format must be ") + kSessionFormatName);
   }
@@ -145,10 +327,9 @@ CalibrationSession readSession(const std::filesystem::path& folder) {
   }
   CalibrationSession s;
   s.solid = root.text("solid", "unknown");
-  const std::int64_t count = root.integer("imu_count");
-  if (count < 1 || count > 4096) root.failAtKey("imu_count", "imu_count must be between 1 and 4096");
-  s.imu_rate_hz = root.quantity("imu_rate", "Hz");
-  if (!(s.imu_rate_hz > 0.0)) root.failAtKey("imu_rate", "imu_rate must be positive");
+  const ImuFiles files = imuFiles(root, folder, std::filesystem::path(file).parent_path());
+  const std::int64_t count = files.count;
+  s.imu_rate_hz = files.rate;
   if (root.has("latitude")) {
     s.has_latitude = true;
     s.latitude = root.quantity("latitude", "rad");
@@ -196,14 +377,9 @@ CalibrationSession readSession(const std::filesystem::path& folder) {
       }
     }
   }
+  if (root.has("rotation_from_reference")) s.rotation_from_reference = readRotations(root, s, count);
   if (root.has("detection")) s.detection = readDetection(root.map("detection"));
-  io::ValidationOptions v = io::ValidationOptions::forImu();
-  v.nominal_interval_s = 1.0 / s.imu_rate_hz;
-  for (int k = 0; k < static_cast<int>(count); ++k) {
-    io::DatasetImuFileReader reader(io::datasetImuFile(folder, k), k, v);
-    s.imu.push_back(io::readAll(reader));
-    checkRate(root, s.imu_rate_hz, s.imu.back(), io::datasetImuFile(folder, k).string());
-  }
+  s.imu = readImu(root, files, folder, s.imu_rate_hz);
   return s;
 }
 

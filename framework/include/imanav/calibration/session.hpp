@@ -1,9 +1,11 @@
 #pragma once
 // A calibration session (format: docs/calibration.md): a folder with the
-// raw IMU files imu_0.csv ... imu_{N-1}.csv of the imanav dataset format and
-// session.yaml labelling the static positions and the rotations between them.
+// raw IMU files imu_0.csv ... imu_{N-1}.csv of the imanav dataset format (or
+// user CSV files) and session.yaml: rate, place, reference IMU, optionally the
+// static positions and rotations between them and the IMUs' coarse rotations.
 #include <Eigen/Core>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,6 +51,11 @@ struct CalibrationSession {
   double normal_std = 1e-3;   // accuracy of the face normals [rad]
   int reference_imu = 0;
   std::vector<std::string> imu_names;
+  // Per IMU, the coarse rotation R = R_(i)^(j) of eq. (1) (reference axes ->
+  // IMU axes) given in session.yaml (`rotation_from_reference:`); empty or
+  // nullopt: found from the static data (mounting.hpp). The calibrator checks
+  // a given one against the data.
+  std::vector<std::optional<Eigen::Matrix3d>> rotation_from_reference;
   std::vector<SessionSegment> segments;               // in time order; empty = found by the tool
   DetectionParams detection;
   std::vector<std::vector<nav::ImuMeasurement>> imu;  // raw samples, imu[k] from imu_k.csv
@@ -60,8 +67,12 @@ std::filesystem::path sessionFile(const std::filesystem::path& folder);
 // imu_k.csv, empty gnss.csv and truth.csv). Throws io::DataError.
 void writeSession(const std::filesystem::path& folder, const CalibrationSession& session);
 
-// Reads session.yaml and imu_k.csv; throws imanav::ConfigError (YAML, with
-// file:line:column) or io::DataError (CSV).
-CalibrationSession readSession(const std::filesystem::path& folder);
+// Reads the session file (default folder/session.yaml) and the IMU samples:
+// imu_k.csv of the imanav dataset format in the folder (imu_count and
+// imu_rate may then come from its meta.yaml: a plain dataset folder), or the
+// user CSV files named by the io::ImuCsvOptions YAML of `imu_csv:` (units and
+// axes declared there, docs/data-formats.md). Throws imanav::ConfigError
+// (YAML, with file:line:column) or io::DataError (CSV).
+CalibrationSession readSession(const std::filesystem::path& folder, const std::filesystem::path& session_file = {});
 
 }  // namespace imanav::calibration
