@@ -7,8 +7,8 @@
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 export BUILD_DIR=${BUILD_DIR:-$root/build}
-"$root/tools/setup.sh"
+# Only the command and the plugins it loads at run time, not the test suite.
+"$root/tools/setup.sh" imanav imanav_builtin_plugins
 out=${OUT_DIR:-$root/out/paper}
-"$BUILD_DIR/bin/imanav" run "$root/configs/paper/compare.yaml" --out "$out" --log-level warn "$@"
-/usr/bin/python3 "$root/tools/plot_run.py" "$out"
+"$BUILD_DIR/bin/imanav" run "$root/configs/paper/compare.yaml" --out "$out" --log-level warn --plots "$@"
 echo "imanav: Table 2 above; summary.json, per-pipeline CSVs, error series and plots/ in $out"

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages imanav needs (only those missing), then
 # configures and builds. Used by run-main.sh and run-tests.sh.
+#   tools/setup.sh [TARGET...]   builds only these CMake targets (default: all)
 #   BUILD_DIR  build folder (default: build)     BUILD_TYPE  (default: Release)
 #   JOBS       parallel build jobs (default: number of cores)
 set -euo pipefail
@@ -38,5 +39,7 @@ else
 fi
 
 cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE="$build_type" >/dev/null
-cmake --build "$build_dir" -j "$jobs"
-echo "imanav setup: built in $build_dir"
+targets=()
+if (($#)); then targets=(--target "$@"); fi
+cmake --build "$build_dir" -j "$jobs" "${targets[@]}"
+echo "imanav setup: built ${*:-everything} in $build_dir"

@@ -15,4 +15,5 @@ listing=$(IMANAV_PLUGIN_PATH="$work/build/plugins" "$work/prefix/bin/imanav" plu
 echo "$listing" | grep -q "^example_speed_monitor (fusion, v1.0.0)" || { echo "example plugin not listed"; echo "$listing"; exit 1; }
 echo "$listing" | grep -q "^ukf (filter" || { echo "installed imanav does not find its built-in plugins"; exit 1; }
 echo "$listing" | grep -q "param limit : double \[m/s\] = 30" || { echo "example plugin parameters missing"; exit 1; }
+test -x "$work/prefix/share/imanav/tools/plot_run.py" || { echo "imanav plot: plot_run.py not installed"; exit 1; }
 echo "out-of-tree plugin: built against $work/prefix and loaded"

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "commands.hpp"
+#include "run_plots.hpp"
 #include "imanav/deploy/dds_transport.hpp"
 #include "imanav/runtime/deployment.hpp"
 #include "imanav/runtime/executor.hpp"
@@ -31,6 +32,7 @@ struct RunArgs {
   std::string process;  // --process: run only this part of a split graph, over DDS
   int runs = 1;
   bool print_table = true;
+  bool plots = false;  // --plots: RUN_DIR/plots/*.png after the run
 };
 
 // --process NAME must be one of the graph's processes (node `process:` keys, "main" by default).
@@ -108,6 +110,11 @@ int runGraph(const RunArgs& a) {
     const auto summary = std::filesystem::path(out_dir) / "summary.json";
     if (std::filesystem::exists(summary)) std::cout << formatTable2(readRunSummary(summary.string()));
   }
+  if (a.plots && !stats.interrupted) {
+    // The run's outputs are complete; missing plots only warn.
+    const PlotOutcome plots = writePlots(out_dir);
+    if (!plots.ok) log->warn("plots not written: {}", plots.problem);
+  }
   return stats.interrupted ? 130 : kExitOk;
 }
 
@@ -146,12 +153,16 @@ void addRunCommand(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("run", "Run a pipeline");
   auto a = std::make_shared<RunArgs>();
   cmd->add_option("graph", a->file, "Pipeline YAML file")->required();
-  cmd->add_option("--out", a->out, "Directory for the run's outputs (created)");
+  auto* out = cmd->add_option("--out", a->out, "Directory for the run's outputs (created)");
   cmd->add_option("--set", a->sets, "Override a value: dotted.path=value (repeatable)");
   cmd->add_option("--log-level", a->log_level, "trace, debug, info, warn, error, critical or off");
   cmd->add_option("--executor", a->executor, "deterministic (default) or threaded");
   cmd->add_option("--process", a->process,
                   "Run only the nodes of this process of a split graph; links to the others over DDS (imanav launch)");
+  cmd->add_flag("--plots", a->plots,
+               "Then draw the run's plots into OUT/plots (as `imanav plot`; needs Python 3 with matplotlib, "
+               "a warning without)")
+      ->needs(out);
   cmd->add_option("--runs", a->runs, "Run N times with vars.seed = 1..N and average summary.json")->check(CLI::Range(1, 1000));
   cmd->callback([&action, a] { action = [a] { return a->runs > 1 ? runSeeds(*a) : runGraph(*a); }; });
 }
