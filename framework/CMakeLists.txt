@@ -30,6 +30,11 @@ imanav_library(base base PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
 imanav_library(nav nav PUBLIC imanav_base Eigen3::Eigen)
 # Estimators: plain C++ on Eigen, independent of the navigation code.
 imanav_library(filters filters PUBLIC imanav_base Eigen3::Eigen)
+# GCC 12 warns falsely (-Warray-bounds) in Eigen's AVX copy of a fixed
+# 3-vector into a measurement vector of run-time size (at most 9) in
+# SigmaPointFilter::updateSized<N, 3>: that 4-double packet path runs only
+# for sizes >= 4, which GCC cannot see. A warning flag: the code is the same.
+set_source_files_properties(src/filters/sigma_point_filter.cpp PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)
 # File formats (docs/data-formats.md): the dataset, CSV, KF-GINS and RTKLIB
 # files, and the navigation models' YAML files (read by the base's YAML reader).
 imanav_library(io io PUBLIC imanav_nav imanav_base Eigen3::Eigen PRIVATE yaml-cpp)

@@ -75,7 +75,10 @@ void PipelineMetrics::countGnss(Timestamp t, std::uint32_t flags) {
 }
 
 std::string PipelineMetrics::json() const {
-  return "{" + channel("attitude", stats_.attitude) + ", " + channel("velocity", stats_.velocity) + ", " +
+  // Starts from a string, not "{" + std::string&&: GCC 12 warns falsely
+  // (-Wrestrict, GCC bug 105329) inside the inlined insert of that operator+.
+  std::string out = "{";
+  return out + channel("attitude", stats_.attitude) + ", " + channel("velocity", stats_.velocity) + ", " +
          channel("position", stats_.position) + ", " + channel("horizontal", stats_.horizontal) +
          ", \"samples\": " + std::to_string(stats_.position.count) + ", \"unmatched\": " + std::to_string(unmatched_) +
          ", \"degraded\": " + std::to_string(degraded_) + ", \"gnss_aided\": " + std::to_string(gnss_aided_) +

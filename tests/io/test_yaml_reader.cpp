@@ -72,7 +72,10 @@ TEST_CASE("yaml reader: hostile documents are refused with a located error, not 
   std::string bomb = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
   for (int level = 1; level < 9; ++level) {
     const std::string prev = "*a" + std::to_string(level - 1);
-    bomb += "a" + std::to_string(level) + ": &a" + std::to_string(level) + " [";
+    // Appended, not "a" + std::string&&: GCC 12 warns falsely (-Wrestrict, GCC bug 105329).
+    std::string name = "a";
+    name += std::to_string(level);
+    bomb.append(name).append(": &").append(name).append(" [");
     for (int k = 0; k < 10; ++k) bomb += (k ? ", " : "") + prev;
     bomb += "]\n";
   }

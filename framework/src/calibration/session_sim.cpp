@@ -130,7 +130,7 @@ SimulatedSession simulateSession(const SessionSimConfig& cfg) {
   for (std::size_t p = 0; p < up.size(); ++p) {
     const Timestamp t0 = static_cast<Timestamp>(p) * cycle;
     s.segments.push_back({SegmentKind::kStatic, t0, t0 + dwell, static_cast<int>(p), true, up[p]});
-    if (p + 1 < up.size()) s.segments.push_back({SegmentKind::kRotation, t0 + dwell, t0 + cycle, -1, false, {}});
+    if (p + 1 < up.size()) s.segments.push_back({SegmentKind::kRotation, t0 + dwell, t0 + cycle, -1, false, Eigen::Vector3d::Zero()});
   }
 
   // Error-free interval means: gyro exact, accel and earth rate by Simpson (4 panels).

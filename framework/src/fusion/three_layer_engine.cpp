@@ -42,9 +42,9 @@ ThreeLayerEngine::ThreeLayerEngine(ThreeLayerConfig config)
       array_(config_.compensationLayer()),
       joint_(config_.jointLayer(), config_.joint_filter()),
       sample_(static_cast<std::size_t>(n_)),
-      nav_(static_cast<std::size_t>(n_)),
       sensor_states_(config_.joint.sensors.states != SensorStates::kNone),
-      last_raw_(static_cast<std::size_t>(n_)) {
+      last_raw_(static_cast<std::size_t>(n_)),
+      nav_(static_cast<std::size_t>(n_)) {
   for (const nav::ImuDeterministicErrors& e : config_.calibration) calibrators_.emplace_back(e);
   if (config_.alignment) aligner_.emplace(*config_.alignment);
 }

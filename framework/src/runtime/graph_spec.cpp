@@ -15,7 +15,11 @@ namespace imanav {
 namespace fs = std::filesystem;
 
 std::string Endpoint::str() const {
-  return node + "." + port + (index >= 0 ? "[" + std::to_string(index) + "]" : "");
+  std::string s = node + "." + port;
+  // Appended, not "[" + std::string&&: GCC 12 warns falsely (-Wrestrict,
+  // GCC bug 105329) inside the inlined insert of that operator+.
+  if (index >= 0) s.append("[").append(std::to_string(index)).append("]");
+  return s;
 }
 
 namespace {

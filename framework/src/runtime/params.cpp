@@ -63,8 +63,11 @@ std::string formatParamValue(const ParamValue& v) {
 
 std::string ParamSpec::rangeText() const {
   if (!min && !max) return {};
-  std::string out = "[" + (min ? number(*min) : std::string("-inf")) + ", " +
-                    (max ? number(*max) : std::string("inf")) + "]";
+  // Appended, not "[" + std::string&&: GCC 12 warns falsely (-Wrestrict,
+  // GCC bug 105329) inside the inlined insert of that operator+.
+  std::string out = "[";
+  out.append(min ? number(*min) : std::string("-inf")).append(", ");
+  out.append(max ? number(*max) : std::string("inf")).append("]");
   if (!unit.empty()) out += " " + unit;
   return out;
 }
