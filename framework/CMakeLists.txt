@@ -62,25 +62,55 @@ imanav_library(calibration calibration PUBLIC imanav_nav Eigen3::Eigen PRIVATE i
 find_package(CycloneDDS 0.10 REQUIRED)
 find_program(IMANAV_IDLC idlc REQUIRED)
 enable_language(C)
-set(imanav_idl_dir ${CMAKE_CURRENT_SOURCE_DIR}/idl)
+
+# imanav_idlc(OUT_VAR IDL_ROOT OUT_ROOT FILES...): runs idlc on each IDL file
+# (below IDL_ROOT, includes resolved from IDL_ROOT) into the same relative
+# folder below OUT_ROOT; OUT_VAR gets the generated C sources. Every file
+# depends on all of FILES (they include each other). The generated code is
+# compiled without warnings: it is idlc's, not ours.
+function(imanav_idlc out_var idl_root out_root)
+  set(sources)
+  foreach(idl ${ARGN})
+    file(RELATIVE_PATH rel ${idl_root} ${idl})
+    get_filename_component(rel_dir ${rel} DIRECTORY)
+    get_filename_component(stem ${idl} NAME_WE)
+    set(out_dir ${out_root}/${rel_dir})
+    file(MAKE_DIRECTORY ${out_dir})
+    add_custom_command(
+      OUTPUT ${out_dir}/${stem}.c ${out_dir}/${stem}.h
+      COMMAND ${IMANAV_IDLC} -x final -I ${idl_root} -o ${out_dir} ${idl}
+      DEPENDS ${ARGN}
+      COMMENT "idlc ${rel}"
+      VERBATIM)
+    list(APPEND sources ${out_dir}/${stem}.c)
+  endforeach()
+  set_source_files_properties(${sources} PROPERTIES COMPILE_OPTIONS -w)
+  set(${out_var} ${sources} PARENT_SCOPE)
+endfunction()
+
 set(imanav_idl_out ${CMAKE_CURRENT_BINARY_DIR}/idl)
-file(MAKE_DIRECTORY ${imanav_idl_out})
-file(GLOB imanav_idl_files CONFIGURE_DEPENDS ${imanav_idl_dir}/*.idl)
-set(imanav_idl_sources)
-foreach(idl ${imanav_idl_files})
-  get_filename_component(stem ${idl} NAME_WE)
-  add_custom_command(
-    OUTPUT ${imanav_idl_out}/${stem}.c ${imanav_idl_out}/${stem}.h
-    COMMAND ${IMANAV_IDLC} -I ${imanav_idl_dir} -o ${imanav_idl_out} ${idl}
-    DEPENDS ${imanav_idl_files}
-    COMMENT "idlc ${stem}.idl"
-    VERBATIM)
-  list(APPEND imanav_idl_sources ${imanav_idl_out}/${stem}.c)
-endforeach()
+file(GLOB imanav_idl_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/idl/*.idl)
+imanav_idlc(imanav_idl_sources ${CMAKE_CURRENT_SOURCE_DIR}/idl ${imanav_idl_out} ${imanav_idl_files})
 imanav_library(dds dds PUBLIC imanav_core PRIVATE CycloneDDS::ddsc)
 target_sources(imanav_dds PRIVATE ${imanav_idl_sources})
 target_include_directories(imanav_dds PRIVATE ${imanav_idl_out})
-set_source_files_properties(${imanav_idl_sources} PROPERTIES COMPILE_OPTIONS -w)
+
+# ROS 2 message types (docs/ros2.md): idl/ros2/<package>/msg/<Type>_.idl laid
+# out as ROS 2's rosidl_generator_dds_idl writes them (DDS type names
+# <package>::msg::dds_::<Type>_), compiled like the types above. Their C
+# structs are the API (a ROS 2 node on Cyclone DDS writes them directly), so
+# Cyclone DDS and the generated headers are public here.
+set(imanav_ros2_idl_root ${CMAKE_CURRENT_SOURCE_DIR}/idl/ros2)
+set(imanav_ros2_idl_out ${CMAKE_CURRENT_BINARY_DIR}/idl_ros2)
+file(GLOB_RECURSE imanav_ros2_idl_files CONFIGURE_DEPENDS ${imanav_ros2_idl_root}/*.idl)
+imanav_idlc(imanav_ros2_idl_sources ${imanav_ros2_idl_root} ${imanav_ros2_idl_out} ${imanav_ros2_idl_files})
+imanav_library(ros2 ros2 PUBLIC imanav_dds CycloneDDS::ddsc)
+target_sources(imanav_ros2 PRIVATE ${imanav_ros2_idl_sources})
+target_include_directories(imanav_ros2 PUBLIC
+  $<BUILD_INTERFACE:${imanav_ros2_idl_out}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/imanav/ros2_idl>)
+install(DIRECTORY ${imanav_ros2_idl_out}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/imanav/ros2_idl
+        FILES_MATCHING PATTERN "*.h")
 
 # Split graphs over Cyclone DDS (docs/distributed.md): the runtime's
 # Transport on imanav_dds streams.

@@ -79,6 +79,8 @@ if(TARGET test_layers)
 endif()
 
 imanav_add_test_area(dds LIBS imanav::dds imanav::core)
+# ROS 2 on the wire (docs/ros2.md): message layouts, names, QoS; tests "ros2: ...".
+imanav_add_test_area(ros2 LIBS imanav::ros2 imanav::dds)
 if(TARGET test_dds)
   # A second process for the multi-process tests, and the latency benchmark.
   add_executable(dds_echo dds/helpers/dds_echo.cpp)

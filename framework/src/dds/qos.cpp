@@ -14,6 +14,15 @@ QosSpec QosSpec::realtime(int depth) {
   return q;
 }
 
+QosSpec QosSpec::ros2SensorData() { return realtime(5); }
+
+QosSpec QosSpec::ros2Default() {
+  QosSpec q;
+  q.history = History::KeepLast;
+  q.depth = 10;
+  return q;
+}
+
 std::string_view reliabilityName(Reliability r) {
   return r == Reliability::Reliable ? "reliable" : "best_effort";
 }

@@ -35,6 +35,11 @@ struct QosSpec {
 
   static QosSpec replay();
   static QosSpec realtime(int depth = 1);
+  // ROS 2's profiles (rmw_qos_profile_sensor_data, rmw_qos_profile_default;
+  // docs/ros2.md): best_effort, keep_last 5, volatile for sensor streams;
+  // reliable, keep_last 10, volatile otherwise.
+  static QosSpec ros2SensorData();
+  static QosSpec ros2Default();
 
   // "reliable, keep_last 4, volatile, deadline 0.02 s, liveliness lease 1 s"
   std::string describe() const;
