@@ -1,4 +1,4 @@
-#include "native_qos.hpp"
+#include "imanav/dds/native_qos.hpp"
 
 #include <cmath>
 #include <new>

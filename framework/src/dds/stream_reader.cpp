@@ -12,8 +12,8 @@
 
 #include "event_ring.hpp"
 #include "imanav/dds/sample_codec.hpp"
-#include "native_qos.hpp"
-#include "retcode.hpp"
+#include "imanav/dds/native_qos.hpp"
+#include "imanav/dds/retcode.hpp"
 #include "topic_entity.hpp"
 #include "writer_table.hpp"
 

@@ -6,8 +6,8 @@
 #include <dds/dds.h>
 
 #include "imanav/dds/writer_id.hpp"
-#include "native_qos.hpp"
-#include "retcode.hpp"
+#include "imanav/dds/native_qos.hpp"
+#include "imanav/dds/retcode.hpp"
 #include "topic_entity.hpp"
 
 namespace imanav::dds {

@@ -1,6 +1,8 @@
 #pragma once
 // A QosSpec as Cyclone DDS QoS (the same for writers and readers), and the
-// names of the policies Cyclone reports in conflicts.
+// names of the policies Cyclone reports in conflicts. Includes Cyclone DDS's
+// headers, which imanav::dds keeps private: for code that writes Cyclone
+// entities itself (the ROS 2 plugins, through imanav::ros2).
 #include <cstdint>
 #include <string_view>
 

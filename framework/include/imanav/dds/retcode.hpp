@@ -1,5 +1,6 @@
 #pragma once
-// Turning Cyclone DDS return codes into DdsError.
+// Turning Cyclone DDS return codes into DdsError (includes Cyclone DDS's
+// headers, as native_qos.hpp).
 #include <string>
 #include <string_view>
 
