@@ -81,6 +81,9 @@ endif()
 imanav_add_test_area(dds LIBS imanav::dds imanav::core)
 # ROS 2 on the wire (docs/ros2.md): message layouts, names, QoS; tests "ros2: ...".
 imanav_add_test_area(ros2 LIBS imanav::ros2 imanav::dds)
+if(TARGET test_ros2)
+  add_dependencies(test_ros2 imanav imanav_builtin_plugins)
+endif()
 if(TARGET test_dds)
   # A second process for the multi-process tests, and the latency benchmark.
   add_executable(dds_echo dds/helpers/dds_echo.cpp)
