@@ -1,7 +1,9 @@
 // Sink plugin `ros2_publisher` (docs/ros2.md): one producer's navigation
 // solutions as ROS 2 topics over Cyclone DDS, without ROS: nav_msgs/Odometry
 // (pose in the ENU plane of the first solution, twist in the FLU body) and
-// sensor_msgs/NavSatFix, stamped with the data's time. The domain is
+// sensor_msgs/NavSatFix, and the fusion decisions reported on `health` (IMU
+// excluded, GNSS fix gated) as diagnostic_msgs/DiagnosticArray, all stamped
+// with the data's time. The domain is
 // $IMANAV_DDS_DOMAIN (0 by default) with imanav's DDS configuration
 // ($IMANAV_DDS_CONFIG, default configs/dds/loopback.xml).
 #include <chrono>
@@ -16,6 +18,7 @@
 #include "imanav/dds/native_qos.hpp"
 #include "imanav/dds/retcode.hpp"
 #include "imanav/dds/ros2_names.hpp"
+#include "imanav/ros2/diagnostics.hpp"
 #include "imanav/ros2/nav_messages.hpp"
 #include "imanav/runtime/plugin.hpp"
 
@@ -63,7 +66,10 @@ class Ros2Publisher final : public imanav::Node {
     child_frame_id_ = p.text("child_frame_id");
     wait_s_ = p.real("wait_for_subscribers");
     qos_ = p.text("qos") == "sensor_data" ? dds::QosSpec::ros2SensorData() : dds::QosSpec::ros2Default();
-    for (const char* key : {"odometry_topic", "fix_topic"}) {
+    nav_port_ = ctx.inputPort("nav");
+    health_port_ = ctx.inputPort("health");
+    diagnostics_ = ctx.inputConnections("health") > 0;
+    for (const char* key : {"odometry_topic", "fix_topic", "diagnostics_topic"}) {
       try {
         dds::ros2TopicName(p.text(key));
       } catch (const std::invalid_argument& e) {
@@ -73,12 +79,14 @@ class Ros2Publisher final : public imanav::Node {
     }
     odometry_topic_ = p.text("odometry_topic");
     fix_topic_ = p.text("fix_topic");
+    diagnostics_topic_ = p.text("diagnostics_topic");
   }
 
   void start() override {
     domain_.emplace(dds::Domain::idFromEnvironment(0));
     odometry_.emplace(domain_->participant(), nav_msgs_msg_dds__Odometry__desc, odometry_topic_, qos_);
     fix_.emplace(domain_->participant(), sensor_msgs_msg_dds__NavSatFix__desc, fix_topic_, qos_);
+    if (diagnostics_) openDiagnostics();
     odom_msg_ = {};
     odom_msg_.header_.frame_id_ = frame_id_.data();
     odom_msg_.child_frame_id_ = child_frame_id_.data();
@@ -91,6 +99,12 @@ class Ros2Publisher final : public imanav::Node {
   }
 
   void process(const imanav::Input& in, imanav::Output&) override {
+    if (in.port == health_port_) {
+      if (!diagnostics_writer_) openDiagnostics();  // connected, though configure() was not told
+      diagnostics_writer_->write(&diagnostics_msg_.set(in.as<imanav::HealthStatus>()));
+      ++reported_;
+      return;
+    }
     const auto& n = in.as<imanav::NavSolution>();
     if (!producer_.empty() && n.producer.view() != producer_) return;
     if (owner_.empty()) {
@@ -116,21 +130,28 @@ class Ros2Publisher final : public imanav::Node {
       dds_wait_for_acks(odometry_->writer, DDS_SECS(5));
       dds_wait_for_acks(fix_->writer, DDS_SECS(5));
     }
-    log_->info("{} solutions published", published_);
+    if (diagnostics_writer_) dds_wait_for_acks(diagnostics_writer_->writer, DDS_SECS(5));
+    log_->info("{} solutions published, {} decisions as diagnostics", published_, reported_);
   }
 
   void stop() override {
+    diagnostics_writer_.reset();
     fix_.reset();
     odometry_.reset();
     domain_.reset();  // deletes the participant and every entity of it
   }
 
  private:
+  void openDiagnostics() {
+    diagnostics_writer_.emplace(domain_->participant(), diagnostic_msgs_msg_dds__DiagnosticArray__desc,
+                                diagnostics_topic_, dds::QosSpec::ros2Default());
+  }
+
   void waitForSubscribers() {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait_s_);
-    while (odometry_->matched() == 0 || fix_->matched() == 0) {
+    while (odometry_->matched() == 0 || fix_->matched() == 0 || (diagnostics_writer_ && diagnostics_writer_->matched() == 0)) {
       if (std::chrono::steady_clock::now() >= deadline) {
-        log_->warn("no subscriber on {} and {} after {} s: publishing anyway", odometry_topic_, fix_topic_, wait_s_);
+        log_->warn("not every topic has a subscriber after {} s: publishing anyway", wait_s_);
         return;
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -144,28 +165,37 @@ class Ros2Publisher final : public imanav::Node {
   std::string child_frame_id_;
   std::string odometry_topic_;
   std::string fix_topic_;
+  std::string diagnostics_topic_;
+  int nav_port_ = 0;
+  int health_port_ = 1;
+  bool diagnostics_ = false;
   double wait_s_ = 0;
   dds::QosSpec qos_;
   std::shared_ptr<spdlog::logger> log_;
   std::optional<dds::Domain> domain_;
   std::optional<Ros2Writer> odometry_;
   std::optional<Ros2Writer> fix_;
+  std::optional<Ros2Writer> diagnostics_writer_;
   std::optional<imanav::nav::LocalFrame> map_;
   nav_msgs_msg_dds__Odometry_ odom_msg_{};
   sensor_msgs_msg_dds__NavSatFix_ fix_msg_{};
+  imanav::ros2::DiagnosticsMessage diagnostics_msg_;
   std::uint64_t published_ = 0;
+  std::uint64_t reported_ = 0;
 };
 
 imanav::PluginDescriptor describe() {
   imanav::PluginDescriptor d;
   d.name = "ros2_publisher";
   d.kind = imanav::PluginKind::Sink;
-  d.version = "0.1.0";
-  d.summary = "Publishes one producer's solutions as ROS 2 nav_msgs/Odometry and sensor_msgs/NavSatFix over DDS (docs/ros2.md)";
+  d.version = "0.2.0";
+  d.summary = "Publishes one producer's solutions as ROS 2 nav_msgs/Odometry and sensor_msgs/NavSatFix, and decisions as diagnostics, over DDS (docs/ros2.md)";
   auto& s = d.params;
   s.text("producer").def(std::string()).help("publish only this producer's solutions; empty: the first producer seen (one only)");
   s.text("odometry_topic").def(std::string("/imanav/odometry")).help("ROS 2 topic of the nav_msgs/Odometry (DDS topic rt/...)");
   s.text("fix_topic").def(std::string("/imanav/fix")).help("ROS 2 topic of the sensor_msgs/NavSatFix (DDS topic rt/...)");
+  s.text("diagnostics_topic").def(std::string("/diagnostics"))
+      .help("ROS 2 topic of the diagnostic_msgs/DiagnosticArray of the decisions on `health` (default QoS); only with health connected");
   s.text("frame_id").def(std::string("map"))
       .help("Odometry header.frame_id: the ENU plane at the first solution (REP-105 map)");
   s.text("child_frame_id").def(std::string("base_link"))
@@ -173,8 +203,10 @@ imanav::PluginDescriptor describe() {
   s.text("qos").def(std::string("default")).oneOf({"default", "sensor_data"})
       .help("ROS 2 QoS profile: default (reliable, keep_last 10, volatile) or sensor_data (best_effort, keep_last 5)");
   s.real("wait_for_subscribers").si("s").def(0.0).in(0, 600)
-      .help("before the first solution, wait up to this long for a subscriber on both topics (volatile: late ones miss samples); 0: no wait");
-  d.ports = {imanav::PortSpec::inputs("nav", imanav::MessageType::Nav, "solutions (of one producer, or filtered by producer)")};
+      .help("before the first message, wait up to this long for a subscriber on every topic published (volatile: late ones miss samples); 0: no wait");
+  d.ports = {imanav::PortSpec::inputs("nav", imanav::MessageType::Nav, "solutions (of one producer, or filtered by producer)"),
+             imanav::PortSpec::inputs("health", imanav::MessageType::Health,
+                                      "fusion decisions (IMU excluded, fix gated) published as diagnostics", false)};
   d.create_node = [] { return std::make_unique<Ros2Publisher>(); };
   return d;
 }

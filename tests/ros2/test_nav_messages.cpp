@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "imanav/nav/earth.hpp"
+#include "imanav/ros2/diagnostics.hpp"
 #include "imanav/ros2/nav_messages.hpp"
 
 using namespace imanav;
@@ -134,4 +135,37 @@ TEST_CASE("a solution without attitude has an unknown orientation", "[ros2][nav]
   CHECK(orientationOf(m).angularDistance(Eigen::Quaterniond::Identity()) == 0.0);
   CHECK(m.pose_.covariance_[21] == ros2::kUnknownVariance);
   CHECK(m.pose_.covariance_[35] == ros2::kUnknownVariance);
+}
+
+TEST_CASE("a fusion decision as a diagnostic_msgs status", "[ros2][diagnostics]") {
+  ros2::DiagnosticsMessage diag;
+  HealthStatus h;
+  h.header.t = 7'250'000'000;
+  h.node = ProducerName("compensation");
+  h.level = HealthLevel::Degraded;
+  h.imus_used = 4;
+  h.imus_configured = 5;
+  h.text = decltype(h.text)("IMU 3 excluded: innovation above the gate");
+  const auto& m = diag.set(h);
+  CHECK(m.header_.stamp_.sec_ == 7);
+  CHECK(m.header_.stamp_.nanosec_ == 250'000'000u);
+  REQUIRE(m.status_._length == 1);
+  const auto& s = m.status_._buffer[0];
+  CHECK(s.level_ == diagnostic_msgs_msg_dds__DiagnosticStatus_Constants_WARN_);
+  CHECK(std::string(s.name_) == "imanav/compensation");
+  CHECK(std::string(s.message_) == "IMU 3 excluded: innovation above the gate");
+  REQUIRE(s.values_._length == 2);
+  CHECK(std::string(s.values_._buffer[0].key_) == "imus_used");
+  CHECK(std::string(s.values_._buffer[0].value_) == "4");
+  CHECK(std::string(s.values_._buffer[1].value_) == "5");
+
+  h.level = HealthLevel::Fault;
+  h.node = ProducerName("joint");
+  h.imus_used = 1234567890;
+  const auto& again = diag.set(h);
+  CHECK(again.status_._buffer[0].level_ == diagnostic_msgs_msg_dds__DiagnosticStatus_Constants_ERROR_);
+  CHECK(std::string(again.status_._buffer[0].name_) == "imanav/joint");
+  CHECK(std::string(again.status_._buffer[0].values_._buffer[0].value_) == "1234567890");
+  h.level = HealthLevel::Ok;
+  CHECK(diag.set(h).status_._buffer[0].level_ == diagnostic_msgs_msg_dds__DiagnosticStatus_Constants_OK_);
 }

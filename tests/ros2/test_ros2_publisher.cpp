@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "dds/dds_test_support.hpp"
+#include "diagnostic_msgs/msg/DiagnosticArray_.h"
 #include "imanav/dds/native_qos.hpp"
 #include "imanav/dds/retcode.hpp"
 #include "imanav/dds/ros2_names.hpp"
@@ -164,5 +165,77 @@ TEST_CASE("ros2_publisher: a ROS 2 subscriber receives every solution, equal to 
   CHECK(worst_v < 1e-9);     // m/s
   CHECK(worst_q < 1e-9);     // rad
   CHECK(worst_deg < 1e-12);  // deg
+  fs::remove_all(work);
+}
+
+TEST_CASE("ros2_publisher: an excluded IMU reaches a ROS 2 subscriber as a diagnostic", "[ros2][publisher]") {
+  // sim_ima's fault injection: a 0.5 deg/s gyro bias step on IMU 3 at 4 s;
+  // the engine excludes it and reports the decision on `health`.
+  const std::uint32_t domain_id = dds::test::testDomainId();
+  const std::string ns = "/imanav_test_diag_" + std::to_string(::getpid());
+  const fs::path work = fs::path(IMANAV_BINARY_DIR) / ("ros2-diagnostics-" + std::to_string(::getpid()));
+  fs::remove_all(work);
+  fs::create_directories(work);
+  const fs::path graph = work / "graph.yaml";
+  std::ofstream(graph) << "include: " << IMANAV_SOURCE_DIR << "/configs/paper/three_layer_engine.yaml\n"
+                       << "nodes:\n  ros2:\n    plugin: ros2_publisher\n    params:\n"
+                       << "      wait_for_subscribers: 30 s\n"
+                       << "      odometry_topic: " << ns << "/odometry\n      fix_topic: " << ns << "/fix\n"
+                       << "      diagnostics_topic: " << ns << "/diagnostics\n"
+                       << "connections:\n  - three_layer.nav -> ros2.nav\n  - three_layer.health -> ros2.health\n";
+
+  dds::Domain domain(domain_id, dds::test::kLoopbackConfig);
+  const dds::NativeQos qos(dds::QosSpec::replay());
+  const dds_entity_t p = domain.participant();
+  std::vector<dds_entity_t> readers;
+  const std::pair<const dds_topic_descriptor_t*, std::string> topics[] = {
+      {&nav_msgs_msg_dds__Odometry__desc, ns + "/odometry"},
+      {&sensor_msgs_msg_dds__NavSatFix__desc, ns + "/fix"},
+      {&diagnostic_msgs_msg_dds__DiagnosticArray__desc, ns + "/diagnostics"}};
+  for (const auto& [desc, name] : topics) {
+    const dds_entity_t topic =
+        dds::checkDds(dds_create_topic(p, desc, dds::ros2TopicName(name).c_str(), qos.get(), nullptr), name);
+    readers.push_back(dds::checkDds(dds_create_reader(p, topic, qos.get(), nullptr), name));
+  }
+
+  ::setenv("IMANAV_DDS_DOMAIN", std::to_string(domain_id).c_str(), 1);
+  ::setenv("IMANAV_DDS_CONFIG", dds::test::kLoopbackConfig.c_str(), 1);
+  dds::test::ChildProcess run({IMANAV_BINARY_DIR "/bin/imanav", "run", graph.string(), "--out", (work / "out").string(),
+                               "--log-level", "error", "--set", "nodes.sim.params.duration=8", "--set",
+                               "nodes.sim.params.fault_imu=3", "--set", "nodes.sim.params.fault_time=4", "--set",
+                               "nodes.sim.params.fault_gyro_bias=[0.00872665, 0, 0]"});
+  REQUIRE(run.started());
+  struct Diag {
+    Timestamp t;
+    int level;
+    std::string name, message, imus_used;
+  };
+  std::vector<Diag> diags;
+  std::vector<int> ignored;
+  std::optional<int> rc;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!rc && std::chrono::steady_clock::now() < deadline) {
+    rc = run.wait(std::chrono::milliseconds(20));
+    takeAll<diagnostic_msgs_msg_dds__DiagnosticArray_>(readers[2], diags, [](const diagnostic_msgs_msg_dds__DiagnosticArray_& m) {
+      REQUIRE(m.status_._length == 1);
+      const auto& s = m.status_._buffer[0];
+      REQUIRE(s.values_._length == 2);
+      return Diag{stampOf(m.header_.stamp_), s.level_, s.name_, s.message_, s.values_._buffer[0].value_};
+    });
+    takeAll<nav_msgs_msg_dds__Odometry_>(readers[0], ignored, [](const auto&) { return 0; });  // not checked here
+    takeAll<sensor_msgs_msg_dds__NavSatFix_>(readers[1], ignored, [](const auto&) { return 0; });
+  }
+  REQUIRE(rc == 0);
+  REQUIRE(!diags.empty());
+  std::printf("ros2_publisher: %zu diagnostics, the first at %.3f s: [%d] %s: %s\n", diags.size(),
+              toSeconds(diags.front().t), diags.front().level, diags.front().name.c_str(),
+              diags.front().message.c_str());
+  const Diag& first = diags.front();
+  CHECK(first.t >= fromSeconds(4.0));
+  CHECK(first.t < fromSeconds(5.0));
+  CHECK(first.name == "imanav/three_layer");
+  CHECK(first.level >= 1);  // WARN or ERROR
+  CHECK(first.imus_used == "4");
+  CHECK_FALSE(first.message.empty());
   fs::remove_all(work);
 }
