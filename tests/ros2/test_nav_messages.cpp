@@ -63,7 +63,7 @@ TEST_CASE("a vehicle heading north is yaw +90 deg in ROS, its velocity forward-l
   CHECK(std::abs(m.pose_.pose_.position_.z_) < 1e-9);
 }
 
-TEST_CASE("a vehicle heading east is ROS's identity orientation; the position is ENU from the map origin",
+TEST_CASE("a vehicle heading east is ROS's identity orientation and is placed in ENU from the map origin",
           "[ros2][nav]") {
   // Body y (forward) to ENU x (east): -90 deg about Up.
   NavSolution n = solution(-kPi / 2);
