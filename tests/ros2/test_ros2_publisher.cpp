@@ -121,9 +121,20 @@ TEST_CASE("ros2_publisher: a ROS 2 subscriber receives every solution, equal to 
   std::vector<Odom> odom;
   std::vector<Fix> fix;
   std::optional<int> rc;
+  std::vector<Row> rows;
+  // Until the run has ended and every solution of its CSV has arrived: a
+  // sample acknowledged to the writer may still be on its way into the
+  // reader's history when the run exits.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (!rc && std::chrono::steady_clock::now() < deadline) {
-    rc = run.wait(std::chrono::milliseconds(20));
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (!rc) {
+      rc = run.wait(std::chrono::milliseconds(20));
+      if (rc) rows = readCsv(work / "out" / "calibrated_0.csv");
+    } else if (odom.size() >= rows.size() && fix.size() >= rows.size()) {
+      break;
+    } else {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
     takeAll<nav_msgs_msg_dds__Odometry_>(odom_reader, odom, [](const nav_msgs_msg_dds__Odometry_& m) {
       const auto& pp = m.pose_.pose_.position_;
       const auto& q = m.pose_.pose_.orientation_;
@@ -136,8 +147,6 @@ TEST_CASE("ros2_publisher: a ROS 2 subscriber receives every solution, equal to 
     });
   }
   REQUIRE(rc == 0);
-
-  const std::vector<Row> rows = readCsv(work / "out" / "calibrated_0.csv");
   REQUIRE(rows.size() >= 100);
   REQUIRE(odom.size() == rows.size());
   REQUIRE(fix.size() == rows.size());
@@ -213,9 +222,12 @@ TEST_CASE("ros2_publisher: an excluded IMU reaches a ROS 2 subscriber as a diagn
   std::vector<Diag> diags;
   std::vector<int> ignored;
   std::optional<int> rc;
+  // Until the run has ended and a diagnostic has arrived (it may still be
+  // on its way into the reader's history when the run exits), or 120 s.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (!rc && std::chrono::steady_clock::now() < deadline) {
-    rc = run.wait(std::chrono::milliseconds(20));
+  while ((!rc || diags.empty()) && std::chrono::steady_clock::now() < deadline) {
+    if (!rc) rc = run.wait(std::chrono::milliseconds(20));
+    else std::this_thread::sleep_for(std::chrono::milliseconds(20));
     takeAll<diagnostic_msgs_msg_dds__DiagnosticArray_>(readers[2], diags, [](const diagnostic_msgs_msg_dds__DiagnosticArray_& m) {
       REQUIRE(m.status_._length == 1);
       const auto& s = m.status_._buffer[0];
