@@ -9,6 +9,7 @@
 #include <set>
 
 #include "commands.hpp"
+#include "run_plots.hpp"
 #include "imanav/deploy/dds_transport.hpp"
 #include "imanav/runtime/deployment.hpp"
 #include "imanav/runtime/executor.hpp"
@@ -35,6 +36,7 @@ struct RunArgs {
   std::string seeds;  // --seeds A-B: a shard of a sweep
   int jobs = 1;       // --jobs J: seeds in J processes at once
   bool print_table = true;
+  bool plots = false;  // --plots: RUN_DIR/plots/*.png after the run
 };
 
 // --process NAME must be one of the graph's processes (node `process:` keys, "main" by default).
@@ -112,6 +114,11 @@ int runGraph(const RunArgs& a) {
     const auto summary = std::filesystem::path(out_dir) / "summary.json";
     if (std::filesystem::exists(summary)) std::cout << formatTable2(readRunSummary(summary.string()));
   }
+  if (a.plots && !stats.interrupted) {
+    // The run's outputs are complete; missing plots only warn.
+    const PlotOutcome plots = writePlots(out_dir);
+    if (!plots.ok) log->warn("plots not written: {}", plots.problem);
+  }
   return stats.interrupted ? 130 : kExitOk;
 }
 
@@ -134,6 +141,7 @@ SeedCommand seedCommand(const RunArgs& a, int k) {
   for (const auto& s : one.sets) c.args.insert(c.args.end(), {"--set", s});
   if (!one.log_level.empty()) c.args.insert(c.args.end(), {"--log-level", one.log_level});
   if (!one.executor.empty()) c.args.insert(c.args.end(), {"--executor", one.executor});
+  if (one.plots) c.args.push_back("--plots");
   return c;
 }
 
@@ -185,12 +193,16 @@ void addRunCommand(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("run", "Run a pipeline");
   auto a = std::make_shared<RunArgs>();
   cmd->add_option("graph", a->file, "Pipeline YAML file")->required();
-  cmd->add_option("--out", a->out, "Directory for the run's outputs (created)");
+  auto* out = cmd->add_option("--out", a->out, "Directory for the run's outputs (created)");
   cmd->add_option("--set", a->sets, "Override a value: dotted.path=value (repeatable)");
   cmd->add_option("--log-level", a->log_level, "trace, debug, info, warn, error, critical or off");
   cmd->add_option("--executor", a->executor, "deterministic (default) or threaded");
   cmd->add_option("--process", a->process,
                   "Run only the nodes of this process of a split graph; links to the others over DDS (imanav launch)");
+  cmd->add_flag("--plots", a->plots,
+               "Then draw the run's plots into OUT/plots (as `imanav plot`; needs Python 3 with matplotlib, "
+               "a warning without)")
+      ->needs(out);
   auto* runs = cmd->add_option("--runs", a->runs, "Run N times with vars.seed = 1..N into DIR/run_K and average them in summary.json")
                    ->check(CLI::Range(1, 1000));
   cmd->add_option("--seeds", a->seeds,
