@@ -74,7 +74,7 @@ add_test(NAME calibration_cli
 
 imanav_add_test_area(sources LIBS imanav::core imanav::io)
 if(TARGET test_sources)
-  add_dependencies(test_sources imanav sim_ima csv_replay dataset_writer strapdown nav_writer)
+  add_dependencies(test_sources imanav imanav_builtin_plugins)
   target_compile_definitions(test_sources PRIVATE IMANAV_BUILTIN_PLUGIN_DIR="${IMANAV_PLUGIN_OUTPUT_DIR}")
 endif()
 

@@ -32,7 +32,7 @@ nodes:
   local_{i+1}:
     plugin: local_filter
     count: "${imus - 1}"
-    params: {calibration: "builtin:calibration/paper-table1.yaml", imu_index: "{i+1}"}
+    params: {calibration: "builtin:calibration/paper-table1.yaml", imu_index: "{i+1}", error_states: navigation}
   reference:
     plugin: reference_selector
     params: {imu_count: "${imus}"}
@@ -41,7 +41,7 @@ nodes:
     params: {imu_count: "${imus}", switch_reference: true}
   three_layer:
     plugin: joint_filter
-    params: {calibration: "builtin:calibration/paper-table1.yaml", imu_count: "${imus}", mode: closed_loop, gnss_gate_after_fixes: 0, gnss_gate_inflation: measured_states}
+    params: {calibration: "builtin:calibration/paper-table1.yaml", imu_count: "${imus}", mode: closed_loop, gnss_gate_after_fixes: 0, gnss_gate_inflation: measured_states, error_states: navigation, covariance_interval: 0}
   # Open-loop mechanizations and layer 1 (three_layer_faithful.yaml, ima_uncompensated.yaml).
   ol_ins_{i}:
     plugin: strapdown
@@ -50,7 +50,7 @@ nodes:
   ol_local_{i+1}:
     plugin: local_filter
     count: "${imus - 1}"
-    params: {calibration: "builtin:calibration/paper-table1.yaml", imu_index: "{i+1}"}
+    params: {calibration: "builtin:calibration/paper-table1.yaml", imu_index: "{i+1}", error_states: navigation}
   ima_uncompensated:
     plugin: ima_compensation
     # Open loop like the faithful reading: no fault detection (see there).
@@ -60,7 +60,7 @@ nodes:
     params: {imu_count: "${imus}", eq22: as_printed, offset: hold, fault_detection: false}
   three_layer_faithful:
     plugin: joint_filter
-    params: {calibration: "builtin:calibration/paper-table1.yaml", imu_count: "${imus}", mode: faithful}
+    params: {calibration: "builtin:calibration/paper-table1.yaml", imu_count: "${imus}", mode: faithful, error_states: navigation, covariance_interval: 0}
 connections:
   - sim.gnss -> gps_only.gnss
   - sim.truth -> single_imu_gps.init

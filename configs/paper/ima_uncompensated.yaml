@@ -10,7 +10,7 @@ nodes:
   ol_local_{i+1}:
     plugin: local_filter
     count: "${imus - 1}"
-    params: {calibration: "builtin:calibration/paper-table1.yaml", imu_index: "{i+1}"}
+    params: {calibration: "builtin:calibration/paper-table1.yaml", imu_index: "{i+1}", error_states: navigation}
   ima_uncompensated:
     plugin: ima_compensation
     # Open loop like the faithful reading: no fault detection (see there).

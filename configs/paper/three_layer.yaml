@@ -24,7 +24,7 @@ nodes:
   local_{i+1}:
     plugin: local_filter
     count: "${imus - 1}"
-    params: {calibration: "builtin:calibration/paper-table1.yaml", imu_index: "{i+1}"}
+    params: {calibration: "builtin:calibration/paper-table1.yaml", imu_index: "{i+1}", error_states: navigation}
   reference:
     plugin: reference_selector
     params: {imu_count: "${imus}"}
@@ -33,7 +33,7 @@ nodes:
     params: {imu_count: "${imus}", switch_reference: true}
   three_layer:
     plugin: joint_filter
-    params: {calibration: "builtin:calibration/paper-table1.yaml", imu_count: "${imus}", mode: closed_loop, gnss_gate_after_fixes: 0, gnss_gate_inflation: measured_states}
+    params: {calibration: "builtin:calibration/paper-table1.yaml", imu_count: "${imus}", mode: closed_loop, gnss_gate_after_fixes: 0, gnss_gate_inflation: measured_states, error_states: navigation, covariance_interval: 0}
 connections:
   - sim.truth -> ins_{i}.init
   - sim.imu[{i}] -> ins_{i}.imu

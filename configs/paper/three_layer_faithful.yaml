@@ -14,13 +14,13 @@ nodes:
   ol_local_{i+1}:
     plugin: local_filter
     count: "${imus - 1}"
-    params: {calibration: "builtin:calibration/paper-table1.yaml", imu_index: "{i+1}"}
+    params: {calibration: "builtin:calibration/paper-table1.yaml", imu_index: "{i+1}", error_states: navigation}
   faithful_ima:
     plugin: ima_compensation
     params: {imu_count: "${imus}", eq22: as_printed, offset: hold, fault_detection: false}
   three_layer_faithful:
     plugin: joint_filter
-    params: {calibration: "builtin:calibration/paper-table1.yaml", imu_count: "${imus}", mode: faithful}
+    params: {calibration: "builtin:calibration/paper-table1.yaml", imu_count: "${imus}", mode: faithful, error_states: navigation, covariance_interval: 0}
 connections:
   - sim.truth -> ol_ins_{i}.init
   - sim.imu[{i}] -> ol_ins_{i}.imu

@@ -69,7 +69,16 @@ class ImaCompensationNode final : public imanav::Node {
 
   void process(const imanav::Input& in, imanav::Output& out) override {
     if (in.port == reset_port_) {
-      layer_->recentre(fn::toState(in.as<imanav::NavSolution>()));  // the closed-loop feedback removed dY
+      const auto& n = in.as<imanav::NavSolution>();
+      if (!primed_ && (n.flags & imanav::kNavInitialState)) {
+        // The array starts at the joint filter's initial state (no truth):
+        // every IMU there, eq. (22) over them, ready for the next fix.
+        for (int i = 0; i < n_; ++i) layer_->setSolution(i, fn::toState(n));
+        layer_->fuse();
+        primed_ = true;
+        return;
+      }
+      layer_->recentre(fn::toState(n));  // the closed-loop feedback removed dY
       return;
     }
     if (in.port == gnss_port_) {

@@ -1,6 +1,10 @@
 // Fusion plugin `strapdown`: free-inertial navigation of one IMU with the
 // nav Strapdown mechanization, optionally calibrating the raw samples with
-// the inverse of the eq. (1) model first.
+// the inverse of the eq. (1) model first. In the layered three-layer graph
+// without truth it starts from the joint filter's first feedback (flag
+// kNavInitialState: the state at the last IMU epoch, which it then primes
+// with, as ThreeLayerEngine does) and removes the array's common sensor
+// correction (`correction`) from every sample.
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -32,6 +36,7 @@ class StrapdownNode final : public imanav::Node {
     log_ = ctx.log;
     init_port_ = ctx.inputPort("init");
     reset_port_ = ctx.inputPort("reset");
+    correction_port_ = ctx.inputPort("correction");
     nav_port_ = ctx.outputPort("nav");
     imu_index_ = static_cast<std::uint32_t>(p.integer("imu_index"));
     if (!p.text("calibration").empty()) {
@@ -45,6 +50,9 @@ class StrapdownNode final : public imanav::Node {
   void start() override {
     sd_ = nav::Strapdown{};
     if (initial_) sd_.initialize(*initial_);
+    held_.reset();
+    correction_ = imanav::fusion::SensorCorrection{};
+    corrected_ = false;
     seq_ = bad_ = before_init_ = resets_ = 0;
     warned_index_ = false;
   }
@@ -58,17 +66,30 @@ class StrapdownNode final : public imanav::Node {
       reset(in.as<imanav::NavSolution>());
       return;
     }
-    const auto& s = in.as<imanav::ImuSample>();
-    if (!sd_.initialized()) {
-      if (before_init_++ == 0) log_->info("IMU samples before the initial state are skipped (first at {:.3f} s)", in.time() * 1e-9);
+    if (in.port == correction_port_) {
+      const auto& e = in.as<imanav::ErrorStateEstimate>();
+      if (e.dim != imanav::nodes::kSensorCorrectionDim) {
+        if (!warned_correction_) log_->warn("sensor correction of {} states ignored (expected 12)", e.dim);
+        warned_correction_ = true;
+        return;
+      }
+      correction_ = imanav::nodes::toCorrection(e);
+      corrected_ = true;
       return;
     }
+    const auto& s = in.as<imanav::ImuSample>();
     if (calibrator_ && s.imu_index != imu_index_ && !warned_index_) {
       warned_index_ = true;
       log_->warn("calibrating IMU {} samples with the errors of IMU {} (imu_index)", s.imu_index, imu_index_);
     }
     nav::ImuMeasurement m = imanav::nodes::toMeasurement(s);
     if (calibrator_) m = calibrator_->apply(m);
+    if (!sd_.initialized()) {
+      if (before_init_++ == 0) log_->info("IMU samples before the initial state are skipped (first at {:.3f} s)", in.time() * 1e-9);
+      held_ = m;  // primes the mechanization if a feedback starts it at this epoch
+      return;
+    }
+    if (corrected_) m = correction_.apply(m);
     const nav::StrapdownStatus st = sd_.update(m);
     if (st != nav::StrapdownStatus::kUpdated && st != nav::StrapdownStatus::kPrimed) {
       badSample(m.t, st);
@@ -88,7 +109,7 @@ class StrapdownNode final : public imanav::Node {
     if (!sd_.initialized()) {
       throw std::runtime_error("strapdown '" + id_ + "' was never initialised (" + std::to_string(before_init_) +
                                " IMU samples skipped): connect its `init` input (e.g. sim.truth -> " + id_ +
-                               ".init) or set initial_llh_deg");
+                               ".init), start it from a joint filter's feedback (`reset`) or set initial_llh_deg");
     }
     if (bad_ > 0) log_->warn("{} bad IMU samples skipped", bad_);
     log_->info("{} solutions, {} resets from `reset`", seq_, resets_);
@@ -142,13 +163,30 @@ class StrapdownNode final : public imanav::Node {
   // Closed loop: the mechanization restarts from the fused solution (the
   // three-layer feedback, docs/paper-mapping.md); it keeps its own time.
   void reset(const imanav::NavSolution& n) {
-    if (!sd_.initialized()) return;
+    if (!sd_.initialized()) {
+      if (n.flags & imanav::kNavInitialState) startFrom(n);
+      return;
+    }
     nav::NavState s = sd_.state();
     s.q_nb = n.q_nb;
     s.vel_enu = n.vel_enu;
     s.llh = n.llh;
     sd_.resetState(s);
     ++resets_;
+  }
+
+  // The array's initial state, valid at the last epoch not after its stamp:
+  // the held sample of that epoch primes the mechanization.
+  void startFrom(const imanav::NavSolution& n) {
+    nav::NavState x = imanav::nodes::toState(n);
+    if (held_ && held_->t <= x.t) x.t = held_->t;
+    sd_.initialize(x);
+    if (held_ && held_->t == x.t) {
+      const nav::StrapdownStatus st = sd_.update(corrected_ ? correction_.apply(*held_) : *held_);
+      if (st != nav::StrapdownStatus::kPrimed) badSample(held_->t, st);
+    }
+    held_.reset();
+    log_->info("started from '{}' (initial state) at {:.3f} s", n.producer.view(), x.t * 1e-9);
   }
 
   void badSample(imanav::Timestamp t, nav::StrapdownStatus st) {
@@ -163,11 +201,14 @@ class StrapdownNode final : public imanav::Node {
   std::string id_;
   imanav::ProducerName producer_;
   std::shared_ptr<spdlog::logger> log_;
-  int init_port_ = 0, reset_port_ = 2, nav_port_ = 0;
+  int init_port_ = 0, reset_port_ = 3, correction_port_ = 2, nav_port_ = 0;
   std::uint32_t imu_index_ = 0;
   std::optional<nav::ImuCalibrator> calibrator_;
   std::optional<nav::NavState> initial_;
   nav::Strapdown sd_;
+  std::optional<nav::ImuMeasurement> held_;  // the last calibrated sample before the initial state
+  imanav::fusion::SensorCorrection correction_;
+  bool corrected_ = false, warned_correction_ = false;
   std::uint64_t seq_ = 0, bad_ = 0, before_init_ = 0, resets_ = 0;
   bool warned_index_ = false;
 };
@@ -189,8 +230,14 @@ imanav::PluginDescriptor describe() {
   d.ports = {
       imanav::PortSpec::input("init", imanav::MessageType::Nav, "first message sets the initial state (e.g. truth)", false),
       imanav::PortSpec::input("imu", imanav::MessageType::Imu, "raw samples of one IMU"),
+      // At equal timestamps the correction comes first: it applies to the
+      // sample a first (initial-state) reset primes with.
+      imanav::PortSpec::feedbackInput("correction", imanav::MessageType::ErrorState,
+                                      "feedback: the array's common sensor correction (12 states), removed from every "
+                                      "later sample"),
       imanav::PortSpec::feedbackInput("reset", imanav::MessageType::Nav,
-                                      "feedback: restart the mechanization from this solution (closed loop)"),
+                                      "feedback: restart the mechanization from this solution (closed loop); one flagged "
+                                      "initial_state starts it"),
       imanav::PortSpec::output("nav", imanav::MessageType::Nav, "solution at every IMU epoch after initialisation"),
   };
   d.create_node = [] { return std::make_unique<StrapdownNode>(); };

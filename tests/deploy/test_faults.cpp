@@ -47,7 +47,17 @@ TEST_CASE("a killed local filter degrades the fusion, and restarted it rejoins",
     victim = pidOf(out, "lf_2");
   }
   REQUIRE(victim > 0);
-  std::this_thread::sleep_for(std::chrono::seconds(4));
+  // Once the fused solution is flowing (200 rows of about 280 bytes), not
+  // after a fixed time: DDS discovery on a loaded machine can take seconds,
+  // and lf_2 must be killed while the array runs, with time left to rejoin.
+  const auto csv_path = out / "three_layer.csv";
+  auto csvBytes = [&] {
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(csv_path, ec);
+    return ec ? std::uintmax_t{0} : size;
+  };
+  for (int k = 0; k < 600 && csvBytes() < 200 * 280; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  REQUIRE(csvBytes() >= 200 * 280);
   REQUIRE(::kill(victim, SIGKILL) == 0);
   // The launcher restarts it; wait for the whole run to end.
   for (int k = 0; k < 1200; ++k) {

@@ -130,7 +130,7 @@ GnssDecision GnssInsFilter::update(const nav::NavState& nominal, const nav::Gnss
                                    const Eigen::Vector3d& w_ib_b) {
   const filters::FilterStatus propagated = completePrediction();
   if (!propagated.ok()) {
-    GnssDecision d = decision(fix, GnssVerdict::kFilterError, "propagation before the update failed: %.80s",
+    GnssDecision d = decision(fix, GnssVerdict::kFilterError, "propagation before the update failed: %.70s",
                               propagated.message());
     d.epoch_t = nominal.t;
     return d;

@@ -26,17 +26,17 @@ const char* ThreeLayerConfig::validate() const {
 }
 
 LocalLayerConfig ThreeLayerConfig::localLayer() const {
-  LocalLayerConfig l{imu_noise, local_bias_window, local};
-  if (joint.sensors.states != SensorStates::kNone && local.sensors.states == SensorStates::kNone) {
-    // With sensor states in layer 3, layer 1 models the IMUs' relative
-    // biases: the difference of two IMUs' (sqrt(2) x one IMU's sigma).
-    SensorStateConfig& r = l.filter.sensors;
-    r = joint.sensors;
-    r.states = SensorStates::kBiases;
-    r.initial_gyro_bias_sigma *= std::sqrt(2.0);
-    r.initial_accel_bias_sigma *= std::sqrt(2.0);
-  }
-  return l;
+  return LocalLayerConfig{imu_noise, local_bias_window, withRelativeBiases(local, joint.sensors)};
+}
+
+LocalFilterConfig withRelativeBiases(LocalFilterConfig local, const SensorStateConfig& joint) {
+  if (joint.states == SensorStates::kNone || local.sensors.states != SensorStates::kNone) return local;
+  SensorStateConfig& r = local.sensors;
+  r = joint;
+  r.states = SensorStates::kBiases;
+  r.initial_gyro_bias_sigma *= std::sqrt(2.0);
+  r.initial_accel_bias_sigma *= std::sqrt(2.0);
+  return local;
 }
 
 CompensationLayerConfig ThreeLayerConfig::compensationLayer() const {

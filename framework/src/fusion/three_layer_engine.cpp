@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdio>
 #include <stdexcept>
+#include <utility>
 
 namespace imanav::fusion {
 namespace {
@@ -51,6 +52,7 @@ ThreeLayerEngine::ThreeLayerEngine(ThreeLayerConfig config)
 
 void ThreeLayerEngine::initialize(const nav::NavState& initial, const std::optional<InitialUncertainty>& sigma) {
   aligner_.reset();
+  align_fix_.reset();
   array_.reset();
   for (int i = 0; i < n_; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
@@ -79,6 +81,9 @@ EngineStatus ThreeLayerEngine::addImu(std::span<const nav::ImuMeasurement> sampl
   const Timestamp t = samples[0].t;
   for (const nav::ImuMeasurement& m : samples)
     if (m.t != t) return EngineStatus::kBadInput;
+  // A fix held for the alignment that falls before this epoch goes first
+  // (it may end the alignment: this epoch is then the first full one).
+  if (!initialized_ && align_fix_ && align_fix_->t < t) alignOn(*std::exchange(align_fix_, std::nullopt));
   if (!initialized_) {  // aligning on the array's mean calibrated sample
     for (int i = 0; i < n_; ++i) {
       const std::size_t k = static_cast<std::size_t>(i);
@@ -88,7 +93,10 @@ EngineStatus ThreeLayerEngine::addImu(std::span<const nav::ImuMeasurement> sampl
     std::array<bool, kMaxImus> all;
     all.fill(true);
     aligner_->addImu(meanSample(sample_.data(), all.data(), n_, 0));
-    return EngineStatus::kNotInitialized;
+    aligned_epoch_ = t;
+    // A fix at this epoch's time comes after its samples.
+    if (align_fix_ && align_fix_->t == t) alignOn(*std::exchange(align_fix_, std::nullopt));
+    return initialized_ ? EngineStatus::kPrimed : EngineStatus::kNotInitialized;
   }
   if (primed_ && t <= t_) return EngineStatus::kBadInput;
   for (int i = 0; i < n_; ++i) {
@@ -168,13 +176,22 @@ void ThreeLayerEngine::fuseAndPredict(double dt) {
 
 GnssDecision ThreeLayerEngine::addGnss(const nav::GnssMeasurement& fix) {
   if (!initialized_ && aligner_) {
-    aligner_->addGnss(fix);
+    // The alignment takes every sample not after the fix: a fix after the
+    // last epoch waits for the next one (addImu), an older held one goes first.
+    if (align_fix_) alignOn(*std::exchange(align_fix_, std::nullopt));
     GnssDecision d;
     d.t = fix.t;
     d.verdict = GnssVerdict::kNotReady;
-    std::snprintf(d.reason.data(), d.reason.size(), "used by the initial alignment");
+    if (!initialized_ && fix.t > aligned_epoch_) {
+      align_fix_ = fix;
+      std::snprintf(d.reason.data(), d.reason.size(), "held for the initial alignment until the next IMU epoch");
+    } else if (!initialized_) {
+      alignOn(fix);
+      std::snprintf(d.reason.data(), d.reason.size(), "used by the initial alignment");
+    } else {
+      std::snprintf(d.reason.data(), d.reason.size(), "after the initial alignment ended at an earlier fix");
+    }
     last_gnss_ = d;
-    if (aligner_->done()) startFromAlignment();
     return d;
   }
   if (!initialized_ || !primed_) {
@@ -203,6 +220,11 @@ GnssDecision ThreeLayerEngine::addGnss(const nav::GnssMeasurement& fix) {
   out_.solution = joint_.output(y_star_ima, out_.ima_fused, t_);  // eqs. (27)-(28)
   if (joint_.recentreDue(t_, true)) feedback(out_.solution);
   return last_gnss_;
+}
+
+void ThreeLayerEngine::alignOn(const nav::GnssMeasurement& fix) {
+  aligner_->addGnss(fix);
+  if (aligner_->done()) startFromAlignment();
 }
 
 void ThreeLayerEngine::startFromAlignment() {

@@ -9,7 +9,7 @@ namespace imanav::nodes {
 void requireInitialized(bool initialized, const char* plugin, const std::string& id) {
   if (!initialized) {
     throw std::runtime_error(std::string(plugin) + " '" + id + "' was never initialised: connect its `init` input (e.g. sim.truth -> " +
-                             id + ".init)");
+                             id + ".init), or start it from a joint filter's feedback (initialization: align or config)");
   }
 }
 

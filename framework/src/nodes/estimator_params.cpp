@@ -6,6 +6,7 @@
 #include <spdlog/fmt/fmt.h>
 
 #include "imanav/base/config_error.hpp"
+#include "imanav/fusion/three_layer_config.hpp"
 
 namespace imanav::nodes {
 
@@ -37,16 +38,46 @@ void declareCommonParams(ParamSchema& s) {
   declareGnssParams(s);
 }
 
-void declareErrorStateParams(ParamSchema& s) {
+namespace {
+
+void declareSensorStateChoice(ParamSchema& s, const char* help) {
   const fusion::SensorStateConfig d;
-  s.text("error_states").def(std::string("biases")).oneOf({"navigation", "biases", "biases_scales"})
-      .help("error state: navigation = the paper's 9 states (biases folded into Q over bias_window), "
-            "biases = 15 (+ gyro and accelerometer Gauss-Markov biases, tau from the noise model), "
-            "biases_scales = 21 (+ scale factors, KF-GINS' state); configs/paper use navigation");
+  s.text("error_states").def(std::string("biases")).oneOf({"navigation", "biases", "biases_scales"}).help(help);
   s.real("initial_gyro_bias_sigma").si("rad/s").def(d.initial_gyro_bias_sigma).in(0, 1.0)
       .help("1 sigma of the gyro bias left after calibration and alignment (e.g. \"100 deg/h\")");
   s.real("initial_accel_bias_sigma").si("m/s^2").def(d.initial_accel_bias_sigma).in(0, 10.0)
       .help("1 sigma of the accelerometer bias (e.g. \"10 mg\", \"25000 mGal\")");
+}
+
+// error_states and the initial bias sigmas.
+fusion::SensorStateConfig sensorStateChoice(const ParamSet& p) {
+  fusion::SensorStateConfig c;
+  const std::string& e = p.text("error_states");
+  c.states = e == "navigation" ? fusion::SensorStates::kNone
+             : e == "biases"   ? fusion::SensorStates::kBiases
+                               : fusion::SensorStates::kBiasesAndScales;
+  c.initial_gyro_bias_sigma = p.real("initial_gyro_bias_sigma");
+  c.initial_accel_bias_sigma = p.real("initial_accel_bias_sigma");
+  return c;
+}
+
+}  // namespace
+
+void declareLayerOneSensorParams(ParamSchema& s) {
+  declareSensorStateChoice(s, "layer 3's error state (the joint filter's error_states, with the same bias sigmas): "
+                              "with sensor states there, layer 1 estimates the IMU's bias relative to the reference "
+                              "(sqrt(2) x these sigmas)");
+}
+
+fusion::LocalFilterConfig layerOneFilter(const ParamSet& p) {
+  return fusion::withRelativeBiases(fusion::LocalFilterConfig{}, sensorStateChoice(p));
+}
+
+void declareErrorStateParams(ParamSchema& s) {
+  const fusion::SensorStateConfig d;
+  declareSensorStateChoice(s, "error state: navigation = the paper's 9 states (biases folded into Q over bias_window), "
+                              "biases = 15 (+ gyro and accelerometer Gauss-Markov biases, tau from the noise model), "
+                              "biases_scales = 21 (+ scale factors, KF-GINS' state); configs/paper use navigation");
   s.real("initial_gyro_scale_sigma").si("1").def(d.initial_gyro_scale_sigma).in(0, 0.5)
       .help("biases_scales: 1 sigma of the gyro scale factors (e.g. \"1000 ppm\")");
   s.real("initial_accel_scale_sigma").si("1").def(d.initial_accel_scale_sigma).in(0, 0.5)
@@ -66,12 +97,10 @@ void declareErrorStateParams(ParamSchema& s) {
 }
 
 void applyErrorStateParams(const ParamSet& p, fusion::GnssInsConfig& g) {
-  const std::string& e = p.text("error_states");
-  g.sensors.states = e == "navigation" ? fusion::SensorStates::kNone
-                     : e == "biases"   ? fusion::SensorStates::kBiases
-                                       : fusion::SensorStates::kBiasesAndScales;
-  g.sensors.initial_gyro_bias_sigma = p.real("initial_gyro_bias_sigma");
-  g.sensors.initial_accel_bias_sigma = p.real("initial_accel_bias_sigma");
+  const fusion::SensorStateConfig choice = sensorStateChoice(p);
+  g.sensors.states = choice.states;
+  g.sensors.initial_gyro_bias_sigma = choice.initial_gyro_bias_sigma;
+  g.sensors.initial_accel_bias_sigma = choice.initial_accel_bias_sigma;
   g.sensors.initial_gyro_scale_sigma = p.real("initial_gyro_scale_sigma");
   g.sensors.initial_accel_scale_sigma = p.real("initial_accel_scale_sigma");
   g.sensors.scale_noise.gyro_sigma = p.real("gyro_scale_sigma");

@@ -63,6 +63,11 @@ struct ThreeLayerConfig {
   JointLayerConfig jointLayer() const;
 };
 
+// Layer 1's filter with sensor states in layer 3 (joint): the IMUs' biases
+// relative to the reference, the difference of two IMUs' (sqrt(2) x one
+// IMU's sigmas); `local` as given without, or if it has its own.
+LocalFilterConfig withRelativeBiases(LocalFilterConfig local, const SensorStateConfig& joint);
+
 ThreeLayerConfig faithfulConfig(const nav::ImuNoiseModel& noise, int imu_count = 5);
 ThreeLayerConfig closedLoopConfig(const nav::ImuNoiseModel& noise, int imu_count = 5);
 

@@ -88,6 +88,7 @@ class ThreeLayerEngine {
   void fuseAndPredict(double dt);
   void finishUpdate(const nav::NavState& y_star_ima, const GnssDecision& d);
   void feedback(const nav::NavState& fused);
+  void alignOn(const nav::GnssMeasurement& fix);
   void startFromAlignment();
 
   ThreeLayerConfig config_;
@@ -103,6 +104,8 @@ class ThreeLayerEngine {
   std::optional<nav::InitialAlignment> aligner_;
   std::optional<nav::AlignmentResult> aligned_;
   std::vector<nav::ImuMeasurement> last_raw_;  // the epoch the alignment ended on, for priming
+  std::optional<nav::GnssMeasurement> align_fix_;  // a fix after the last aligning epoch, until the next one
+  Timestamp aligned_epoch_ = -1;                   // the last epoch given to the alignment
   std::vector<nav::NavState> nav_;           // solutions at this epoch
   LayerOutputs out_;
   GnssDecision last_gnss_;

@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "imanav/fusion/decisions.hpp"
+#include "imanav/fusion/sensor_states.hpp"
 #include "imanav/nav/types.hpp"
 #include "imanav/runtime/messages.hpp"
 
@@ -58,6 +59,32 @@ inline void fillSolution(NavSolution& out, const nav::NavState& x) {
   out.q_nb = x.q_nb;
   out.vel_enu = x.vel_enu;
   out.llh = x.llh;
+}
+
+// The array's common sensor correction (the alignment's gyro bias, then
+// layer 3's sensor states absorbed at every re-centring) as the message the
+// joint filter sends on `correction`: x = [gyro bias rad/s, accel bias
+// m/s^2, gyro scale, accel scale], dim 12. The total, not an increment.
+inline constexpr std::uint32_t kSensorCorrectionDim = 12;
+
+inline ErrorStateEstimate toMessage(const fusion::SensorCorrection& c, Timestamp t, std::uint64_t seq) {
+  ErrorStateEstimate e;
+  e.header = {t, seq};
+  e.dim = kSensorCorrectionDim;
+  e.x.segment<3>(0) = c.gyro_bias;
+  e.x.segment<3>(3) = c.accel_bias;
+  e.x.segment<3>(6) = c.gyro_scale;
+  e.x.segment<3>(9) = c.accel_scale;
+  return e;
+}
+
+inline fusion::SensorCorrection toCorrection(const ErrorStateEstimate& e) {
+  fusion::SensorCorrection c;
+  c.gyro_bias = e.x.segment<3>(0);
+  c.accel_bias = e.x.segment<3>(3);
+  c.gyro_scale = e.x.segment<3>(6);
+  c.accel_scale = e.x.segment<3>(9);
+  return c;
 }
 
 // NavSolution flags for the GNSS decision of the epoch stamped t.

@@ -10,6 +10,7 @@
 #include "imanav/fusion/fault_detector.hpp"
 #include "imanav/fusion/filter_factory.hpp"
 #include "imanav/fusion/gnss_ins_filter.hpp"
+#include "imanav/fusion/local_filter.hpp"
 #include "imanav/fusion/vehicle_constraints.hpp"
 #include "imanav/runtime/node.hpp"
 #include "imanav/runtime/params.hpp"
@@ -28,6 +29,11 @@ void declareCommonParams(ParamSchema& s);
 // the sensor states' initial sigmas and scale-factor sigmas, and the GNSS
 // antenna lever_arm in body_frame (rfu | frd), and covariance_interval.
 void declareErrorStateParams(ParamSchema& s);
+// local_filter in a layered graph whose joint filter has sensor states:
+// error_states and the bias sigmas as the joint filter's; layerOneFilter()
+// the local filter's config from them (fusion::withRelativeBiases).
+void declareLayerOneSensorParams(ParamSchema& s);
+fusion::LocalFilterConfig layerOneFilter(const ParamSet& p);
 // covariance_interval when unset: the covariance propagated at 20 Hz (the
 // outage RMSE of the simulated car drive and of the paper's flight is
 // unchanged to the millimetre against every IMU step; docs/performance.md).

@@ -56,6 +56,8 @@ enum NavFlags : std::uint32_t {
   kNavGnssGateReopened = 1u << 8,  // with kNavGnssAided: the fix re-opened the gate after gated ones, P raised
   kNavGnssBeforeArmed = 1u << 9,   // with kNavGnssAided: NIS above the gate, used as the gate was not armed, P raised
   kNavNoVelocity = 1u << 10,       // the velocity is not known (a reference trajectory without one): not scored
+  kNavInitialState = 1u << 11,     // feedback: the initial state of the array (alignment or config), valid at
+                                   // the last IMU epoch not after its stamp; uninitialised nodes start from it
 };
 
 // A navigation solution: attitude C_b^n, ENU velocity, geodetic position.
