@@ -5,9 +5,13 @@
 
 #include <catch2/catch.hpp>
 
+#include <chrono>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <system_error>
+#include <thread>
 
 #include "test_files.hpp"
 
@@ -26,6 +30,20 @@ inline int runImanav(const std::string& args, const fs::path& log, int seconds =
                           std::to_string(seconds) + " " + imanavBinary() + " " + args + " > " + log.string() + " 2>&1";
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Waits up to 30 s until `csv` holds `rows` rows (of about 280 bytes, as
+// the three-layer solution's) and says whether it does: a fused solution
+// that flows, rather than a fixed time, since DDS discovery on a loaded
+// machine can take seconds.
+inline bool waitForRows(const fs::path& csv, std::uintmax_t rows) {
+  auto bytes = [&] {
+    std::error_code ec;
+    const auto size = fs::file_size(csv, ec);
+    return ec ? std::uintmax_t{0} : size;
+  };
+  for (int k = 0; k < 600 && bytes() < rows * 280; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  return bytes() >= rows * 280;
 }
 
 // Everything under dir/logs, for failure messages.

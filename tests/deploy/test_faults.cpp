@@ -47,17 +47,8 @@ TEST_CASE("a killed local filter degrades the fusion, and restarted it rejoins",
     victim = pidOf(out, "lf_2");
   }
   REQUIRE(victim > 0);
-  // Once the fused solution is flowing (200 rows of about 280 bytes), not
-  // after a fixed time: DDS discovery on a loaded machine can take seconds,
-  // and lf_2 must be killed while the array runs, with time left to rejoin.
-  const auto csv_path = out / "three_layer.csv";
-  auto csvBytes = [&] {
-    std::error_code ec;
-    const auto size = std::filesystem::file_size(csv_path, ec);
-    return ec ? std::uintmax_t{0} : size;
-  };
-  for (int k = 0; k < 600 && csvBytes() < 200 * 280; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  REQUIRE(csvBytes() >= 200 * 280);
+  // While the array runs (200 solutions out), with time left to rejoin.
+  REQUIRE(waitForRows(out / "three_layer.csv", 200));
   REQUIRE(::kill(victim, SIGKILL) == 0);
   // The launcher restarts it; wait for the whole run to end.
   for (int k = 0; k < 1200; ++k) {
@@ -94,17 +85,8 @@ TEST_CASE("Ctrl-C on the launcher stops every process cleanly, files complete", 
   REQUIRE(std::system(cmd.c_str()) == 0);
   const int pid = std::stoi(readFile(dir / "pid"));
   for (int k = 0; k < 200 && pidOf(out, "lf_4") <= 0; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  // Mid-run: once the fused solution is flowing (200 rows of about 280
-  // bytes in the CSV), not after a fixed time, since DDS discovery on a
-  // loaded machine can take seconds.
-  const auto csv_path = out / "three_layer.csv";
-  auto csvBytes = [&] {
-    std::error_code ec;
-    const auto size = std::filesystem::file_size(csv_path, ec);
-    return ec ? std::uintmax_t{0} : size;
-  };
-  for (int k = 0; k < 600 && csvBytes() < 200 * 280; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  REQUIRE(csvBytes() >= 200 * 280);
+  // Mid-run: once 200 solutions are out.
+  REQUIRE(waitForRows(out / "three_layer.csv", 200));
   REQUIRE(::kill(pid, SIGINT) == 0);
   bool ended = false;
   for (int k = 0; k < 600 && !ended; ++k) {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "imanav/runtime/run_summary.hpp"
+#include "car_drive.hpp"
 #include "sources_fixtures.hpp"
 
 using namespace imanav;
@@ -14,35 +15,12 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-constexpr const char* kCarDrive = R"(imu_rate: 100 Hz
-initial: {latitude: 30.5 deg, longitude: 114.3 deg, height: 25 m, yaw: -60 deg, pitch: 1.5 deg, roll: -2 deg}
-segments:
-  - {type: static, duration: 30 s}
-  - {type: accelerate, duration: 10 s, speed_change: 12 m/s}
-  - {type: turn, duration: 15 s, heading_change: 90 deg}
-  - {type: cruise, duration: 20 s}
-  - {type: turn, duration: 15 s, heading_change: -120 deg}
-  - {type: cruise, duration: 20 s}
-)";
-
 // Turn-on biases of an industrial MEMS IMU, no scale or axis errors.
 constexpr const char* kTrueErrors = R"(imus:
   - name: car
     accel: {bias: {value: [5, -8, 10], unit: mg}}
     gyro: {bias: {value: [300, -200, 150], unit: deg/h}}
 )";
-
-// Five IMUs with their own turn-on biases (150-360 deg/h, 2-7 mg).
-std::string arrayErrors() {
-  std::string errors = "imus:\n";
-  for (int i = 0; i < 5; ++i) {
-    errors += "  - name: imu" + std::to_string(i) + "\n    accel: {bias: {value: [" + std::to_string(2 * i - 4) + ", " +
-              std::to_string(5 - i) + ", " + std::to_string(3 + i) + "], unit: mg}}\n    gyro: {bias: {value: [" +
-              std::to_string(200 + 40 * i) + ", " + std::to_string(-150 + 60 * i) + ", " + std::to_string(100 - 30 * i) +
-              "], unit: deg/h}}\n";
-  }
-  return errors;
-}
 
 // The 5-IMU array drive (arrayErrors()) into `plugin` with `params`, scored
 // by a metrics node; truth_init: sim.truth -> ins.init.

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "imanav/runtime/run_summary.hpp"
+#include "car_drive.hpp"
 #include "sources_fixtures.hpp"
 
 using namespace imanav;
@@ -17,29 +18,6 @@ using namespace imanav::test;
 using Catch::Matchers::Contains;
 
 namespace {
-
-constexpr const char* kCarDrive = R"(imu_rate: 100 Hz
-initial: {latitude: 30.5 deg, longitude: 114.3 deg, height: 25 m, yaw: -60 deg, pitch: 1.5 deg, roll: -2 deg}
-segments:
-  - {type: static, duration: 30 s}
-  - {type: accelerate, duration: 10 s, speed_change: 12 m/s}
-  - {type: turn, duration: 15 s, heading_change: 90 deg}
-  - {type: cruise, duration: 20 s}
-  - {type: turn, duration: 15 s, heading_change: -120 deg}
-  - {type: cruise, duration: 20 s}
-)";
-
-// Five IMUs with their own turn-on biases (150-360 deg/h, 2-7 mg).
-std::string arrayErrors() {
-  std::string errors = "imus:\n";
-  for (int i = 0; i < 5; ++i) {
-    errors += "  - name: imu" + std::to_string(i) + "\n    accel: {bias: {value: [" + std::to_string(2 * i - 4) + ", " +
-              std::to_string(5 - i) + ", " + std::to_string(3 + i) + "], unit: mg}}\n    gyro: {bias: {value: [" +
-              std::to_string(200 + 40 * i) + ", " + std::to_string(-150 + 60 * i) + ", " + std::to_string(100 - 30 * i) +
-              "], unit: deg/h}}\n";
-  }
-  return errors;
-}
 
 constexpr const char* kSim = R"(  sim:
     plugin: sim_ima
