@@ -104,7 +104,7 @@ set(imanav_ros2_idl_root ${CMAKE_CURRENT_SOURCE_DIR}/idl/ros2)
 set(imanav_ros2_idl_out ${CMAKE_CURRENT_BINARY_DIR}/idl_ros2)
 file(GLOB_RECURSE imanav_ros2_idl_files CONFIGURE_DEPENDS ${imanav_ros2_idl_root}/*.idl)
 imanav_idlc(imanav_ros2_idl_sources ${imanav_ros2_idl_root} ${imanav_ros2_idl_out} ${imanav_ros2_idl_files})
-imanav_library(ros2 ros2 PUBLIC imanav_dds imanav_nav CycloneDDS::ddsc)
+imanav_library(ros2 ros2 PUBLIC imanav_core imanav_dds imanav_nav CycloneDDS::ddsc)
 target_sources(imanav_ros2 PRIVATE ${imanav_ros2_idl_sources})
 target_include_directories(imanav_ros2 PUBLIC
   $<BUILD_INTERFACE:${imanav_ros2_idl_out}>

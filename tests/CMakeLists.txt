@@ -87,9 +87,28 @@ endif()
 
 imanav_add_test_area(dds LIBS imanav::dds imanav::core)
 # ROS 2 on the wire (docs/ros2.md): message layouts, names, QoS; tests "ros2: ...".
-imanav_add_test_area(ros2 LIBS imanav::ros2 imanav::dds)
+imanav_add_test_area(ros2 LIBS imanav::ros2 imanav::dds imanav::io)
 if(TARGET test_ros2)
   add_dependencies(test_ros2 imanav imanav_builtin_plugins)
+endif()
+# The publisher of the ROS 2 sources' conformance runs (tests/conformance).
+add_executable(ros2_sample_publisher ros2/helpers/ros2_sample_publisher.cpp)
+target_link_libraries(ros2_sample_publisher PRIVATE imanav::ros2)
+set_target_properties(ros2_sample_publisher PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/ros2)
+# Fast DDS interoperability (docs/ros2.md, "Fast DDS interop"): the peer
+# program and its tests are built when Fast DDS 2.x is installed (Debian:
+# libfastrtps-dev, libfastcdr-dev; tools/run-tests.sh installs them).
+find_package(fastrtps 2 QUIET)
+if(TARGET test_ros2 AND fastrtps_FOUND)
+  add_executable(ros2_fastdds_peer ros2/fastdds/ros2_fastdds_peer.cpp ros2/fastdds/ros2_types.cpp)
+  target_link_libraries(ros2_fastdds_peer PRIVATE fastrtps fastcdr imanav::io)
+  set_target_properties(ros2_fastdds_peer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/ros2)
+  target_sources(test_ros2 PRIVATE ros2/fastdds/test_fastdds_interop.cpp)
+  add_dependencies(test_ros2 ros2_fastdds_peer)
+  target_compile_definitions(test_ros2 PRIVATE IMANAV_FASTDDS_PEER="$<TARGET_FILE:ros2_fastdds_peer>")
+  message(STATUS "imanav: Fast DDS ${fastrtps_VERSION} found: the ROS 2 Fast DDS interop tests are built")
+else()
+  message(STATUS "imanav: Fast DDS not found (libfastrtps-dev): no ROS 2 Fast DDS interop tests")
 endif()
 if(TARGET test_dds)
   # A second process for the multi-process tests.

@@ -4,6 +4,9 @@
 #   tools/setup.sh [TARGET...]   builds only these CMake targets (default: all)
 #   BUILD_DIR  build folder (default: build)     BUILD_TYPE  (default: Release)
 #   JOBS       parallel build jobs (default: number of cores)
+#   IMANAV_EXTRA_PACKAGES  more Debian packages to install (space-separated),
+#              e.g. what optional parts need (run-tests.sh: Fast DDS for the
+#              ROS 2 interop tests)
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -17,6 +20,8 @@ packages=(
   cyclonedds-dev cyclonedds-tools catch2 libcli11-dev
   python3 python3-matplotlib python3-numpy
 )
+read -r -a extra <<< "${IMANAV_EXTRA_PACKAGES:-}"
+packages+=("${extra[@]}")
 
 missing=()
 for p in "${packages[@]}"; do

@@ -3,9 +3,9 @@
 // (pose in the ENU plane of the first solution, twist in the FLU body) and
 // sensor_msgs/NavSatFix, and the fusion decisions reported on `health` (IMU
 // excluded, GNSS fix gated) as diagnostic_msgs/DiagnosticArray, all stamped
-// with the data's time. The domain is
-// $IMANAV_DDS_DOMAIN (0 by default) with imanav's DDS configuration
-// ($IMANAV_DDS_CONFIG, default configs/dds/loopback.xml).
+// with the data's time. The domain, shared with the process's other ROS 2
+// nodes, is $IMANAV_DDS_DOMAIN (0 by default) with imanav's DDS
+// configuration ($IMANAV_DDS_CONFIG, default configs/dds/loopback.xml).
 #include <chrono>
 #include <memory>
 #include <optional>
@@ -20,6 +20,7 @@
 #include "imanav/dds/ros2_names.hpp"
 #include "imanav/ros2/diagnostics.hpp"
 #include "imanav/ros2/nav_messages.hpp"
+#include "imanav/ros2/shared_domain.hpp"
 #include "imanav/runtime/plugin.hpp"
 
 namespace {
@@ -66,6 +67,11 @@ class Ros2Publisher final : public imanav::Node {
     child_frame_id_ = p.text("child_frame_id");
     wait_s_ = p.real("wait_for_subscribers");
     qos_ = p.text("qos") == "sensor_data" ? dds::QosSpec::ros2SensorData() : dds::QosSpec::ros2Default();
+    if (const auto depth = p.integer("depth"); depth == 0) {
+      qos_.history = dds::History::KeepAll;
+    } else if (depth > 0) {
+      qos_.depth = static_cast<int>(depth);
+    }
     nav_port_ = ctx.inputPort("nav");
     health_port_ = ctx.inputPort("health");
     diagnostics_ = ctx.inputConnections("health") > 0;
@@ -83,7 +89,7 @@ class Ros2Publisher final : public imanav::Node {
   }
 
   void start() override {
-    domain_.emplace(dds::Domain::idFromEnvironment(0));
+    domain_ = imanav::ros2::sharedDomain();
     odometry_.emplace(domain_->participant(), nav_msgs_msg_dds__Odometry__desc, odometry_topic_, qos_);
     fix_.emplace(domain_->participant(), sensor_msgs_msg_dds__NavSatFix__desc, fix_topic_, qos_);
     if (diagnostics_) openDiagnostics();
@@ -138,7 +144,7 @@ class Ros2Publisher final : public imanav::Node {
     diagnostics_writer_.reset();
     fix_.reset();
     odometry_.reset();
-    domain_.reset();  // deletes the participant and every entity of it
+    domain_.reset();  // the last ROS 2 node of the process deletes the participant
   }
 
  private:
@@ -172,7 +178,7 @@ class Ros2Publisher final : public imanav::Node {
   double wait_s_ = 0;
   dds::QosSpec qos_;
   std::shared_ptr<spdlog::logger> log_;
-  std::optional<dds::Domain> domain_;
+  std::shared_ptr<dds::Domain> domain_;
   std::optional<Ros2Writer> odometry_;
   std::optional<Ros2Writer> fix_;
   std::optional<Ros2Writer> diagnostics_writer_;
@@ -202,6 +208,9 @@ imanav::PluginDescriptor describe() {
       .help("Odometry child_frame_id (the FLU body, REP-103) and the NavSatFix frame_id");
   s.text("qos").def(std::string("default")).oneOf({"default", "sensor_data"})
       .help("ROS 2 QoS profile: default (reliable, keep_last 10, volatile) or sensor_data (best_effort, keep_last 5)");
+  s.integer("depth").def(std::int64_t{-1}).in(-1, 100000)
+      .help("history depth of the Odometry and NavSatFix writers; -1: the profile's (default 10, sensor_data 5); 0: keep_all "
+            "(with default QoS a subscriber that falls behind slows the run down instead of missing samples)");
   s.real("wait_for_subscribers").si("s").def(0.0).in(0, 600)
       .help("before the first message, wait up to this long for a subscriber on every topic published (volatile: late ones miss samples); 0: no wait");
   d.ports = {imanav::PortSpec::inputs("nav", imanav::MessageType::Nav, "solutions (of one producer, or filtered by producer)"),

@@ -22,8 +22,25 @@ list(SORT builtin_plugin_dirs)
 foreach(dir ${builtin_plugin_dirs})
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
     get_filename_component(plugin ${dir} NAME)
-    add_test(NAME conformance.${plugin}
-      COMMAND imanav conformance ${plugin} --params ${CMAKE_CURRENT_SOURCE_DIR}/builtin-params.yaml)
+    if(plugin STREQUAL "ros2_imu" OR plugin STREQUAL "ros2_navsatfix")
+      # A ROS 2 source needs a publisher: ros2_sample_publisher feeds both
+      # runs of the kit, in a DDS domain of each test's own.
+      if(plugin STREQUAL "ros2_imu")
+        set(ros2_args 221 imu /imanav_conformance/imu)
+      else()
+        set(ros2_args 222 fix /imanav_conformance/fix)
+      endif()
+      list(GET ros2_args 0 ros2_domain)
+      list(GET ros2_args 1 ros2_kind)
+      list(GET ros2_args 2 ros2_topic)
+      add_test(NAME conformance.${plugin}
+        COMMAND bash ${PROJECT_SOURCE_DIR}/tests/ros2/conformance_with_publisher.sh $<TARGET_FILE:imanav>
+                $<TARGET_FILE:ros2_sample_publisher> ${ros2_domain} ${plugin}
+                ${CMAKE_CURRENT_SOURCE_DIR}/builtin-params.yaml ${ros2_kind} ${ros2_topic})
+    else()
+      add_test(NAME conformance.${plugin}
+        COMMAND imanav conformance ${plugin} --params ${CMAKE_CURRENT_SOURCE_DIR}/builtin-params.yaml)
+    endif()
     set_tests_properties(conformance.${plugin} PROPERTIES TIMEOUT 120)
   endif()
 endforeach()

@@ -9,8 +9,6 @@ namespace imanav::ros2 {
 
 namespace {
 
-constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
-
 // d[E N U] / d[L lambda h] at llh (llhDeltaToEnu is linear in the difference).
 Eigen::Matrix3d llhToEnuJacobian(const Eigen::Vector3d& llh) {
   Eigen::Matrix3d j;
@@ -87,8 +85,8 @@ void toNavSatFix(const NavSolution& n, sensor_msgs_msg_dds__NavSatFix_& out) {
   out.header_.stamp_ = ros2Time(n.header.t);
   out.status_.status_ = sensor_msgs_msg_dds__NavSatStatus_Constants_STATUS_FIX_;
   out.status_.service_ = sensor_msgs_msg_dds__NavSatStatus_Constants_SERVICE_GPS_;
-  out.latitude_ = n.llh.x() * kDegPerRad;
-  out.longitude_ = n.llh.y() * kDegPerRad;
+  out.latitude_ = n.llh.x() * kDegreesPerRadian;
+  out.longitude_ = n.llh.y() * kDegreesPerRadian;
   out.altitude_ = n.llh.z();
   if (n.flags & kNavHasCovariance) {
     store<3>(nav::llhCovarianceToEnu(n.llh, n.covariance.block<3, 3>(6, 6)), out.position_covariance_);

@@ -20,6 +20,10 @@ Eigen::Matrix3d fluToRfu();
 // attitude of a solution without one): "not measured" to a ROS consumer.
 inline constexpr double kUnknownVariance = 1e9;
 
+// Degrees per radian: NavSatFix's degrees are rad * kDegreesPerRadian, and
+// back deg / kDegreesPerRadian (sensor_messages.hpp).
+inline constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
+
 // A data timestamp (ns) as builtin_interfaces/Time: sec = floor(t / 1 s),
 // nanosec in [0, 1e9).
 builtin_interfaces_msg_dds__Time_ ros2Time(Timestamp t);
