@@ -65,11 +65,11 @@ inline fs::path rosGraph(const fs::path& work, const std::string& ns) {
                   "imu.imu[0]", "fix.gnss");
 }
 
-// `imanav run GRAPH --out OUT` in a child process, its output in OUT.log.
-inline std::vector<std::string> runCommand(const fs::path& graph, const fs::path& out) {
+// `imanav run GRAPH --out OUT [ARGS]` in a child process, its output in OUT.log.
+inline std::vector<std::string> runCommand(const fs::path& graph, const fs::path& out, const std::string& args = "") {
   return {"/bin/sh", "-c",
-          std::string(IMANAV_BINARY_DIR) + "/bin/imanav run " + graph.string() + " --out " + out.string() + " > " +
-              out.string() + ".log 2>&1"};
+          std::string(IMANAV_BINARY_DIR) + "/bin/imanav run " + graph.string() + " --out " + out.string() + " " + args +
+              " > " + out.string() + ".log 2>&1"};
 }
 
 struct NavRow {

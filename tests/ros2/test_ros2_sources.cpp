@@ -91,67 +91,79 @@ TEST_CASE("sources: a pipeline fed by ROS 2 topics equals the file replay of the
   fs::create_directories(work);
   const fs::path dataset = simulateDrive(work);
 
-  CyclonePublisher pub(ns, true);
-  setRunEnvironment(pub.domainId());
-  dds::test::ChildProcess run(runCommand(rosGraph(work, ns), work / "ros2"));
-  REQUIRE(run.started());
-  REQUIRE(pub.waitForSubscribers());
-  // The dataset in time order, through the SDK's conversions; one extra
-  // NavSatFix without a fix (STATUS_NO_FIX) between two fixes, not used.
-  io::DatasetImuFileReader imu_file(dataset / "imu_0.csv", 0);
-  io::DatasetGnssFileReader gnss_file(dataset / "gnss.csv");
-  auto imu = imu_file.next();
-  auto gnss = gnss_file.next();
-  sensor_msgs_msg_dds__Imu_ imu_msg{};
-  imu_msg.header_.frame_id_ = const_cast<char*>("imu_link");
-  sensor_msgs_msg_dds__NavSatFix_ fix_msg{};
-  fix_msg.header_.frame_id_ = const_cast<char*>("gnss");
+  // The dataset in time order, through the SDK's conversions, to a
+  // pipeline run by `executor`; one extra NavSatFix without a fix
+  // (STATUS_NO_FIX) between two fixes, not used.
   std::size_t imus = 0, fixes = 0;
-  bool no_fix_sent = false;
-  while (imu || gnss) {
-    if (imu && (!gnss || imu->t <= gnss->t)) {
-      ImuSample s;
-      s.header.t = imu->t;
-      s.angular_rate = imu->gyro;
-      s.specific_force = imu->accel;
-      ros2::toImu(s, imu_msg);
-      pub.write(imu_msg);
-      ++imus;
-      imu = imu_file.next();
-    } else {
-      GnssFix g;
-      g.header.t = gnss->t;
-      g.llh = gnss->llh;
-      g.pos_std_enu = gnss->pos_std_enu;
-      g.valid = gnss->valid;
-      ros2::toNavSatFix(g, fix_msg);
-      pub.write(fix_msg);
-      ++fixes;
-      if (!no_fix_sent && gnss->t >= fromSeconds(40)) {
-        g.header.t = gnss->t + fromSeconds(0.5);
-        g.valid = false;
-        g.llh.setConstant(std::numeric_limits<double>::quiet_NaN());  // no fix: not checked, not used
+  const fs::path graph = rosGraph(work, ns);
+  auto feed = [&](const std::string& executor) {
+    CyclonePublisher pub(ns, true);
+    setRunEnvironment(pub.domainId());
+    dds::test::ChildProcess run(runCommand(graph, work / executor, "--set executor.type=" + executor));
+    REQUIRE(run.started());
+    REQUIRE(pub.waitForSubscribers());
+    io::DatasetImuFileReader imu_file(dataset / "imu_0.csv", 0);
+    io::DatasetGnssFileReader gnss_file(dataset / "gnss.csv");
+    auto imu = imu_file.next();
+    auto gnss = gnss_file.next();
+    sensor_msgs_msg_dds__Imu_ imu_msg{};
+    imu_msg.header_.frame_id_ = const_cast<char*>("imu_link");
+    sensor_msgs_msg_dds__NavSatFix_ fix_msg{};
+    fix_msg.header_.frame_id_ = const_cast<char*>("gnss");
+    imus = fixes = 0;
+    bool no_fix_sent = false;
+    while (imu || gnss) {
+      if (imu && (!gnss || imu->t <= gnss->t)) {
+        ImuSample s;
+        s.header.t = imu->t;
+        s.angular_rate = imu->gyro;
+        s.specific_force = imu->accel;
+        ros2::toImu(s, imu_msg);
+        pub.write(imu_msg);
+        ++imus;
+        imu = imu_file.next();
+      } else {
+        GnssFix g;
+        g.header.t = gnss->t;
+        g.llh = gnss->llh;
+        g.pos_std_enu = gnss->pos_std_enu;
+        g.valid = gnss->valid;
         ros2::toNavSatFix(g, fix_msg);
         pub.write(fix_msg);
-        no_fix_sent = true;
+        ++fixes;
+        if (!no_fix_sent && gnss->t >= fromSeconds(40)) {
+          g.header.t = gnss->t + fromSeconds(0.5);
+          g.valid = false;
+          g.llh.setConstant(std::numeric_limits<double>::quiet_NaN());  // no fix: not checked, not used
+          ros2::toNavSatFix(g, fix_msg);
+          pub.write(fix_msg);
+          no_fix_sent = true;
+        }
+        gnss = gnss_file.next();
       }
-      gnss = gnss_file.next();
     }
-  }
-  REQUIRE(no_fix_sent);
-  pub.close();
-  const auto rc = run.wait(std::chrono::seconds(300));
-  INFO(readText(work / "ros2.log"));
-  REQUIRE(rc == 0);
+    REQUIRE(no_fix_sent);
+    pub.close();
+    const auto rc = run.wait(std::chrono::seconds(300));
+    INFO(readText(work / (executor + ".log")));
+    REQUIRE(rc == 0);
+  };
+  feed("deterministic");
+  feed("threaded");
 
   dds::test::ChildProcess replay(runCommand(fileGraph(work, dataset), work / "files"));
   REQUIRE(replay.wait(std::chrono::seconds(300)) == 0);
 
-  const std::string log = readText(work / "ros2.log");
-  CHECK_THAT(log, Catch::Contains(ns + "/imu: stream ended after " + std::to_string(imus) + " samples: every publisher has gone"));
-  CHECK_THAT(log, Catch::Contains(std::to_string(fixes + 1) + " fixes received, " + std::to_string(fixes) +
-                                  " used, 1 without a fix (STATUS_NO_FIX) not used"));
-  const SolutionDifference d = compareSolutions(work / "files" / "ins.csv", work / "ros2" / "ins.csv");
+  for (const char* executor : {"deterministic", "threaded"}) {
+    const std::string log = readText(work / (std::string(executor) + ".log"));
+    CHECK_THAT(log, Catch::Contains(ns + "/imu: stream ended after " + std::to_string(imus) +
+                                    " samples: every publisher has gone"));
+    CHECK_THAT(log, Catch::Contains(std::to_string(fixes + 1) + " fixes received, " + std::to_string(fixes) +
+                                    " used, 1 without a fix (STATUS_NO_FIX) not used"));
+  }
+  // The threaded executor orders the sources by their watermarks: the same bytes.
+  CHECK(readText(work / "threaded" / "ins.csv") == readText(work / "deterministic" / "ins.csv"));
+  const SolutionDifference d = compareSolutions(work / "files" / "ins.csv", work / "deterministic" / "ins.csv");
   std::printf("ros2 sources (Cyclone DDS publisher): %zu IMU samples, %zu fixes; %zu solutions, %zu bit-identical to "
               "the file replay; largest differences %.3g m, %.3g m/s, %.3g rad\n",
               imus, fixes, d.rows, d.identical_rows, d.position_m, d.velocity_m_s, d.attitude_rad);

@@ -344,6 +344,7 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
       publish(i, next ? *next - 1 : kEnd, false);
       if (options.progress && i == firstSource() && (++ticks & 0x3ff) == 0) options.progress(*t);
     }
+    if (!shouldAbort()) src.finish();  // as the deterministic executor: every node's finish()
     publish(i, kEnd, true);
   }
 
