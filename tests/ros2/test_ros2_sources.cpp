@@ -220,3 +220,55 @@ TEST_CASE("sources: a NaN or an out-of-order stamp ends the run naming the topic
   }
   fs::remove_all(work);
 }
+
+TEST_CASE("sources: a stream also ends after expected_samples or idle_timeout, and no publisher is an error",
+          "[ros2][sources]") {
+  const std::string ns = "/imanav_test_end_" + std::to_string(::getpid());
+  const fs::path work = fs::path(IMANAV_BINARY_DIR) / ("ros2-sources-end-" + std::to_string(::getpid()));
+  fs::remove_all(work);
+  fs::create_directories(work);
+  auto graph = [&](const std::string& name, const std::string& params) {
+    const fs::path file = work / (name + ".yaml");
+    std::ofstream(file) << "graph: ros2-end\nnodes:\n"
+                        << "  imu: {plugin: ros2_imu, params: {topics: [" << ns << "/imu], qos: default, " << params
+                        << "}}\n"
+                        << "  ins: {plugin: strapdown, params: {initial_llh_deg: [30, 114, 20]}}\n"
+                        << "  out: {plugin: nav_writer}\n"
+                        << "connections:\n  - imu.imu[0] -> ins.imu\n  - ins.nav -> out.nav\n";
+    return file;
+  };
+  SECTION("expected_samples and idle_timeout, while the publisher stays") {
+    struct Case {
+      std::string name, params, reason;
+      std::size_t rows;
+    };
+    const Case cases[] = {{"expected", "expected_samples: 7", "expected_samples (7) received", 7},
+                          {"idle", "idle_timeout: 0.5 s", "no sample for idle_timeout (0.5 s)", 12}};
+    for (const Case& c : cases) {
+      CyclonePublisher pub(ns, false);
+      setRunEnvironment(pub.domainId());
+      dds::test::ChildProcess run(runCommand(graph(c.name, c.params), work / c.name));
+      REQUIRE(run.started());
+      REQUIRE(pub.waitForSubscribers());
+      for (int i = 0; i < 12; ++i) pub.write(restingImu(fromSeconds(0.01 * i)));
+      const auto rc = run.wait(std::chrono::seconds(120));  // the writer is still there
+      const std::string log = readText(work / (c.name + ".log"));
+      INFO(log);
+      REQUIRE(rc == 0);
+      CHECK_THAT(log, Catch::Contains(ns + "/imu: stream ended after " + std::to_string(c.rows) + " samples: " + c.reason));
+      CHECK(readNavCsv(work / c.name / "ins.csv").size() == c.rows);  // the priming sample has a solution too
+      pub.close();
+    }
+  }
+  SECTION("no publisher within wait_for_publisher") {
+    setRunEnvironment(dds::test::testDomainId());
+    dds::test::ChildProcess run(runCommand(graph("alone", "wait_for_publisher: 0.5 s"), work / "alone"));
+    REQUIRE(run.started());
+    const auto rc = run.wait(std::chrono::seconds(120));
+    const std::string log = readText(work / "alone.log");
+    INFO(log);
+    CHECK(rc == 1);
+    CHECK_THAT(log, Catch::Contains("no publisher on " + ns + "/imu (DDS topic rt" + ns + "/imu) within 0.5 s"));
+  }
+  fs::remove_all(work);
+}
