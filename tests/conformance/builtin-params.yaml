@@ -8,6 +8,8 @@ csv_replay:
 ros2_imu:
   topics: [/imanav_conformance/imu]
   qos: default
+  durability: transient_local
 ros2_navsatfix:
   topic: /imanav_conformance/fix
   qos: default
+  durability: transient_local

@@ -60,8 +60,8 @@ inline fs::path fileGraph(const fs::path& work, const fs::path& dataset) {
 
 inline fs::path rosGraph(const fs::path& work, const std::string& ns) {
   return insGraph(work / "ros2.yaml",
-                  "  imu: {plugin: ros2_imu, params: {topics: [" + ns + "/imu], qos: default}}\n"
-                  "  fix: {plugin: ros2_navsatfix, params: {topic: " + ns + "/fix, qos: default}}\n",
+                  "  imu: {plugin: ros2_imu, params: {topics: [" + ns + "/imu], qos: default, durability: transient_local}}\n"
+                  "  fix: {plugin: ros2_navsatfix, params: {topic: " + ns + "/fix, qos: default, durability: transient_local}}\n",
                   "imu.imu[0]", "fix.gnss");
 }
 

@@ -91,9 +91,12 @@ TEST_CASE("ros2_publisher: a ROS 2 subscriber receives every solution, equal to 
   fs::remove_all(work);
   fs::create_directories(work);
   const fs::path graph = work / "graph.yaml";
+  // depth 0 (keep_all): the run writes its 501 solutions in a burst; with
+  // ROS 2's keep_last 10 a datagram lost on a loaded machine, or samples
+  // sent before this reader knew the writer, could no longer be resent.
   std::ofstream(graph) << "include: " << IMANAV_SOURCE_DIR << "/configs/demo/free-inertial.yaml\n"
                        << "nodes:\n  ros2:\n    plugin: ros2_publisher\n    params:\n"
-                       << "      producer: calibrated_0\n      wait_for_subscribers: 30 s\n"
+                       << "      producer: calibrated_0\n      wait_for_subscribers: 30 s\n      depth: 0\n"
                        << "      odometry_topic: " << ns << "/odometry\n      fix_topic: " << ns << "/fix\n"
                        << "connections:\n  - calibrated_0.nav -> ros2.nav\n";
 

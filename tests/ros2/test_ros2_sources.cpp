@@ -20,11 +20,19 @@ using namespace imanav::ros2::test;
 
 namespace {
 
-// Reliable keep_all writers of rt/<ns>/imu and rt/<ns>/fix in this process.
+// Reliable keep_all writers of rt/<ns>/imu and rt/<ns>/fix in this process,
+// transient_local: a subscription that discovers them only after the first
+// samples were written still gets those (volatile ones would be lost).
+dds::QosSpec replayPublisher() {
+  dds::QosSpec q = dds::QosSpec::replay();
+  q.durability = dds::Durability::TransientLocal;
+  return q;
+}
+
 class CyclonePublisher {
  public:
   CyclonePublisher(const std::string& ns, bool with_fix)
-      : domain_(dds::test::testDomainId(), dds::test::kLoopbackConfig), qos_(dds::QosSpec::replay()) {
+      : domain_(dds::test::testDomainId(), dds::test::kLoopbackConfig), qos_(replayPublisher()) {
     imu_ = writer(sensor_msgs_msg_dds__Imu__desc, ns + "/imu");
     if (with_fix) fix_ = writer(sensor_msgs_msg_dds__NavSatFix__desc, ns + "/fix");
   }
@@ -183,7 +191,8 @@ TEST_CASE("sources: a NaN or an out-of-order stamp ends the run naming the topic
   fs::create_directories(work);
   const fs::path graph = work / "graph.yaml";
   std::ofstream(graph) << "graph: ros2-bad\nnodes:\n"
-                       << "  imu: {plugin: ros2_imu, params: {topics: [" << ns << "/imu], qos: default}}\n"
+                       << "  imu: {plugin: ros2_imu, params: {topics: [" << ns
+                       << "/imu], qos: default, durability: transient_local}}\n"
                        << "  ins: {plugin: strapdown, params: {initial_llh_deg: [30, 114, 20]}}\n"
                        << "  out: {plugin: nav_writer}\n"
                        << "connections:\n  - imu.imu[0] -> ins.imu\n  - ins.nav -> out.nav\n";
@@ -230,7 +239,8 @@ TEST_CASE("sources: a stream also ends after expected_samples or idle_timeout, a
   auto graph = [&](const std::string& name, const std::string& params) {
     const fs::path file = work / (name + ".yaml");
     std::ofstream(file) << "graph: ros2-end\nnodes:\n"
-                        << "  imu: {plugin: ros2_imu, params: {topics: [" << ns << "/imu], qos: default, " << params
+                        << "  imu: {plugin: ros2_imu, params: {topics: [" << ns
+                        << "/imu], qos: default, durability: transient_local, " << params
                         << "}}\n"
                         << "  ins: {plugin: strapdown, params: {initial_llh_deg: [30, 114, 20]}}\n"
                         << "  out: {plugin: nav_writer}\n"

@@ -32,6 +32,10 @@ void declareSourceParams(ParamSchema& s, const std::string& default_qos) {
   s.text("qos").def(default_qos).oneOf({"sensor_data", "default"})
       .help("ROS 2 QoS profile of the subscription: sensor_data (best_effort, matches every publisher; samples may be "
             "lost) or default (reliable: nothing lost, matches reliable publishers only; use it for replays)");
+  s.text("durability").def(std::string("volatile")).oneOf({"volatile", "transient_local"})
+      .help("volatile (ROS 2's profiles): samples published before the subscription has discovered the publisher are "
+            "not received; transient_local: they are (a late joiner gets the publisher's history), but only "
+            "transient_local publishers match (a replay publisher set so loses nothing at its start)");
   s.real("wait_for_publisher").si("s").def(60.0).in(0, 86400)
       .help("error when no publisher has matched within this time; 0: wait for ever");
   s.real("idle_timeout").si("s").def(0.0).in(0, 86400)
@@ -51,6 +55,7 @@ SourceSettings sourceSettings(const NodeContext& ctx) {
   SourceSettings s;
   s.qos = p.text("qos") == "default" ? dds::QosSpec::ros2Default() : dds::QosSpec::ros2SensorData();
   s.qos.history = dds::History::KeepAll;  // the profile's reliability; the history is the reader's own
+  if (p.text("durability") == "transient_local") s.qos.durability = dds::Durability::TransientLocal;
   s.end.wait_for_publisher_s = p.real("wait_for_publisher");
   s.end.idle_timeout_s = p.real("idle_timeout");
   s.end.expected_samples = static_cast<std::uint64_t>(p.integer("expected_samples"));

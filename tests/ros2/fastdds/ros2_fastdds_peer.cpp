@@ -12,7 +12,8 @@
 //       in time order, once both topics have a subscriber; waits until
 //       everything is acknowledged, then deletes its writers.
 //
-// Reliable, keep_all, volatile (a reliable ROS 2 profile). Loopback only:
+// Readers reliable, keep_all, volatile (a reliable ROS 2 profile); writers
+// reliable, keep_all, transient_local (a replay publisher). Loopback only:
 // the UDPv4 transport on 127.0.0.1 (built-in transports off, so no shared
 // memory), no multicast (a metatraffic unicast locator of its own), initial
 // peers 127.0.0.1 at the DDSI ports of participant indices 0..19 of the
@@ -120,14 +121,18 @@ fdds::DomainParticipantQos loopbackParticipant(const Options& o) {
   return qos;
 }
 
-fdds::DataWriterQos reliableWriter(fdds::Publisher* pub) {
+// Transient local: a subscriber that discovers the writer only after the
+// first samples were written still gets them.
+fdds::DataWriterQos replayWriter(fdds::Publisher* pub) {
   fdds::DataWriterQos q = pub->get_default_datawriter_qos();
   q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
   q.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(30, 0);
   q.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
-  q.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
-  q.resource_limits().max_samples = 2000;
-  q.resource_limits().allocated_samples = 2000;
+  q.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+  // Room for a whole test dataset unacknowledged: write() never has to wait.
+  q.resource_limits().max_samples = 100000;
+  q.resource_limits().max_samples_per_instance = 100000;
+  q.resource_limits().allocated_samples = 1000;
   q.data_sharing().off();
   return q;
 }
@@ -138,6 +143,7 @@ fdds::DataReaderQos reliableReader(fdds::Subscriber* sub) {
   q.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
   q.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
   q.resource_limits().max_samples = 100000;
+  q.resource_limits().max_samples_per_instance = 100000;
   q.resource_limits().allocated_samples = 1000;
   q.data_sharing().off();
   return q;
@@ -201,8 +207,8 @@ class Peer {
                                               o_.imu_index);
     imanav::io::DatasetGnssFileReader gnss_file(std::filesystem::path(o_.dataset) / "gnss.csv");
     fdds::Publisher* pub = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-    fdds::DataWriter* imu = pub->create_datawriter(topic(o_.imu, fdds::TypeSupport(new ImuType())), reliableWriter(pub));
-    fdds::DataWriter* fix = pub->create_datawriter(topic(o_.fix, fdds::TypeSupport(new NavSatFixType())), reliableWriter(pub));
+    fdds::DataWriter* imu = pub->create_datawriter(topic(o_.imu, fdds::TypeSupport(new ImuType())), replayWriter(pub));
+    fdds::DataWriter* fix = pub->create_datawriter(topic(o_.fix, fdds::TypeSupport(new NavSatFixType())), replayWriter(pub));
     if (!imu || !fix) fail("cannot create the writers");
     for (;;) {  // volatile: publish once both topics have their subscriber
       fdds::PublicationMatchedStatus a, b;
@@ -269,7 +275,8 @@ class Peer {
   }
 
   static void write(fdds::DataWriter* w, void* msg, const std::string& topic) {
-    if (!w->write(msg)) fail("writing to " + topic + " failed");
+    const ReturnCode_t rc = w->write(msg, fdds::HANDLE_NIL);
+    if (rc != ReturnCode_t::RETCODE_OK) fail("writing to " + topic + " failed: return code " + std::to_string(rc()));
   }
 
   static std::size_t drainOdometry(fdds::DataReader* r, std::FILE* out) {

@@ -11,7 +11,7 @@
 // imu: 300 sensor_msgs/Imu samples at 100 Hz of a body at rest; fix: 30
 // sensor_msgs/NavSatFix at 1 Hz, the third without a fix (STATUS_NO_FIX).
 // Domain $IMANAV_DDS_DOMAIN, configuration $IMANAV_DDS_CONFIG. Reliable,
-// keep_all; exits 1 when no subscriber comes within 60 s.
+// keep_all, transient_local; exits 1 when no subscriber comes within 60 s.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -98,7 +98,9 @@ int main(int argc, char** argv) {
   const int sessions = std::stoi(argv[3]);
   try {
     dds::Domain domain(dds::Domain::idFromEnvironment(0));
-    const dds::NativeQos qos(dds::QosSpec::replay());
+    dds::QosSpec spec = dds::QosSpec::replay();
+    spec.durability = dds::Durability::TransientLocal;  // nothing lost before the subscriber has discovered us
+    const dds::NativeQos qos(spec);
     const dds_entity_t p = domain.participant();
     const dds_entity_t topic = dds::checkDds(
         dds_create_topic(p, imu ? &sensor_msgs_msg_dds__Imu__desc : &sensor_msgs_msg_dds__NavSatFix__desc,

@@ -17,7 +17,7 @@
 
 namespace imanav::ros2 {
 
-// qos (sensor_data | default), wait_for_publisher, idle_timeout,
+// qos (sensor_data | default), durability, wait_for_publisher, idle_timeout,
 // expected_samples, buffer_samples, time_origin_s.
 void declareSourceParams(ParamSchema& s, const std::string& default_qos);
 
