@@ -90,6 +90,7 @@ imanav_add_test_area(dds LIBS imanav::dds imanav::core)
 imanav_add_test_area(ros2 LIBS imanav::ros2 imanav::dds imanav::io)
 if(TARGET test_ros2)
   add_dependencies(test_ros2 imanav imanav_builtin_plugins)
+  target_sources(test_ros2 PRIVATE $<TARGET_OBJECTS:imanav_alloc_counter>)
 endif()
 # The publisher of the ROS 2 sources' conformance runs (tests/conformance).
 add_executable(ros2_sample_publisher ros2/helpers/ros2_sample_publisher.cpp)

@@ -10,6 +10,7 @@
 #include "imanav/ros2/nav_messages.hpp"
 #include "imanav/ros2/sensor_messages.hpp"
 #include "imanav/ros2/source_node.hpp"
+#include "alloc_counter.hpp"
 
 using namespace imanav;
 
@@ -171,4 +172,28 @@ TEST_CASE("stamps of a ROS 2 stream must increase, the error names topic and sam
                     "previous sample's 0.010000000 s (the stream must be in timestamp order)");
   CHECK_THROWS_WITH(order.fail({2, 5}, "angular_velocity is not finite"),
                     "node 'imu': /imu/data sample 2 (stamp 2.000000005 s): angular_velocity is not finite");
+}
+
+TEST_CASE("turning ROS 2 samples into imanav's allocates nothing", "[ros2][sensors]") {
+  // The sources' work per sample after DDS has handed it over: the checks,
+  // the conversion, the order check (Cyclone's own receive path allocates,
+  // docs/ros2.md "Allocation").
+  sensor_msgs_msg_dds__Imu_ imu = imuMessage({0.1, 0.2, 0.3}, {0.0, 0.1, 9.8});
+  sensor_msgs_msg_dds__NavSatFix_ fix = fixMessage();
+  ros2::StampOrder imu_order("node 'imu'", "/imu/data", 0), fix_order("node 'fix'", "/gnss/fix", 0);
+  const Eigen::Vector3d unknown(5, 5, 10);
+  double sum = 0;
+  alloc_counter::start();
+  for (int k = 0; k < 1000; ++k) {
+    imu.header_.stamp_ = {k / 100, static_cast<std::uint32_t>(k % 100) * 10'000'000u};
+    fix.header_.stamp_ = {k, 0};
+    if (!ros2::imuProblem(imu).empty() || !ros2::navSatFixProblem(fix).empty()) break;
+    const ImuSample s = ros2::fromImu(imu, imu_order.next(imu.header_.stamp_), 0);
+    const GnssFix g = ros2::fromNavSatFix(fix, fix_order.next(fix.header_.stamp_), unknown);
+    const Message m(s), n(g);
+    sum += std::get<ImuSample>(m).angular_rate.x() + std::get<GnssFix>(n).llh.x();
+  }
+  const long allocations = alloc_counter::stop();
+  CHECK(sum > 0);
+  CHECK(allocations == 0);
 }
