@@ -17,7 +17,9 @@
 // the UDPv4 transport on 127.0.0.1 (built-in transports off, so no shared
 // memory), no multicast (a metatraffic unicast locator of its own), initial
 // peers 127.0.0.1 at the DDSI ports of participant indices 0..19 of the
-// domain, its own participant id 40 (--participant-id).
+// domain, its own participant id 40 (--participant-id). With --profile FILE
+// the participant is the default profile of that Fast DDS XML file instead
+// (configs/dds/fastdds-loopback.xml: the same settings as XML).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -58,6 +60,7 @@ struct Options {
   std::string odometry, fix, imu, out, dataset;
   int imu_index = 0;
   double timeout_s = 120;
+  std::string profile;  // a Fast DDS XML file: its default participant profile instead of the QoS in code
 };
 
 [[noreturn]] void usage(const std::string& why) {
@@ -82,6 +85,7 @@ Options parse(int argc, char** argv) {
     else if (key == "--out") o.out = value;
     else if (key == "--dataset") o.dataset = value;
     else if (key == "--timeout") o.timeout_s = std::stod(value);
+    else if (key == "--profile") o.profile = value;
     else usage("unknown option " + key);
   }
   if (o.domain < 0 || o.domain > 230) usage("--domain must be 0..230");
@@ -156,7 +160,13 @@ using Clock = std::chrono::steady_clock;
 class Peer {
  public:
   explicit Peer(const Options& o) : o_(o) {
-    participant_ = fdds::DomainParticipantFactory::get_instance()->create_participant(o.domain, loopbackParticipant(o));
+    auto* factory = fdds::DomainParticipantFactory::get_instance();
+    if (o.profile.empty()) {
+      participant_ = factory->create_participant(o.domain, loopbackParticipant(o));
+    } else {
+      if (factory->load_XML_profiles_file(o.profile) != ReturnCode_t::RETCODE_OK) fail("cannot load " + o.profile);
+      participant_ = factory->create_participant(o.domain, factory->get_default_participant_qos());
+    }
     if (!participant_) fail("cannot create the Fast DDS participant");
     deadline_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.timeout_s));
   }

@@ -6,6 +6,8 @@
 //      solution arrives, equal to the run's CSV;
 //   b. the peer publishes a dataset as Imu and NavSatFix: the pipeline fed
 //      by ros2_imu and ros2_navsatfix gives the solution of the file replay.
+// a builds the peer's participant in code, b from the XML profile
+// configs/dds/fastdds-loopback.xml (for ROS 2's rmw_fastrtps_cpp).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -124,7 +126,8 @@ TEST_CASE("Fast DDS: a pipeline fed by a Fast DDS publisher equals the file repl
   dds::test::ChildProcess run(runCommand(rosGraph(work, ns), work / "ros2"));
   dds::test::ChildProcess peer({"/bin/sh", "-c",
                                 std::string(IMANAV_FASTDDS_PEER) + " publish --domain " + std::to_string(domain_id) +
-                                    " --dataset " + dataset.string() + " --imu " + ns + "/imu --fix " + ns + "/fix > " +
+                                    " --dataset " + dataset.string() + " --imu " + ns + "/imu --fix " + ns + "/fix" +
+                                    " --profile " + IMANAV_SOURCE_DIR + "/configs/dds/fastdds-loopback.xml > " +
                                     (work / "peer.log").string() + " 2>&1"});
   REQUIRE(run.started());
   REQUIRE(peer.started());
