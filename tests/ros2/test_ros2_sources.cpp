@@ -31,10 +31,12 @@ dds::QosSpec replayPublisher() {
 
 class CyclonePublisher {
  public:
-  CyclonePublisher(const std::string& ns, bool with_fix)
+  // with_fix: also rt/<ns>/fix; second_imu: also rt/<ns>/imu_b.
+  CyclonePublisher(const std::string& ns, bool with_fix, bool second_imu = false)
       : domain_(dds::test::testDomainId(), dds::test::kLoopbackConfig), qos_(replayPublisher()) {
     imu_ = writer(sensor_msgs_msg_dds__Imu__desc, ns + "/imu");
     if (with_fix) fix_ = writer(sensor_msgs_msg_dds__NavSatFix__desc, ns + "/fix");
+    if (second_imu) imu_b_ = writer(sensor_msgs_msg_dds__Imu__desc, ns + "/imu_b");
   }
   std::uint32_t domainId() const { return domain_.id(); }
 
@@ -42,16 +44,17 @@ class CyclonePublisher {
   bool waitForSubscribers() {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     while (std::chrono::steady_clock::now() < deadline) {
-      if (matched(imu_) && (fix_ == 0 || matched(fix_))) return true;
+      if (matched(imu_) && (fix_ == 0 || matched(fix_)) && (imu_b_ == 0 || matched(imu_b_))) return true;
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
     return false;
   }
   void write(const sensor_msgs_msg_dds__Imu_& m) { dds::checkDds(dds_write(imu_, &m), "write imu"); }
+  void writeSecond(const sensor_msgs_msg_dds__Imu_& m) { dds::checkDds(dds_write(imu_b_, &m), "write imu_b"); }
   void write(const sensor_msgs_msg_dds__NavSatFix_& m) { dds::checkDds(dds_write(fix_, &m), "write fix"); }
   // Every sample acknowledged, then the writers go: the streams end.
   void close() {
-    for (const dds_entity_t w : {imu_, fix_}) {
+    for (const dds_entity_t w : {imu_, fix_, imu_b_}) {
       if (w == 0) continue;
       dds::checkDds(dds_wait_for_acks(w, DDS_SECS(30)), "waiting for acknowledgments");
       dds_delete(w);
@@ -71,7 +74,7 @@ class CyclonePublisher {
   }
   dds::Domain domain_;
   dds::NativeQos qos_;
-  dds_entity_t imu_ = 0, fix_ = 0;
+  dds_entity_t imu_ = 0, fix_ = 0, imu_b_ = 0;
 };
 
 void setRunEnvironment(std::uint32_t domain_id) {
@@ -279,6 +282,56 @@ TEST_CASE("sources: a stream also ends after expected_samples or idle_timeout, a
     INFO(log);
     CHECK(rc == 1);
     CHECK_THAT(log, Catch::Contains("no publisher on " + ns + "/imu (DDS topic rt" + ns + "/imu) within 0.5 s"));
+  }
+  fs::remove_all(work);
+}
+
+TEST_CASE("sources: the topics of an IMU array are merged in timestamp order onto imu[k]", "[ros2][sources]") {
+  // Two IMUs on two topics, the second one's samples all published before
+  // the first one's: the dataset written from imu[0] and imu[1] holds each
+  // topic's values (exactly, RFU) at their own times.
+  const std::string ns = "/imanav_test_array_" + std::to_string(::getpid());
+  const fs::path work = fs::path(IMANAV_BINARY_DIR) / ("ros2-sources-array-" + std::to_string(::getpid()));
+  fs::remove_all(work);
+  fs::create_directories(work);
+  const fs::path graph = work / "array.yaml";
+  std::ofstream(graph) << "graph: ros2-array\nnodes:\n"
+                       << "  imu: {plugin: ros2_imu, params: {topics: [" << ns << "/imu, " << ns
+                       << "/imu_b], qos: default, durability: transient_local}}\n"
+                       << "  rec: {plugin: dataset_writer, params: {imu_rate_hz: 100}}\n"
+                       << "connections:\n  - imu.imu -> rec.imu\n";
+  CyclonePublisher pub(ns, false, true);
+  setRunEnvironment(pub.domainId());
+  dds::test::ChildProcess run(runCommand(graph, work / "array"));
+  REQUIRE(run.started());
+  REQUIRE(pub.waitForSubscribers());
+  auto sample = [](int imu, int k) {
+    ImuSample s;
+    s.header.t = fromSeconds(0.01 * k);
+    s.angular_rate = {0.001 * k, -0.002 * imu, 0.3};
+    s.specific_force = {0.1 * imu, 0.01 * k, 9.8};
+    return s;
+  };
+  sensor_msgs_msg_dds__Imu_ m{};
+  m.header_.frame_id_ = const_cast<char*>("imu_link");
+  for (int k = 0; k < 50; ++k) ros2::toImu(sample(1, k), m), pub.writeSecond(m);
+  for (int k = 0; k < 50; ++k) ros2::toImu(sample(0, k), m), pub.write(m);
+  pub.close();
+  const auto rc = run.wait(std::chrono::seconds(120));
+  INFO(readText(work / "array.log"));
+  REQUIRE(rc == 0);
+  for (int imu = 0; imu < 2; ++imu) {
+    io::DatasetImuFileReader file(work / "array" / "dataset" / ("imu_" + std::to_string(imu) + ".csv"), imu);
+    int k = 0;
+    while (const auto r = file.next()) {
+      const ImuSample expected = sample(imu, k);
+      INFO("IMU " << imu << " sample " << k);
+      REQUIRE(r->t == expected.header.t);
+      CHECK(r->gyro == expected.angular_rate);
+      CHECK(r->accel == expected.specific_force);
+      ++k;
+    }
+    CHECK(k == 50);
   }
   fs::remove_all(work);
 }
