@@ -65,6 +65,27 @@ TEST_CASE("malformed samples are described, not decoded", "[dds][codec]") {
     REQUIRE(problem != nullptr);
     CHECK(std::string(problem).find("level") != std::string::npos);
   }
+  SECTION("a boolean byte other than 0 or 1 (a fuzzing finding: loading it as bool is undefined)") {
+    // Where GnssFix.valid lies: the one byte that differs between false and true.
+    SampleBuffer off(MessageType::Gnss), on(MessageType::Gnss);
+    GnssFix f;
+    f.valid = false;
+    encodeMessage(f, off.at(0));
+    f.valid = true;
+    encodeMessage(f, on.at(0));
+    const auto* a = static_cast<const unsigned char*>(off.at(0));
+    auto* b = static_cast<unsigned char*>(on.at(0));
+    std::size_t at = on.sampleSize();
+    for (std::size_t k = 0; k < on.sampleSize(); ++k)
+      if (a[k] != b[k]) at = k;
+    REQUIRE(at < on.sampleSize());
+    Message out;
+    REQUIRE(decodeMessage(MessageType::Gnss, on.at(0), out) == nullptr);
+    b[at] = 255;
+    const char* problem = decodeMessage(MessageType::Gnss, on.at(0), out);
+    REQUIRE(problem != nullptr);
+    CHECK(std::string(problem) == "GnssFix.valid is not 0 or 1");
+  }
   SECTION("a string without its NUL") {
     SampleBuffer buffer(MessageType::Nav);
     encodeMessage(NavSolution{}, buffer.at(0));

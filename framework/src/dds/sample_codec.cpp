@@ -119,14 +119,24 @@ const char* decode(const imanav_dds_idl_ImuSampleTopic& s, ImuSample& m) {
   return nullptr;
 }
 
+// A received boolean by its byte: a peer's value other than 0 or 1 must not
+// be loaded as bool (undefined behaviour); it makes the sample malformed.
+bool receivedBool(const bool& field, bool& out) {
+  static_assert(sizeof(bool) == 1);
+  unsigned char byte = 0;
+  std::memcpy(&byte, &field, 1);
+  out = byte == 1;
+  return byte <= 1;
+}
+
 const char* decode(const imanav_dds_idl_GnssFixTopic& s, GnssFix& m) {
   fromHeader(s, m.header);
   fromArray(s.llh, m.llh);
   fromArray(s.vel_enu, m.vel_enu);
   fromArray(s.pos_std_enu, m.pos_std_enu);
   fromArray(s.vel_std_enu, m.vel_std_enu);
-  m.valid = s.valid;
-  m.has_velocity = s.has_velocity;
+  if (!receivedBool(s.valid, m.valid)) return "GnssFix.valid is not 0 or 1";
+  if (!receivedBool(s.has_velocity, m.has_velocity)) return "GnssFix.has_velocity is not 0 or 1";
   return nullptr;
 }
 
@@ -152,7 +162,7 @@ const char* decode(const imanav_dds_idl_ErrorStateEstimateTopic& s, ErrorStateEs
   fromArray(s.x, m.x);
   fromArray(s.covariance, m.covariance);
   m.nis = s.nis;
-  m.valid = s.valid;
+  if (!receivedBool(s.valid, m.valid)) return "ErrorStateEstimate.valid is not 0 or 1";
   return nullptr;
 }
 
@@ -204,7 +214,11 @@ void encodeEnvelope(const StreamEnvelope& envelope, void* sample) {
 
 bool decodeEnvelope(const void* sample, StreamEnvelope& envelope) {
   const auto& e = *static_cast<const imanav_dds_idl_StreamEnvelope*>(sample);
-  const auto kind = static_cast<std::uint32_t>(e.kind);
+  // The enum's bytes as an integer: a value outside the IDL enum (a peer's
+  // garbage) must not be loaded as the enum type (undefined behaviour).
+  static_assert(sizeof(e.kind) == sizeof(std::uint32_t));
+  std::uint32_t kind = 0;
+  std::memcpy(&kind, &e.kind, sizeof kind);
   if (kind > static_cast<std::uint32_t>(StreamKind::End)) return false;
   envelope.writer_id = e.writer_id;
   envelope.seq = e.stream_seq;
