@@ -103,6 +103,25 @@ TEST_CASE("the layered three-layer graph aligns itself and writes the engine's t
   CHECK(value(dir / "layered", "horizontal_rmse") < 0.15);
 }
 
+TEST_CASE("the layered graph started from the config writes the engine's trajectory", "[initialization][layers]") {
+  const auto dir = arrayDrive("layered_config");
+  // The drive's true start (roll, pitch, yaw: the same numbers as car.yaml's, docs/fusion.md).
+  const std::string config = "config, initial_latitude: 30.5 deg, initial_longitude: 114.3 deg, initial_height: 25 m, "
+                             "initial_attitude: [-2 deg, 1.5 deg, -60 deg]";
+  auto withConfig = [&](std::string graph) {
+    const std::string align = "initialization: align";
+    graph.replace(graph.find(align), align.size(), "initialization: " + config);
+    return graph;
+  };
+  runGraph(dir, withConfig(layeredGraph("biases")), dir / "layered");
+  runGraph(dir, withConfig(engineGraph("biases")), dir / "engine");
+  INFO("horizontal RMSE layered " << value(dir / "layered", "horizontal_rmse") << " m, engine "
+                                  << value(dir / "engine", "horizontal_rmse") << " m");
+  REQUIRE(lineCount(dir / "layered" / "ins.csv") > 10900);
+  CHECK(readFile(dir / "layered" / "ins.csv") == readFile(dir / "engine" / "ins.csv"));
+  CHECK(value(dir / "layered", "horizontal_rmse") < 0.15);
+}
+
 TEST_CASE("a local filter left without the joint filter's feedback says how to start it", "[initialization][layers]") {
   const auto dir = arrayDrive("layered_unstarted");
   std::string graph = layeredGraph("biases");
