@@ -85,15 +85,25 @@ std::string replaceLine(const std::string& text, const std::string& key, const s
   return out;
 }
 
+// A simulated 3-IMU session (the Table 1 errors, `seed`) and an emptied
+// folder for it under the build tree, written there as session files.
+struct SessionFolder {
+  SimulatedSession sim;
+  std::filesystem::path dir;
+};
+SessionFolder threeImuSession(int seed, const char* folder, bool write) {
+  SessionSimConfig c = calib_test::table1Config(seed);
+  c.imu_count = 3;
+  SessionFolder f{simulateSession(c), std::filesystem::path(IMANAV_BINARY_DIR) / folder};
+  std::filesystem::remove_all(f.dir);
+  if (write) writeSession(f.dir, f.sim.session);
+  return f;
+}
+
 }  // namespace
 
 TEST_CASE("calibration: session.yaml without segments and gravity, rate checked", "[files]") {
-  SessionSimConfig c = calib_test::table1Config(22);
-  c.imu_count = 3;
-  const SimulatedSession sim = simulateSession(c);
-  const std::filesystem::path dir = std::filesystem::path(IMANAV_BINARY_DIR) / "test-calibration-bare-session";
-  std::filesystem::remove_all(dir);
-  writeSession(dir, sim.session);
+  const auto [sim, dir] = threeImuSession(22, "test-calibration-bare-session", true);
   const std::filesystem::path yaml = sessionFile(dir);
   std::string text = readText(yaml);
   text = replaceLine(text, "gravity", "");
@@ -126,12 +136,7 @@ TEST_CASE("calibration: session.yaml without segments and gravity, rate checked"
 }
 
 TEST_CASE("calibration: a plain imanav dataset folder with the session file elsewhere", "[files]") {
-  SessionSimConfig c = calib_test::table1Config(23);
-  c.imu_count = 3;
-  const SimulatedSession sim = simulateSession(c);
-  const std::filesystem::path dir = std::filesystem::path(IMANAV_BINARY_DIR) / "test-calibration-dataset-session";
-  std::filesystem::remove_all(dir);
-  writeSession(dir, sim.session);
+  const auto [sim, dir] = threeImuSession(23, "test-calibration-dataset-session", true);
   // The folder as `imanav sim` writes it (meta.yaml, imu_k.csv, gnss.csv,
   // truth.csv); the session file without imu_count, imu_rate and segments.
   const std::filesystem::path yaml = dir.parent_path() / "test-calibration-dataset-session.yaml";
@@ -159,11 +164,7 @@ TEST_CASE("calibration: a plain imanav dataset folder with the session file else
 }
 
 TEST_CASE("calibration: user CSV files in deg/s and g with an options file (imu_csv:)", "[files]") {
-  SessionSimConfig c = calib_test::table1Config(24);
-  c.imu_count = 3;
-  const SimulatedSession sim = simulateSession(c);
-  const std::filesystem::path dir = std::filesystem::path(IMANAV_BINARY_DIR) / "test-calibration-csv-session";
-  std::filesystem::remove_all(dir);
+  const auto [sim, dir] = threeImuSession(24, "test-calibration-csv-session", false);
   std::filesystem::create_directories(dir);
   // One wide file, time in ms, gyro in deg/s, accel in g; IMU2 logged with
   // its y and z axes inverted (declared once in the options).
