@@ -50,6 +50,7 @@ if(imanav_use_avx2)
   add_compile_definitions(IMANAV_BUILT_WITH_AVX2=1)
 endif()
 message(STATUS "imanav: AVX2 code ${imanav_use_avx2} (IMANAV_AVX2=${IMANAV_AVX2})")
+include(framework/cmake/Sanitizers.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

@@ -28,6 +28,7 @@ endfunction()
 add_library(imanav_alloc_counter OBJECT alloc_counter.cpp)
 
 imanav_add_test_area(nav LIBS imanav::nav imanav::io)
+target_sources(test_nav PRIVATE $<TARGET_OBJECTS:imanav_alloc_counter>)
 imanav_add_test_area(io LIBS imanav::io)
 imanav_add_test_area(filters LIBS imanav::filters)
 target_sources(test_filters PRIVATE $<TARGET_OBJECTS:imanav_alloc_counter>)
@@ -75,6 +76,7 @@ add_test(NAME calibration_cli
 imanav_add_test_area(sources LIBS imanav::core imanav::io)
 if(TARGET test_sources)
   add_dependencies(test_sources imanav imanav_builtin_plugins)
+  target_sources(test_sources PRIVATE $<TARGET_OBJECTS:imanav_alloc_counter>)
   target_compile_definitions(test_sources PRIVATE IMANAV_BUILTIN_PLUGIN_DIR="${IMANAV_PLUGIN_OUTPUT_DIR}")
 endif()
 
@@ -86,6 +88,7 @@ if(TARGET test_layers)
 endif()
 
 imanav_add_test_area(dds LIBS imanav::dds imanav::core)
+target_sources(test_dds PRIVATE $<TARGET_OBJECTS:imanav_alloc_counter>)
 # ROS 2 on the wire (docs/ros2.md): message layouts, names, QoS; tests "ros2: ...".
 imanav_add_test_area(ros2 LIBS imanav::ros2 imanav::dds imanav::io)
 if(TARGET test_ros2)
@@ -124,6 +127,15 @@ endif()
 imanav_add_test_area(deploy LIBS imanav::core)
 if(TARGET test_deploy)
   add_dependencies(test_deploy imanav imanav_builtin_plugins test_ticker test_mixer test_recorder)
+  # A rogue participant (docs/reliability.md): writes on an imanav topic what
+  # no imanav writer would; also driven by tools/dds-chaos.py.
+  find_package(CycloneDDS 0.10 REQUIRED)
+  add_executable(dds_rogue deploy/helpers/dds_rogue.cpp)
+  target_link_libraries(dds_rogue PRIVATE imanav::dds CycloneDDS::ddsc)
+  target_include_directories(dds_rogue PRIVATE ${PROJECT_SOURCE_DIR}/framework/src/dds)
+  set_target_properties(dds_rogue PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/deploy)
+  add_dependencies(test_deploy dds_rogue)
+  target_compile_definitions(test_deploy PRIVATE IMANAV_DDS_ROGUE="$<TARGET_FILE:dds_rogue>")
 endif()
 
 # Fuzz targets and their corpus replays (tests/fuzz).

@@ -1,6 +1,9 @@
-// Test-only allocation counter: replaces the global operator new/delete and
-// interposes malloc/calloc/realloc/free (forwarding to glibc's __libc_*), so
-// Eigen's internal std::malloc calls are counted too.
+// Test-only allocation counter. Global operator new and delete are replaced
+// (every form, so that whatever one allocates the other frees), on top of
+// the C allocator. The C allocator's calls are counted by interposing
+// malloc/calloc/realloc (forwarding to glibc's __libc_*); in a sanitizer
+// build (framework/cmake/Sanitizers.cmake) the sanitizer owns malloc, so
+// they are counted by its allocator hook instead.
 #include "alloc_counter.hpp"
 
 #include <atomic>
@@ -8,6 +11,32 @@
 #include <cstdlib>
 #include <new>
 
+#ifdef IMANAV_SANITIZER_BUILD
+#include <sanitizer/allocator_interface.h>
+#endif
+
+namespace {
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_all{0};
+std::atomic<long> g_operator_new{0};
+
+inline void countAllocation() {
+  if (g_counting.load(std::memory_order_relaxed)) g_all.fetch_add(1, std::memory_order_relaxed);
+}
+inline void countOperatorNew() {
+  if (g_counting.load(std::memory_order_relaxed)) g_operator_new.fetch_add(1, std::memory_order_relaxed);
+}
+
+#ifdef IMANAV_SANITIZER_BUILD
+void onMalloc(const volatile void*, std::size_t) { countAllocation(); }
+void onFree(const volatile void*) {}
+const bool g_hooked = __sanitizer_install_malloc_and_free_hooks(onMalloc, onFree) != 0;
+
+void* alignedMalloc(std::size_t n, std::size_t alignment) {
+  void* p = nullptr;
+  return posix_memalign(&p, alignment < sizeof(void*) ? sizeof(void*) : alignment, n) == 0 ? p : nullptr;
+}
+#else
 extern "C" {
 void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);
@@ -16,66 +45,84 @@ void* __libc_memalign(std::size_t, std::size_t);
 void __libc_free(void*);
 }
 
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_count{0};
-
-inline void count() {
-  if (g_counting.load(std::memory_order_relaxed)) g_count.fetch_add(1, std::memory_order_relaxed);
+void* alignedMalloc(std::size_t n, std::size_t alignment) {
+  countAllocation();
+  return __libc_memalign(alignment, n);
 }
+#endif
 
 void* allocate(std::size_t n) {
-  void* p = std::malloc(n == 0 ? 1 : n);
-  if (!p) throw std::bad_alloc();
-  return p;
+  countOperatorNew();
+  return std::malloc(n == 0 ? 1 : n);
 }
-
 void* allocateAligned(std::size_t n, std::align_val_t a) {
-  count();
-  void* p = __libc_memalign(static_cast<std::size_t>(a), n == 0 ? 1 : n);
-  if (!p) throw std::bad_alloc();
-  return p;
+  countOperatorNew();
+  return alignedMalloc(n == 0 ? 1 : n, static_cast<std::size_t>(a));
 }
 }  // namespace
 
 namespace alloc_counter {
 void start() {
-  g_count.store(0);
+#ifdef IMANAV_SANITIZER_BUILD
+  (void)g_hooked;
+#endif
+  g_all.store(0);
+  g_operator_new.store(0);
   g_counting.store(true);
 }
 long stop() {
   g_counting.store(false);
-  return g_count.load();
+  return g_all.load();
+}
+long stopOperatorNew() {
+  g_counting.store(false);
+  return g_operator_new.load();
 }
 }  // namespace alloc_counter
 
+#ifndef IMANAV_SANITIZER_BUILD
 extern "C" {
 void* malloc(std::size_t n) {
-  count();
+  countAllocation();
   return __libc_malloc(n);
 }
 void* calloc(std::size_t n, std::size_t s) {
-  count();
+  countAllocation();
   return __libc_calloc(n, s);
 }
 void* realloc(void* p, std::size_t n) {
-  count();
+  countAllocation();
   return __libc_realloc(p, n);
 }
 void free(void* p) { __libc_free(p); }
 }
+#endif
 
-void* operator new(std::size_t n) { return allocate(n); }
-void* operator new[](std::size_t n) { return allocate(n); }
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return std::malloc(n ? n : 1); }
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return std::malloc(n ? n : 1); }
-void* operator new(std::size_t n, std::align_val_t a) { return allocateAligned(n, a); }
-void* operator new[](std::size_t n, std::align_val_t a) { return allocateAligned(n, a); }
+void* operator new(std::size_t n) {
+  if (void* p = allocate(n)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return allocate(n); }
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return allocate(n); }
+void* operator new(std::size_t n, std::align_val_t a) {
+  if (void* p = allocateAligned(n, a)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n, std::align_val_t a) { return operator new(n, a); }
+void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept { return allocateAligned(n, a); }
+void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
+  return allocateAligned(n, a);
+}
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
 void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }

@@ -1,10 +1,15 @@
 #pragma once
-// Counts every heap allocation (global operator new and the C allocator,
-// which Eigen calls directly) between start() and stop().
+// Counts heap allocations between start() and stop(), for the tests that
+// check a hot path allocates nothing (tests/alloc_counter.cpp; linked into a
+// test executable as the imanav_alloc_counter object library).
 namespace alloc_counter {
 
 void start();
-// Allocations since start(); stops counting.
+// Every allocation since start(): global operator new and the C allocator
+// (which Eigen calls directly). Stops counting.
 long stop();
+// The calls of global operator new since start() only, for code beside a C
+// library that allocates by itself (Cyclone DDS). Stops counting.
+long stopOperatorNew();
 
 }  // namespace alloc_counter

@@ -2,6 +2,7 @@
 # Installs the Debian 12 packages imanav needs (only those missing), then
 # configures and builds. Used by run-main.sh and run-tests.sh.
 #   tools/setup.sh [TARGET...]   builds only these CMake targets (default: all)
+#   tools/setup.sh --packages-only   installs the packages, builds nothing
 #   BUILD_DIR  build folder (default: build)     BUILD_TYPE  (default: Release)
 #   JOBS       parallel build jobs (default: number of cores)
 #   IMANAV_EXTRA_PACKAGES  more Debian packages to install (space-separated),
@@ -42,6 +43,8 @@ if ((${#missing[@]})); then
 else
   echo "imanav setup: all Debian packages present"
 fi
+
+if [ "${1:-}" = "--packages-only" ]; then exit 0; fi
 
 cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE="$build_type" >/dev/null
 targets=()

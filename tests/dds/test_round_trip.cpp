@@ -115,9 +115,9 @@ TEST_CASE("writing and reading allocate nothing in the steady state", "[dds][rou
     return received;
   };
   REQUIRE(exchange(0, 50) == 50);  // warm-up: first writer seen, buffers sized
-  const std::uint64_t before = test::allocationCount();
+  alloc_counter::start();
   const int received = exchange(50, 200);
-  const std::uint64_t allocations = test::allocationCount() - before;
+  const long allocations = alloc_counter::stopOperatorNew();
   CHECK(received == 150);
   CHECK(allocations == 0);
 }

@@ -1,36 +1,16 @@
 // The hot paths (strapdown update, error model, per-sample noise) must not
-// allocate. Global operator new is replaced for this test binary by a counting
-// wrapper around malloc; the counter is only read inside this test.
+// allocate: every heap allocation (operator new and the C allocator) is
+// counted by the tests' allocation counter (tests/alloc_counter.hpp).
 #include <catch2/catch.hpp>
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include <cmath>
+#include <vector>
 
+#include "alloc_counter.hpp"
 #include "imanav/nav/attitude.hpp"
 #include "imanav/nav/earth.hpp"
 #include "imanav/nav/error_model.hpp"
 #include "imanav/nav/imu_noise.hpp"
 #include "imanav/nav/strapdown.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-// GCC flags free() inside a replaced operator delete as mismatched although
-// the matching operator new above uses malloc.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
 
 using namespace imanav::nav;
 using Eigen::Vector3d;
@@ -56,7 +36,7 @@ TEST_CASE("hot paths: no heap allocation per sample", "[allocation]") {
   ctx.w_ib_b = m.gyro;
   Vector9d x = Vector9d::Constant(1e-4);
 
-  const long before = g_allocations.load();
+  alloc_counter::start();
   double sink = 0.0;
   for (int k = 0; k < 1000; ++k) {
     m.t = static_cast<imanav::Timestamp>(k) * 10'000'000;
@@ -66,12 +46,11 @@ TEST_CASE("hot paths: no heap allocation per sample", "[allocation]") {
     const Matrix9d phi = errorTransition(x, ctx, ctx, 0.01);
     sink += phi(0, 0) + x(0);
   }
-  const long after = g_allocations.load();
-  CHECK(after - before == 0);
+  CHECK(alloc_counter::stop() == 0);
   CHECK(sd.state().t == imanav::Timestamp{999} * 10'000'000);
   CHECK(std::isfinite(sink));
   // The counter works: a std::vector allocates.
-  const long v0 = g_allocations.load();
+  alloc_counter::start();
   std::vector<double> v(100);
-  CHECK(g_allocations.load() - v0 >= 1);
+  CHECK(alloc_counter::stop() >= 1);
 }

@@ -1,26 +1,14 @@
-// sim_ima, strapdown and nav_writer allocate nothing per epoch in steady state: global
-// operator new is replaced here (the plugins resolve to it too) and counted.
+// sim_ima, strapdown and nav_writer allocate nothing per epoch in steady
+// state: the calls of operator new (the plugins resolve to the replaced one
+// too) are counted by the tests' allocation counter (tests/alloc_counter.hpp).
 #include <catch2/catch.hpp>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include <vector>
 
+#include "alloc_counter.hpp"
 #include "imanav/runtime/logging.hpp"
 #include "imanav/runtime/plugin.hpp"
 #include "sources_fixtures.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace imanav;
 using namespace imanav::test;
@@ -70,11 +58,14 @@ TEST_CASE("allocations: sim_ima emits epochs and strapdown navigates without all
     sd.node->process(Input{imu, 0, sim.last_imu}, sd);  // the epoch's truth_imu sample
   };
   for (int k = 0; k < 10; ++k) step();
-  const long before = g_allocations.load();
+  alloc_counter::start();
   for (int k = 0; k < 1000; ++k) step();
-  const long allocations = g_allocations.load() - before;
-  CHECK(before > 1000);  // the counter works: configuring and starting allocated
+  const long allocations = alloc_counter::stopOperatorNew();
   CHECK(allocations == 0);
+  alloc_counter::start();
+  std::vector<double> probe(100);  // the counter works
+  CHECK(alloc_counter::stopOperatorNew() >= 1);
+  CHECK(probe.size() == 100);
   CHECK(sim.emitted == 1010 * (8 + 2) + 101);  // 8 IMUs + truth + truth_imu per epoch, GNSS at 10 Hz
   CHECK(sd.emitted == 1010);
   CHECK(std::get<NavSolution>(sd.last).llh.allFinite());
@@ -106,9 +97,9 @@ TEST_CASE("allocations: nav_writer writes csv, kfgins_nav and rtklib_pos without
     pos.node->process(Input{0, 0, m}, pos);
   };
   for (int k = 0; k < 10; ++k) step();
-  const long before = g_allocations.load();
+  alloc_counter::start();
   for (int k = 0; k < 1000; ++k) step();
-  const long allocations = g_allocations.load() - before;
+  const long allocations = alloc_counter::stopOperatorNew();
   CHECK(allocations == 0);
   for (Driven* w : {&csv, &kf, &pos}) w->node->finish();
   CHECK(lineCount(dir / "strapdown.csv") == 1 + 1010);

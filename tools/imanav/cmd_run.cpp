@@ -107,8 +107,9 @@ int runGraph(const RunArgs& a) {
             stats.delivered, sim, stats.wall_seconds, stats.wall_seconds > 0 ? sim / stats.wall_seconds : 0.0,
             stats.dropped ? ", " + std::to_string(stats.dropped) + " dropped (real-time overflow)" : std::string(),
             stats.interrupted ? ", interrupted" : "");
-  if (stats.remote_gaps || stats.remote_lost) {
-    log->warn("links to other processes: {} samples missing, {} producers lost", stats.remote_gaps, stats.remote_lost);
+  if (stats.remote_gaps || stats.remote_lost || stats.remote_refused) {
+    log->warn("links to other processes: {} samples missing, {} producers lost, {} samples refused", stats.remote_gaps,
+              stats.remote_lost, stats.remote_refused);
   }
   if (!out_dir.empty() && a.print_table) {
     const auto summary = std::filesystem::path(out_dir) / "summary.json";

@@ -23,6 +23,10 @@ class EventRing {
     return e;
   }
 
+  // The k-th event from the back (0: the last pushed); k < size.
+  StreamEvent& fromBack(std::size_t k) { return slots_[(head_ + size_ - 1 - k) % slots_.size()]; }
+  void dropBack() { --size_; }
+
   bool pop(StreamEvent& out) {
     if (size_ == 0) return false;
     out = slots_[head_];

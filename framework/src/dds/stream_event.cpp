@@ -13,6 +13,7 @@ std::string_view eventKindName(StreamEvent::Kind k) {
     case K::QosIncompatible: return "qos incompatible";
     case K::DeadlineMissed: return "deadline missed";
     case K::Malformed: return "malformed";
+    case K::Refused: return "refused";
   }
   return "?";
 }

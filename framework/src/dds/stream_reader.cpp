@@ -83,6 +83,8 @@ struct StreamReader::State {
   std::atomic<bool> interrupted{false};
   bool any_maybe_gone = false;
   std::vector<dds_instance_handle_t> matched;  // publications matched when last looked
+  bool accept_only = false;                    // acceptOnly(): one writer's samples only
+  std::uint64_t accepted_writer = 0;
 
   StreamEvent& push(StreamEvent::Kind kind, std::uint64_t writer, std::uint64_t seq) {
     StreamEvent& e = events.push();
@@ -124,6 +126,9 @@ struct StreamReader::State {
     }
   }
 
+  // A sample that is malformed or of a writer not accepted is refused before
+  // its writer is known to the table: it can neither open a writer record
+  // (a gap, a lost publisher later) nor move a writer's sequence.
   void onSample(const void* sample, const dds_sample_info_t& info) {
     StreamEnvelope env;
     if (!decodeEnvelope(sample, env)) {
@@ -131,32 +136,52 @@ struct StreamReader::State {
       ++stats.malformed;
       return;
     }
+    if (accept_only && env.writer_id != accepted_writer) {
+      char text[256];
+      std::snprintf(text, sizeof text, "a sample of writer %016" PRIx64 " on topic '%s', which is not its producer",
+                    env.writer_id, topic.c_str());
+      push(StreamEvent::Kind::Refused, env.writer_id, env.seq).text = text;
+      ++stats.refused;
+      return;
+    }
+    if (env.kind == StreamKind::Data) {
+      StreamEvent& e = push(StreamEvent::Kind::Data, env.writer_id, env.seq);
+      e.channel = env.channel;
+      if (const char* problem = decodeMessage(type, sample, e.message)) {
+        e.kind = StreamEvent::Kind::Malformed;
+        e.text = problem;
+        ++stats.malformed;
+        return;
+      }
+    }
     const auto verdict = writers.accept(env.writer_id, info.publication_handle, info.instance_handle, env.seq);
     WriterRecord& rec = *verdict.record;
     if (verdict.verdict == WriterTable::Verdict::Stale) {
+      if (env.kind == StreamKind::Data) events.dropBack();
       ++stats.out_of_order;
       return;
     }
     if (verdict.verdict == WriterTable::Verdict::Gap) {
-      push(StreamEvent::Kind::Gap, env.writer_id, env.seq).missing = verdict.missing;
+      // The gap goes before the sample after it.
+      if (env.kind == StreamKind::Data) {
+        StreamEvent& data = push(StreamEvent::Kind::Data, env.writer_id, env.seq);
+        data = events.fromBack(1);
+        StreamEvent& gap = events.fromBack(1);
+        gap.kind = StreamEvent::Kind::Gap;
+        gap.text = "";
+        gap.missing = verdict.missing;
+      } else {
+        push(StreamEvent::Kind::Gap, env.writer_id, env.seq).missing = verdict.missing;
+      }
       ++stats.gaps;
       stats.missing += verdict.missing;
     }
     rec.maybe_gone = info.instance_state != DDS_IST_ALIVE && !rec.ended;
     if (rec.maybe_gone) any_maybe_gone = true;
     switch (env.kind) {
-      case StreamKind::Data: {
-        StreamEvent& e = push(StreamEvent::Kind::Data, env.writer_id, env.seq);
-        e.channel = env.channel;
-        if (const char* problem = decodeMessage(type, sample, e.message)) {
-          e.kind = StreamEvent::Kind::Malformed;
-          e.text = problem;
-          ++stats.malformed;
-        } else {
-          ++stats.data;
-        }
+      case StreamKind::Data:
+        ++stats.data;
         break;
-      }
       case StreamKind::Watermark:
         push(StreamEvent::Kind::Watermark, env.writer_id, env.seq).watermark = env.watermark;
         ++stats.watermarks;
@@ -197,7 +222,12 @@ struct StreamReader::State {
         const std::string text = "incompatible qos on topic '" + topic + "': policy " +
                                  std::string(qosPolicyName(st.last_policy_id)) + " (this reader: " + qos.describe() +
                                  "); " + std::string(qosPolicyRule(st.last_policy_id));
-        push(StreamEvent::Kind::QosIncompatible, 0, 0).text = text;
+        if (accept_only) {
+          push(StreamEvent::Kind::Refused, 0, 0).text = text;
+          stats.refused += static_cast<std::uint64_t>(st.total_count_change);
+        } else {
+          push(StreamEvent::Kind::QosIncompatible, 0, 0).text = text;
+        }
       }
     }
     if (changes & DDS_REQUESTED_DEADLINE_MISSED_STATUS) {
@@ -253,6 +283,9 @@ struct StreamReader::State {
       if (std::find(now.begin(), now.end(), h) != now.end()) continue;
       if (WriterRecord* r = writers.byPublication(h)) {
         markMaybeGone(r);
+      } else if (accept_only && (!now.empty() || writers.records().size() > 0)) {
+        // Not the producer (another writer is still there, or the producer
+        // was seen): a writer that was never accepted cannot be lost.
       } else {
         char text[256];
         std::snprintf(text, sizeof text, "a writer on topic '%s' is gone before it sent anything", topic.c_str());
@@ -292,6 +325,11 @@ bool StreamReader::next(StreamEvent& event, std::chrono::nanoseconds timeout) { 
 void StreamReader::interrupt() {
   state_->interrupted = true;
   dds_set_guardcondition(state_->guard.get(), true);
+}
+
+void StreamReader::acceptOnly(std::uint64_t writer_id) {
+  state_->accept_only = true;
+  state_->accepted_writer = writer_id;
 }
 
 int StreamReader::matchedWriters() const {

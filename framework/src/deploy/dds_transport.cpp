@@ -9,6 +9,7 @@
 #include "imanav/dds/stream_reader.hpp"
 #include "imanav/dds/stream_writer.hpp"
 #include "imanav/dds/topic_name.hpp"
+#include "imanav/dds/writer_id.hpp"
 #include "imanav/runtime/executor.hpp"
 
 namespace imanav::deploy {
@@ -25,6 +26,9 @@ const PortSpec& outputSpec(const NodeInstance& n, int port) {
 }
 
 std::string connectionText(const ConnectionSpec& c) { return c.from.str() + " -> " + c.to.str(); }
+
+// The DDS writer of a producing process on a topic; its readers accept no other.
+std::string writerName(const std::string& process, const std::string& topic) { return process + "/" + topic; }
 
 dds::QosSpec qosOf(const ConnectionSpec& c) {
   return c.qos ? dds::parseQos(*c.qos, "qos of " + connectionText(c)) : dds::QosSpec::replay();
@@ -50,13 +54,30 @@ class DdsSink final : public RemoteSink {
   dds::StreamWriter writer_;
 };
 
+// A writer whose QoS the reader cannot accept is refused, as a rogue's
+// would be; but if the producer itself has not been heard from within
+// `mismatch_timeout_s` of it, it is most likely the producer, whose graph
+// file says another `qos:`, and that is the error (its own process reports
+// the mismatch with this reader too).
 class DdsSource final : public RemoteSource {
  public:
-  DdsSource(dds::Domain& d, const std::string& topic, MessageType type, const dds::QosSpec& q, bool replay)
-      : reader_(d, topic, type, q), replay_(replay) {}
+  DdsSource(dds::Domain& d, const std::string& topic, MessageType type, const dds::QosSpec& q, bool replay,
+            std::uint64_t producer, double mismatch_timeout_s)
+      : reader_(d, topic, type, q), replay_(replay), mismatch_timeout_(mismatch_timeout_s) {
+    reader_.acceptOnly(producer);
+  }
   bool next(Event& e, std::chrono::milliseconds timeout) override {
     for (;;) {
+      if (!incompatible_.empty() && !producer_seen_ && std::chrono::steady_clock::now() > mismatch_deadline_) {
+        throw RuntimeFault("DDS QoS mismatch on " + reader_.topic() + ": " + incompatible_ + ", and no sample of its " +
+                           "producer came within " + std::to_string(static_cast<int>(mismatch_timeout_.count())) +
+                           " s (give both ends the same `qos:`; docs/distributed.md)");
+      }
       if (!reader_.next(event_, timeout)) return false;
+      if (event_.kind == dds::StreamEvent::Kind::Data || event_.kind == dds::StreamEvent::Kind::Watermark ||
+          event_.kind == dds::StreamEvent::Kind::End) {
+        producer_seen_ = true;
+      }
       switch (event_.kind) {
         case dds::StreamEvent::Kind::Data:
           e.kind = Event::Kind::Data;
@@ -82,8 +103,19 @@ class DdsSource final : public RemoteSource {
         case dds::StreamEvent::Kind::QosIncompatible:
           throw RuntimeFault("DDS QoS mismatch on " + reader_.topic() + ": " + std::string(event_.text.view()) +
                              " (give both ends the same `qos:`; docs/distributed.md)");
-        case dds::StreamEvent::Kind::DeadlineMissed:
+        case dds::StreamEvent::Kind::Refused:
+          // Writer 0: an incompatible writer rather than a sample.
+          if (event_.writer == 0 && !producer_seen_ && incompatible_.empty()) {
+            incompatible_ = std::string(event_.text.view());
+            mismatch_deadline_ = std::chrono::steady_clock::now() +
+                                 std::chrono::duration_cast<std::chrono::steady_clock::duration>(mismatch_timeout_);
+          }
+          [[fallthrough]];
         case dds::StreamEvent::Kind::Malformed:
+          e.kind = Event::Kind::Refused;
+          e.text = std::string(dds::eventKindName(event_.kind)) + ": " + std::string(event_.text.view());
+          return true;
+        case dds::StreamEvent::Kind::DeadlineMissed:
           e.kind = Event::Kind::Gap;
           e.missing = 0;
           e.text = std::string(dds::eventKindName(event_.kind)) + ": " + std::string(event_.text.view());
@@ -98,6 +130,10 @@ class DdsSource final : public RemoteSource {
   dds::StreamReader reader_;
   dds::StreamEvent event_;
   bool replay_;
+  std::chrono::duration<double> mismatch_timeout_;
+  bool producer_seen_ = false;
+  std::string incompatible_;  // the first incompatible writer's description, before the producer was seen
+  std::chrono::steady_clock::time_point mismatch_deadline_{};
 };
 
 }  // namespace
@@ -128,7 +164,7 @@ std::unique_ptr<RemoteSink> DdsTransport::makeSink(const Graph& g, int node, int
   const NodeInstance& n = g.nodes()[static_cast<std::size_t>(node)];
   const std::string topic = topicOf(g, node, port);
   auto sink = std::make_unique<DdsSink>(*domain_, topic, outputSpec(n, port).type, qosOf(connection),
-                                        options_.process + "/" + topic);
+                                        writerName(options_.process, topic));
   pending_.push_back(std::make_unique<Pending>(
       Pending{sink.get(), readers, topic + " (" + std::to_string(readers) + " reading process(es))"}));
   return sink;
@@ -138,8 +174,13 @@ std::unique_ptr<RemoteSource> DdsTransport::makeSource(const Graph& g, int node,
                                                        const ConnectionSpec& connection) {
   const NodeInstance& n = g.nodes()[static_cast<std::size_t>(node)];
   const dds::QosSpec q = qosOf(connection);
-  return std::make_unique<DdsSource>(*domain_, topicOf(g, node, port), outputSpec(n, port).type, q,
-                                     q.reliability == dds::Reliability::Reliable);
+  const std::string topic = topicOf(g, node, port);
+  // Only the producing process's writer is read: whatever else writes on
+  // the topic (another run on the domain, a rogue participant) is refused.
+  return std::make_unique<DdsSource>(*domain_, topic, outputSpec(n, port).type, q,
+                                     q.reliability == dds::Reliability::Reliable,
+                                     dds::writerIdFromName(writerName(processOf(n.spec), topic)),
+                                     options_.connect_timeout_s);
 }
 
 void DdsTransport::connect() {

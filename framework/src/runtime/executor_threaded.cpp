@@ -210,6 +210,7 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
     for (const auto& s : per_source) {
       stats.remote_gaps += s.remote_gaps;
       stats.remote_lost += s.remote_lost;
+      stats.remote_refused += s.remote_refused;
     }
     stats.first_time = kEnd;
     for (const auto& s : per_node) {

@@ -131,6 +131,10 @@ void RemoteLinks::runSource(std::size_t k, LocalInputs& inputs, RunStats& stats)
   const auto& log = link.log;
   RemoteSource::Event e;
   bool lost = false;
+  // A flood of refused samples (a rogue writer) is counted, and only its
+  // first few are logged.
+  constexpr std::uint64_t kRefusedLogged = 5;
+  std::uint64_t refused = 0;
   while (!inputs.shouldAbort() && !done_) {
     if (!link.source->next(e, std::chrono::milliseconds(100))) continue;
     switch (e.kind) {
@@ -153,6 +157,13 @@ void RemoteLinks::runSource(std::size_t k, LocalInputs& inputs, RunStats& stats)
       case RemoteSource::Event::Kind::Gap:
         stats.remote_gaps += e.missing;
         log->warn("{}: {} samples missing ({})", link.source->describe(), e.missing, e.text);
+        break;
+      case RemoteSource::Event::Kind::Refused:
+        ++stats.remote_refused;
+        if (++refused <= kRefusedLogged) {
+          log->warn("{}: sample refused ({}){}", link.source->describe(), e.text,
+                    refused == kRefusedLogged ? "; further refused samples on this link are counted, not logged" : "");
+        }
         break;
     }
   }

@@ -45,6 +45,14 @@
 #include "imanav/io/dataset.hpp"
 #include "ros2_types.hpp"
 
+#ifdef IMANAV_SANITIZER_BUILD
+// Debian's Fast DDS 2.9 deletes an RTPSReader member through a pointer to a
+// smaller type (ASan: new-delete-type-mismatch, 64 vs 56 bytes, in
+// RTPSReader::~RTPSReader, at the peer's shutdown). That is Fast DDS's, not
+// this program's; the check stays on for everything imanav builds.
+extern "C" const char* __asan_default_options() { return "new_delete_type_mismatch=0"; }
+#endif
+
 namespace fdds = eprosima::fastdds::dds;
 namespace rtps = eprosima::fastrtps::rtps;
 using namespace imanav_fastdds;

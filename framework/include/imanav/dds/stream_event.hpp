@@ -22,6 +22,8 @@ struct StreamEvent {
     QosIncompatible,  // text: the topic, the policy and what this reader requests
     DeadlineMissed,   // writer: no sample within the deadline
     Malformed,        // writer, seq, text: a sample that does not decode; dropped
+    Refused,          // writer, text: a sample of a writer this reader does not accept
+                      // (StreamReader::acceptOnly), dropped; writer 0: an incompatible writer
   };
 
   Kind kind = Kind::Data;
@@ -48,6 +50,7 @@ struct ReaderStats {
   std::uint64_t qos_incompatible = 0;  // incompatible writers seen
   std::uint64_t deadlines_missed = 0;
   std::uint64_t malformed = 0;
+  std::uint64_t refused = 0;           // samples of writers not accepted, and writers of another type
   std::uint64_t lost_by_dds = 0;       // Cyclone's sample-lost count (best effort)
 };
 

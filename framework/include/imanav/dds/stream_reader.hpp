@@ -43,6 +43,15 @@ class StreamReader {
   // interrupt(); `event` is then unchanged.
   bool next(StreamEvent& event, std::chrono::nanoseconds timeout);
 
+  // Accept the samples of this writer only (a stream with one producer, e.g.
+  // a link of a split graph): any other writer's samples are refused and
+  // counted (Refused events), so is a writer whose QoS this reader cannot
+  // accept (another message type, best effort for a reliable reader, ...;
+  // the producer's writer reports a mismatch with this reader itself), and
+  // a writer that goes away without having been accepted is not a lost
+  // publisher. Call before the first next().
+  void acceptOnly(std::uint64_t writer_id);
+
   // Wakes a next() blocked in another thread (it returns false). Thread-safe.
   void interrupt();
 

@@ -34,13 +34,15 @@ class RemoteSink {
 class RemoteSource {
  public:
   struct Event {
-    enum class Kind { Data, Watermark, End, Lost, Gap };
+    // Refused: a sample dropped because it is malformed or not of this
+    // link's producer (a foreign or rogue writer); counted, not delivered.
+    enum class Kind { Data, Watermark, End, Lost, Gap, Refused };
     Kind kind = Kind::Data;
     Message message;
     Timestamp watermark = 0;
     int channel = 0;            // Data: the output channel
     std::uint64_t missing = 0;  // Gap: samples lost
-    std::string text;           // Lost, Gap: what happened
+    std::string text;           // Lost, Gap, Refused: what happened
   };
   virtual ~RemoteSource() = default;
   // The next event, waiting at most `timeout`; false on timeout or interrupt().

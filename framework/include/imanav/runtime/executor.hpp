@@ -29,6 +29,7 @@ struct RunStats {
   // Split graphs (Deployment): links to other processes.
   std::uint64_t remote_gaps = 0;   // samples missing in remote streams
   std::uint64_t remote_lost = 0;   // remote producers lost before their end
+  std::uint64_t remote_refused = 0;  // remote samples refused: malformed, or not of the link's producer
 };
 
 struct RunOptions {
