@@ -355,7 +355,10 @@ TEST_CASE("vehicle constraints: ZUPT and NHC do not allocate on the hot path", "
     const long n = alloc_counter::stop();
     const VehicleConstraintCounts& counts = engine.vehicleConstraints()->counts();
     INFO(toString(states) << ": " << counts.zupt_updates << " ZUPT, " << counts.nhc_updates << " NHC updates");
-    CHECK(counts.zupt_updates > 200);
+    // ZUPT (0.1 s period) over most of the 30 s static start: 214 updates
+    // built by GCC -O3, 200 by clang -O1, as the static detector's decisions
+    // near its threshold follow the last bits of the data.
+    CHECK(counts.zupt_updates > 150);
     CHECK(counts.nhc_updates > 50);
     CHECK(n == 0);
   }

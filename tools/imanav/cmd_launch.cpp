@@ -3,7 +3,10 @@
 // (configs/dds/loopback.xml), supervises them, gathers their logs in
 // DIR/logs/P.log and stops them cleanly, also on Ctrl-C. A process other
 // than "main" that dies is reported (its consumers go on degraded) and, with
-// --restart, started again once so that it rejoins.
+// --restart, started again so that it rejoins, while main runs. Once main
+// has ended, a process still running after a grace period (one restarted
+// too late to see the ends of its inputs) is stopped; a process that does
+// not stop on SIGINT (stopped, hung) is killed after another.
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -114,8 +117,17 @@ int runLaunch(const LaunchArgs& a) {
   for (const auto& c : children) std::printf("  %-16s pid %d\n", c.process.c_str(), static_cast<int>(c.pid));
   std::fflush(stdout);
 
+  using Clock = std::chrono::steady_clock;
+  constexpr auto kGrace = std::chrono::seconds(5);
   bool forwarded = false;
   bool main_failed = false;
+  bool main_done = false;
+  bool killed = false;
+  Clock::time_point main_end{}, stop_sent{};
+  auto stopOthers = [&](int sig) {
+    for (const auto& c : children)
+      if (!c.done) kill(c.pid, sig);
+  };
   auto running = [&] {
     for (const auto& c : children)
       if (!c.done) return true;
@@ -124,9 +136,28 @@ int runLaunch(const LaunchArgs& a) {
   while (running()) {
     if (g_signal && !forwarded) {
       std::printf("imanav launch: signal %d, stopping every process (they finish their work)\n", static_cast<int>(g_signal));
-      for (const auto& c : children)
-        if (!c.done) kill(c.pid, SIGINT);
+      stopOthers(SIGINT);
       forwarded = true;
+      stop_sent = Clock::now();
+    }
+    if (main_done && !forwarded && Clock::now() - main_end > kGrace) {
+      for (const auto& c : children)
+        if (!c.done)
+          std::printf("imanav launch: main has ended; stopping %s (pid %d), whose inputs have ended\n",
+                      c.process.c_str(), static_cast<int>(c.pid));
+      std::fflush(stdout);
+      stopOthers(SIGINT);
+      forwarded = true;
+      stop_sent = Clock::now();
+    }
+    if (forwarded && !killed && Clock::now() - stop_sent > kGrace) {
+      for (const auto& c : children)
+        if (!c.done)
+          std::printf("imanav launch: %s (pid %d) did not stop on SIGINT; killing it\n", c.process.c_str(),
+                      static_cast<int>(c.pid));
+      std::fflush(stdout);
+      stopOthers(SIGKILL);
+      killed = true;
     }
     int status = 0;
     const pid_t pid = waitpid(-1, &status, WNOHANG);
@@ -139,21 +170,25 @@ int runLaunch(const LaunchArgs& a) {
       c.status = status;
       const bool clean = WIFEXITED(status) && WEXITSTATUS(status) == 0;
       std::printf("imanav launch: %s (pid %d): %s\n", c.process.c_str(), static_cast<int>(pid), describeStatus(status).c_str());
-      if (!clean && c.process != "main" && c.restarts_left > 0 && !forwarded) {
+      if (!clean && c.process != "main" && c.restarts_left > 0 && !forwarded && !main_done) {
         --c.restarts_left;
         c.pid = spawn(a, exe, c.process, out, domain);
         std::printf("imanav launch: %s restarted (pid %d) to rejoin\n", c.process.c_str(), static_cast<int>(c.pid));
       } else {
         c.done = true;
-        if (!clean && c.process == "main") main_failed = true;
+        if (c.process == "main") {
+          main_done = true;
+          main_end = Clock::now();
+          if (!clean) main_failed = true;
+        }
       }
       writePids(out, children, domain);
       std::fflush(stdout);
     }
     if (main_failed && !forwarded) {
-      for (const auto& c : children)
-        if (!c.done) kill(c.pid, SIGTERM);
+      stopOthers(SIGTERM);
       forwarded = true;
+      stop_sent = Clock::now();
     }
   }
   const auto summary = out / "summary.json";
