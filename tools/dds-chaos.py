@@ -213,12 +213,14 @@ def main():
 
     clean = os.path.join(args.out, "clean")
     subprocess.run(["rm", "-rf", clean], check=True)
+    # In one process on one thread (the same outputs as every deployment, and fast).
     subprocess.run([args.imanav, "run", args.graph, "--out", clean, "--log-level", "warn", "--set",
-                    f"vars.duration={args.duration}", "--set", "nodes.metrics.params.series=false"],
+                    f"vars.duration={args.duration}", "--set", "nodes.metrics.params.series=false",
+                    "--set", "executor.type=deterministic"],
                    check=True, stdout=subprocess.DEVNULL)
     reference_times, _ = epochs(os.path.join(clean, "three_layer.csv"))
     print(f"dds-chaos: {args.trials} trials of {args.duration:g} s of flight, seed {args.seed}; "
-          f"clean run: {len(reference_times)} epochs")
+          f"clean run: {len(reference_times)} epochs", flush=True)
 
     schedule = random.Random(args.seed)
     failed, baseline = 0, None

@@ -25,6 +25,9 @@ namespace {
 
 constexpr Timestamp kNever = std::numeric_limits<Timestamp>::min();
 constexpr Timestamp kEnd = std::numeric_limits<Timestamp>::max();
+// How long a full queue whose consumer waits on another input is given to
+// drain before it grows (see ThreadedExecutor::push).
+constexpr auto kGrowAfter = std::chrono::milliseconds(50);
 
 // Ring of messages, allocated once; grows only to break an artificial
 // deadlock (see push()).
@@ -285,9 +288,16 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
       } else {
         // Block until there is room. If the consumer itself is waiting (for a
         // message or watermark on another input, which may be behind this very
-        // producer), blocking would deadlock: grow this queue instead (Parks'
-        // rule for bounded process networks). Nothing is ever dropped.
+        // producer), blocking could deadlock: grow this queue instead (Parks'
+        // rule for bounded process networks). Nothing is ever dropped. Most
+        // often what the consumer waits for is only slower and on its way (the
+        // local filters behind the IMU stream): growing then would let a source
+        // run ahead to the end of the data, memory growing with the run, so
+        // the queue grows only if the consumer has not taken from it within
+        // kGrowAfter.
         inbox.changed.wait(lock, [&] { return !ch.ring.full() || inbox.consumer_waiting || shouldAbort(); });
+        if (shouldAbort()) return;
+        if (ch.ring.full()) inbox.changed.wait_for(lock, kGrowAfter, [&] { return !ch.ring.full() || shouldAbort(); });
         if (shouldAbort()) return;
         if (ch.ring.full()) {
           ch.ring.grow();
