@@ -136,7 +136,20 @@ if(TARGET test_deploy)
   set_target_properties(dds_rogue PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/deploy)
   add_dependencies(test_deploy dds_rogue)
   target_compile_definitions(test_deploy PRIVATE IMANAV_DDS_ROGUE="$<TARGET_FILE:dds_rogue>")
+  # The reliability tools on a small scale (their full runs: docs/reliability.md).
+  add_test(NAME dds_chaos_tool
+    COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/dds-chaos.py --trials 1 --duration 20 --events 2 --seed 3
+            --build ${CMAKE_BINARY_DIR} --out ${CMAKE_BINARY_DIR}/dds-chaos-check)
+  set_tests_properties(dds_chaos_tool PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "1 of 1 trials passed")
 endif()
+add_test(NAME soak_tool
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/soak.py --hours 0.05 --first 0.5 --report 100
+          --build ${CMAKE_BINARY_DIR} --out ${CMAKE_BINARY_DIR}/soak-check)
+set_tests_properties(soak_tool PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "soak: passed")
+add_test(NAME mutation_probe_tool
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/mutation-probe.py --cases yaml=30,dataset=10,kfgins=10,csv_rtklib=10,calibration=5
+          --jobs 1 --build ${CMAKE_BINARY_DIR} --out ${CMAKE_BINARY_DIR}/mutation-probe-check)
+set_tests_properties(mutation_probe_tool PROPERTIES TIMEOUT 600)
 
 # Fuzz targets and their corpus replays (tests/fuzz).
 add_subdirectory(fuzz)

@@ -24,18 +24,9 @@ import subprocess
 import sys
 import time
 
+from process_memory import rss_kb
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-
-
-def rss_kb(pid):
-    try:
-        with open(f"/proc/{pid}/status") as f:
-            for line in f:
-                if line.startswith("VmRSS:"):
-                    return int(line.split()[1])
-    except OSError:
-        pass
-    return 0
 
 
 def check_csv(path, expected_rows, last_t):
