@@ -174,3 +174,56 @@ TEST_CASE("a transient_local reader that joins late gets the writer's history", 
   }
   CHECK(reader.stats().gaps == 0);
 }
+
+TEST_CASE("a reader of one producer refuses another writer's samples and does not miss it gone", "[dds][gaps]") {
+  Domain domain(test::testDomainId(), test::kLoopbackConfig);
+  const std::string topic = test::testTopic("foreign");
+  StreamReader reader(domain, topic, MessageType::Imu, QosSpec::replay());
+  reader.acceptOnly(writerIdFromName("producer"));
+  StreamWriter producer(domain, topic, MessageType::Imu, QosSpec::replay(), "producer");
+  {
+    StreamWriter foreign(domain, topic, MessageType::Imu, QosSpec::replay(), "foreign");
+    REQUIRE(foreign.waitForReaders(1, 5s));
+    REQUIRE(producer.waitForReaders(1, 5s));
+    for (int i = 0; i < 3; ++i) foreign.write(test::sampleMessage(MessageType::Imu, 100 + i));
+    REQUIRE(foreign.waitForAcknowledgments(5s));
+    for (int i = 0; i < 3; ++i) {
+      const auto e = test::nextEvent(reader, 5s);
+      REQUIRE(e);
+      CHECK(e->kind == Kind::Refused);
+      CHECK(e->writer == writerIdFromName("foreign"));
+    }
+  }
+  // The foreign writer is gone: nothing to report. The producer's stream is
+  // whole, its sequence starting at 0 (no gap from the foreign samples).
+  for (int i = 0; i < 3; ++i) producer.write(test::sampleMessage(MessageType::Imu, i));
+  producer.close();
+  const Kind expected[] = {Kind::Data, Kind::Data, Kind::Data, Kind::End};
+  for (std::size_t i = 0; i < std::size(expected); ++i) {
+    const auto e = test::nextEvent(reader, 5s);
+    REQUIRE(e);
+    INFO("event " << i << ": " << eventKindName(e->kind));
+    CHECK(e->kind == expected[i]);
+    CHECK(e->writer == writerIdFromName("producer"));
+  }
+  CHECK_FALSE(test::nextEvent(reader, 300ms));
+  CHECK(reader.stats().refused == 3);
+  CHECK(reader.stats().publishers_lost == 0);
+  CHECK(reader.stats().gaps == 0);
+}
+
+TEST_CASE("a reader of one producer refuses an incompatible writer instead of failing", "[dds][qos_mismatch]") {
+  Domain domain(test::testDomainId(), test::kLoopbackConfig);
+  const std::string topic = test::testTopic("incompatible_rogue");
+  StreamReader reader(domain, topic, MessageType::Imu, QosSpec::replay());
+  reader.acceptOnly(writerIdFromName("producer"));
+  QosSpec best_effort = QosSpec::replay();
+  best_effort.reliability = Reliability::BestEffort;
+  StreamWriter rogue(domain, topic, MessageType::Imu, best_effort, "rogue");
+  const auto e = test::nextEvent(reader, 5s);
+  REQUIRE(e);
+  CHECK(e->kind == Kind::Refused);
+  CHECK(e->writer == 0);
+  CHECK_THAT(std::string(e->text.view()), Catch::Contains("policy reliability"));
+  CHECK(reader.stats().refused == 1);
+}

@@ -5,9 +5,12 @@
 //   dds_rogue --topic T --type TYPE --mode garbage|wrong-type [--rate HZ]
 //             [--seconds S] [--seed N]
 //
-//   garbage     samples of the topic's own type filled with random bytes,
-//               under random writer ids (the stream kind is made valid, or
-//               Cyclone would refuse to send them)
+//   garbage     samples of the topic's own type filled with random bytes
+//               under one writer id of its own (the stream kind is made
+//               valid, or Cyclone would refuse to send them). The writer id
+//               is the topic's key: a rogue that drew a new one per sample
+//               would make every reader keep a DDS instance per sample
+//               (docs/reliability.md).
 //   wrong-type  samples of another message type on the same topic name
 //
 // The domain is $IMANAV_DDS_DOMAIN and the configuration imanav's
@@ -42,7 +45,8 @@ int usage(const char* why) {
   return 2;
 }
 
-// The stream kind sits after the writer id and the sequence number.
+// The envelope starts with the writer id; the stream kind sits after it and
+// the sequence number.
 constexpr std::size_t kKindOffset = 16;
 
 }  // namespace
@@ -77,6 +81,7 @@ int main(int argc, char** argv) {
     dds::SampleBuffer sample(wire_type);
     std::mt19937_64 random(std::stoull(o["seed"]));
     auto* bytes = static_cast<unsigned char*>(sample.at(0));
+    const std::uint64_t writer_id = random();
     long written = 0, refused = 0;
     const auto period = std::chrono::duration<double>(1.0 / rate);
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
@@ -84,6 +89,7 @@ int main(int argc, char** argv) {
     while (std::chrono::steady_clock::now() < end) {
       for (std::size_t i = 0; i < sample.sampleSize(); ++i) bytes[i] = static_cast<unsigned char>(random());
       const std::uint32_t kind = static_cast<std::uint32_t>(random() % 3);
+      std::memcpy(bytes, &writer_id, sizeof writer_id);
       std::memcpy(bytes + kKindOffset, &kind, sizeof kind);
       if (dds_write(writer, sample.at(0)) == DDS_RETCODE_OK) ++written; else ++refused;
       next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
