@@ -4,8 +4,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "engines.hpp"
+#include "imanav/fusion/fault_detector.hpp"
 
 using namespace fusion_test;
 using namespace imanav;
@@ -77,4 +79,25 @@ TEST_CASE("fusion: a fault on the reference IMU excludes the reference", "[fusio
   CHECK_FALSE(engine.health(0).included);
   for (int i = 1; i < kImus; ++i) CHECK(engine.health(i).included);
   CHECK(e.hpos_rmse < 0.5 * gnssErrors(s).hpos_rmse);
+}
+
+TEST_CASE("fusion: an IMU readmitted after its producer was lost starts a NIS window of its own",
+          "[fusion][fault]") {
+  imanav::fusion::FaultConfig config;
+  imanav::fusion::FaultDetector detector(3, config);
+  std::vector<imanav::fusion::ImuHealth> health(3);
+  imanav::fusion::Reason why{};
+  // A full window of IMU 1 just inside the chi2(9 x 50) gate (about 590).
+  for (int k = 0; k < config.nis_window; ++k) REQUIRE_FALSE(detector.nisWindowFailed(1, 11.0, health, why));
+  // Its local filter starts again: the first innovations are larger. Over the
+  // old window they would fail the new filter at its first update.
+  imanav::fusion::FaultDetector kept = detector;
+  CHECK(kept.nisWindowFailed(1, 60.0, health, why));
+  // Readmitted, it is judged on a full window of its own updates only.
+  detector.clearWindow(1);
+  for (int k = 0; k + 1 < config.nis_window; ++k) CHECK_FALSE(detector.nisWindowFailed(1, 60.0, health, why));
+  CHECK(detector.nisWindowFailed(1, 60.0, health, why));  // and still refused when they stay large
+  // The other IMUs' windows are untouched.
+  for (int k = 0; k < config.nis_window; ++k) CHECK_FALSE(detector.nisWindowFailed(2, 11.0, health, why));
+  CHECK(detector.nisWindowFailed(2, 60.0, health, why));
 }

@@ -85,6 +85,7 @@ void CompensationLayer::markLost(int i, Timestamp t, const char* detail) {
 
 void CompensationLayer::readmit(int i) {
   health_[idx(i)] = ImuHealth{};
+  faults_.clearWindow(i);
   updateIncluded();
 }
 

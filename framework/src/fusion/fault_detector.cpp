@@ -180,10 +180,16 @@ int FaultDetector::checkArray(const Vector9d* metric, Timestamp t, std::vector<I
 }
 
 void FaultDetector::clearWindows() {
-  std::fill(ring_.begin(), ring_.end(), 0.0);
-  std::fill(ring_pos_.begin(), ring_pos_.end(), 0);
-  std::fill(ring_fill_.begin(), ring_fill_.end(), 0);
-  std::fill(ring_sum_.begin(), ring_sum_.end(), 0.0);
+  for (int i = 0; i < imu_count_; ++i) clearWindow(i);
+}
+
+void FaultDetector::clearWindow(int i) {
+  const std::size_t k = static_cast<std::size_t>(i);
+  const auto base = ring_.begin() + static_cast<std::ptrdiff_t>(k * static_cast<std::size_t>(config_.nis_window));
+  std::fill(base, base + config_.nis_window, 0.0);
+  ring_pos_[k] = 0;
+  ring_fill_[k] = 0;
+  ring_sum_[k] = 0.0;
 }
 
 }  // namespace imanav::fusion

@@ -59,6 +59,9 @@ class FaultDetector {
   // Clears the NIS windows (after a closed-loop reset of the local filters
   // the innovation sequence restarts).
   void clearWindows();
+  // Clears IMU i's NIS window: a local filter that starts again (a restarted
+  // process) is judged on its own innovations only, once it has a full window.
+  void clearWindow(int i);
 
  private:
   int includedCount(const std::vector<ImuHealth>& health) const;
