@@ -109,6 +109,16 @@ connections:
   CHECK(spec.connections[15].from.str() == "mix_3.nav");
 }
 
+TEST_CASE("an include of a device or a folder is refused at the include entry", "[graph]") {
+  const auto dir = freshDir("include-special");
+  for (const char* target : {"/dev/zero", "''", "/"}) {
+    const auto file = writeFile(dir / "g.yaml", std::string("graph: g\ninclude: ") + target + "\nnodes: {}\n");
+    INFO(target);
+    CHECK_THROWS_WITH(loadGraphSpec(file), Catch::Contains("g.yaml:2:10: error: included") &&
+                                                Catch::Contains("is not a regular file"));
+  }
+}
+
 TEST_CASE("an override with a bad value is reported at the command line", "[graph]") {
   const auto dir = freshDir("override");
   const auto file = writeFile(dir / "g.yaml", kReplicated);

@@ -81,6 +81,10 @@ ConfigNodePtr loadWithIncludes(const std::string& path, std::vector<std::string>
         throw ConfigError(f->location(), "included file '" + f->scalar() + "' not found (looked for " + p.string() + ")",
                           "include paths are relative to the including file");
       }
+      if (!fs::is_regular_file(p, ec)) {
+        throw ConfigError(f->location(), "included '" + f->scalar() + "' is not a regular file (" + p.string() + ")",
+                          "include names a YAML file");
+      }
       merged = mergeGraphFiles(merged, loadWithIncludes(p.string(), stack));
     }
     doc->erase("include");
