@@ -109,6 +109,12 @@ connections:
   CHECK(spec.connections[15].from.str() == "mix_3.nav");
 }
 
+TEST_CASE("a graph file of comments only is refused at its first line", "[graph]") {
+  const auto dir = freshDir("comments-only");
+  const auto file = writeFile(dir / "g.yaml", "# a graph cut short\n# before its keys\n");
+  CHECK_THROWS_WITH(loadGraphSpec(file), Catch::Contains("g.yaml:1:1: error: the graph has no `nodes:` section"));
+}
+
 TEST_CASE("an include of a device or a folder is refused at the include entry", "[graph]") {
   const auto dir = freshDir("include-special");
   for (const char* target : {"/dev/zero", "''", "/"}) {

@@ -64,7 +64,12 @@ ConfigNodePtr loadWithIncludes(const std::string& path, std::vector<std::string>
   }
   stack.push_back(canonical);
   ConfigNodePtr doc = ConfigNode::loadFile(path);
-  if (doc->isNull()) doc = ConfigNode::makeMap(doc->location());
+  if (doc->isNull()) {
+    // Empty, or comments only: what is missing is reported at its first line.
+    SourceLocation start = doc->location();
+    if (start.line == 0) start = SourceLocation::in(path, 1, 1);
+    doc = ConfigNode::makeMap(start);
+  }
   if (!doc->isMap()) throw ConfigError(doc->location(), "a graph file must be a YAML map", "start with `graph: NAME`");
   ConfigNodePtr merged;
   if (const auto* inc = doc->entry("include")) {
