@@ -215,7 +215,7 @@ def prepare(args, work):
 NUMBER = re.compile(rb"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|\b(?:nan|inf|-nan|-inf)\b", re.IGNORECASE)
 
 
-def silent_garbage(out_dir, kind):
+def silent_garbage(out_dir):
     """What is wrong with the outputs of an accepted case, or None."""
     if not os.path.isdir(out_dir):
         return None
@@ -270,7 +270,7 @@ def run_case(args, family, index, seed, work):
     elif rc < 0 or rc >= 128:
         outcome, why = "crash", f"signal {-rc if rc < 0 else rc - 128}"
     elif rc == 0:
-        problem = silent_garbage(out, family.outputs) if family.outputs else None
+        problem = silent_garbage(out) if family.outputs else None
         outcome, why = ("silent", problem) if problem else ("fine", "")
     elif "out of memory" in err or "bad_alloc" in err:
         outcome, why = "memory", err.strip().splitlines()[-1][:300] if err.strip() else ""
