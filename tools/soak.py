@@ -3,7 +3,7 @@
 
 Runs the paper pipeline (5 IMUs, the three layers as separate nodes, UKF
 everywhere) over configs/motion/racetrack-10h.yaml in one process and
-samples the process's resident memory every second. Checks:
+samples the process's resident memory every 0.1 s. Checks:
 
   * the run ends normally and its outputs are complete: one solution per
     IMU epoch, strictly in time order, up to the last epoch, and a
@@ -89,7 +89,7 @@ def main():
             print(f"  {now:7.1f} s wall: RSS {last / 1024:.1f} MB")
             next_report += args.report
         sys.stdout.flush()
-        time.sleep(1.0)
+        time.sleep(0.1)
     wall = time.monotonic() - start
     problems = []
     if run.returncode != 0:
