@@ -61,7 +61,7 @@ if(TARGET test_runtime)
     IMANAV_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/plugins"
     IMANAV_BUILTIN_PLUGIN_DIR="${IMANAV_PLUGIN_OUTPUT_DIR}")
 endif()
-imanav_add_test_area(fusion LIBS imanav::fusion imanav::io imanav::core)
+imanav_add_test_area(fusion LIBS imanav::fusion imanav::nodes imanav::io imanav::core)
 if(TARGET test_fusion)
   # The estimators are made as every node makes them: filter plugins by name.
   add_dependencies(test_fusion ukf ekf ckf srukf)

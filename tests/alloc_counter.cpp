@@ -3,7 +3,9 @@
 // the C allocator. The C allocator's calls are counted by interposing
 // malloc/calloc/realloc (forwarding to glibc's __libc_*); in a sanitizer
 // build (framework/cmake/Sanitizers.cmake) the sanitizer owns malloc, so
-// they are counted by its allocator hook instead.
+// they are counted by its allocator hook instead. ThreadSanitizer's runtime
+// defines operator new and delete as well: under it they are left alone and
+// every allocation is counted by the hook.
 #include "alloc_counter.hpp"
 
 #include <atomic>
@@ -15,6 +17,14 @@
 #include <sanitizer/allocator_interface.h>
 #endif
 
+#if defined(__SANITIZE_THREAD__)
+#define IMANAV_TSAN 1
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define IMANAV_TSAN 1
+#endif
+#endif
+
 namespace {
 std::atomic<bool> g_counting{false};
 std::atomic<long> g_all{0};
@@ -23,7 +33,7 @@ std::atomic<long> g_operator_new{0};
 inline void countAllocation() {
   if (g_counting.load(std::memory_order_relaxed)) g_all.fetch_add(1, std::memory_order_relaxed);
 }
-inline void countOperatorNew() {
+[[maybe_unused]] inline void countOperatorNew() {
   if (g_counting.load(std::memory_order_relaxed)) g_operator_new.fetch_add(1, std::memory_order_relaxed);
 }
 
@@ -31,12 +41,14 @@ inline void countOperatorNew() {
 void onMalloc(const volatile void*, std::size_t) { countAllocation(); }
 void onFree(const volatile void*) {}
 const bool g_hooked = __sanitizer_install_malloc_and_free_hooks(onMalloc, onFree) != 0;
+#endif
 
+#if defined(IMANAV_SANITIZER_BUILD) && !defined(IMANAV_TSAN)
 void* alignedMalloc(std::size_t n, std::size_t alignment) {
   void* p = nullptr;
   return posix_memalign(&p, alignment < sizeof(void*) ? sizeof(void*) : alignment, n) == 0 ? p : nullptr;
 }
-#else
+#elif !defined(IMANAV_SANITIZER_BUILD)
 extern "C" {
 void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);
@@ -51,6 +63,7 @@ void* alignedMalloc(std::size_t n, std::size_t alignment) {
 }
 #endif
 
+#ifndef IMANAV_TSAN
 void* allocate(std::size_t n) {
   countOperatorNew();
   return std::malloc(n == 0 ? 1 : n);
@@ -59,6 +72,7 @@ void* allocateAligned(std::size_t n, std::align_val_t a) {
   countOperatorNew();
   return alignedMalloc(n == 0 ? 1 : n, static_cast<std::size_t>(a));
 }
+#endif
 }  // namespace
 
 namespace alloc_counter {
@@ -76,7 +90,18 @@ long stop() {
 }
 long stopOperatorNew() {
   g_counting.store(false);
+#ifdef IMANAV_TSAN
+  return g_all.load();
+#else
   return g_operator_new.load();
+#endif
+}
+bool separatesOperatorNew() {
+#ifdef IMANAV_TSAN
+  return false;
+#else
+  return true;
+#endif
 }
 }  // namespace alloc_counter
 
@@ -98,6 +123,7 @@ void free(void* p) { __libc_free(p); }
 }
 #endif
 
+#ifndef IMANAV_TSAN
 void* operator new(std::size_t n) {
   if (void* p = allocate(n)) return p;
   throw std::bad_alloc();
@@ -126,3 +152,4 @@ void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::fre
 void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
 void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
+#endif

@@ -11,5 +11,10 @@ long stop();
 // The calls of global operator new since start() only, for code beside a C
 // library that allocates by itself (Cyclone DDS). Stops counting.
 long stopOperatorNew();
+// False under ThreadSanitizer: its runtime defines global operator new and
+// delete itself, so they are not replaced and stopOperatorNew() counts every
+// allocation (Cyclone DDS's own included). The Release and ASan runs check
+// what it would.
+bool separatesOperatorNew();
 
 }  // namespace alloc_counter

@@ -9,6 +9,10 @@ Release `imanav` on every case with a time and a memory limit, and sorts
 how each ended:
 
   located    refused with an error that names the file and line
+  short      refused: every record is valid but the data are too short for
+             what the graph asks (an alignment that needs a moving fix);
+             the message says what was seen ("it saw N IMU samples (a-b s)
+             and M fixes ...") since no line is wrong
   fine       accepted, and every number written is finite and plausible
   unlocated  refused, but the message names no file:line
   crash      ended by a signal
@@ -43,7 +47,7 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BAD = ("crash", "hang", "memory", "unlocated", "silent")
-OUTCOMES = ("located", "fine") + BAD
+OUTCOMES = ("located", "short", "fine") + BAD
 
 EXTREMES = ["1e999", "-1e999", "nan", "NaN", "inf", "-inf", "1e308", "-1e308", "1e30", "-1e30", "1e15", "-1e15",
             "1e6", "-1e6", "0", "-0", "", "abc", "1e-320", "99999999999999999999999", "0x10", "1,5", "--1", "+",
@@ -257,10 +261,19 @@ def run_case(args, family, index, seed, work):
     cmd = family.command(case_dir, target, out)
     limit = args.memory_mb << 20
     started = time.monotonic()
+    env, preexec = None, None
+    if args.sanitized:
+        # A sanitizer maps terabytes of shadow memory: no address-space
+        # limit, its own RSS limit instead; a huge allocation returns null
+        # (std::bad_alloc) as it does in the Release build.
+        env = dict(os.environ)
+        env["ASAN_OPTIONS"] = (env.get("ASAN_OPTIONS", "") +
+                               f":hard_rss_limit_mb={args.memory_mb}:allocator_may_return_null=1").lstrip(":")
+    else:
+        preexec = lambda: __import__("resource").setrlimit(__import__("resource").RLIMIT_AS, (limit, limit))
     try:
-        p = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, timeout=args.timeout,
-                           preexec_fn=lambda: __import__("resource").setrlimit(
-                               __import__("resource").RLIMIT_AS, (limit, limit)))
+        p = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, timeout=args.timeout, env=env,
+                           preexec_fn=preexec)
         rc, err = p.returncode, p.stderr.decode("utf-8", "replace")
     except subprocess.TimeoutExpired:
         rc, err = None, ""
@@ -269,11 +282,17 @@ def run_case(args, family, index, seed, work):
         outcome, why = "hang", f"still running after {args.timeout:g} s"
     elif rc < 0 or rc >= 128:
         outcome, why = "crash", f"signal {-rc if rc < 0 else rc - 128}"
+    elif "rss limit exhausted" in err:
+        outcome, why = "memory", "the sanitizer's RSS limit"
+    elif "ERROR: AddressSanitizer" in err or "runtime error:" in err:
+        outcome, why = "crash", next(l for l in err.splitlines() if "ERROR: AddressSanitizer" in l or "runtime error:" in l)[:300]
     elif rc == 0:
         problem = silent_garbage(out) if family.outputs else None
         outcome, why = ("silent", problem) if problem else ("fine", "")
     elif "out of memory" in err or "bad_alloc" in err:
         outcome, why = "memory", err.strip().splitlines()[-1][:300] if err.strip() else ""
+    elif "never completed" in err and "; it saw " in err:
+        outcome, why = "short", ""
     elif LOCATION.search(err) or (not mutated.strip() and os.path.basename(target) + ": error" in err):
         # An empty file has no line to name: its name is the location.
         outcome, why = "located", ""
@@ -287,6 +306,15 @@ def run_case(args, family, index, seed, work):
     return family.name, index, target, op, outcome, why, wall
 
 
+def sanitizer_build(build):
+    """True for a build configured with IMANAV_SANITIZE (tools/run-sanitizers.sh)."""
+    try:
+        with open(os.path.join(build, "CMakeCache.txt")) as f:
+            return any(re.match(r"IMANAV_SANITIZE:STRING=\S", line) for line in f)
+    except OSError:
+        return False
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--cases", default="yaml=2400,dataset=1600,kfgins=1300,csv_rtklib=1000,calibration=480")
@@ -298,6 +326,7 @@ def main():
     p.add_argument("--out", default="/tmp/imanav-mutation-probe")
     args = p.parse_args()
     args.imanav = os.path.join(args.build, "bin", "imanav")
+    args.sanitized = sanitizer_build(args.build)
     if not os.access(args.imanav, os.X_OK):
         sys.exit(f"mutation-probe: {args.imanav} not built (cmake --build {args.build})")
     counts = {}

@@ -25,7 +25,7 @@ IMANAV_EXTRA_PACKAGES="${IMANAV_EXTRA_PACKAGES:-} libfastrtps-dev libfastcdr-dev
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=0:detect_stack_use_after_return=1:strict_init_order=1:check_initialization_order=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}
+export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:suppressions=$root/tools/tsan-suppressions.txt}
 
 # configure_and_build DIR SANITIZERS TARGET...
 configure_and_build() {

@@ -3,8 +3,11 @@
 // Per epoch: every IMU sample of that time in IMU order, then truth, then
 // GNSS, exactly as sim_ima emits them, so a saved simulation replays into
 // bit-identical downstream results.
+#include <cstdio>
 #include <optional>
+#include <string>
 
+#include "imanav/base/config_error.hpp"
 #include "imanav/runtime/plugin.hpp"
 #include "replay_streams.hpp"
 
@@ -22,6 +25,9 @@ class CsvReplay final : public imanav::SourceNode {
     truth_port_ = ctx.outputPort("truth");
     truth_imu_port_ = ctx.outputPort("truth_imu");
     streams_ = imanav::sources::openReplayStreams(ctx);
+    id_ = ctx.id;
+    gnss_where_ = ctx.params.where("gnss_path");
+    max_start_offset_ = imanav::fromSeconds(ctx.params.real("max_start_offset"));
     if (ctx.params.has("start_s")) start_ = imanav::fromSeconds(ctx.params.real("start_s"));
     if (ctx.params.has("end_s")) end_ = imanav::fromSeconds(ctx.params.real("end_s"));
     if (start_ && end_ && *end_ <= *start_) {
@@ -37,6 +43,7 @@ class CsvReplay final : public imanav::SourceNode {
     if (streams_.truth) nextTruth();
     if (streams_.gnss) nextGnss();
     if (skipped_ > 0) log_->info("{} records before start_s skipped", skipped_);
+    checkTimeBases();
   }
 
   std::optional<Timestamp> nextTime() override {
@@ -101,6 +108,24 @@ class CsvReplay final : public imanav::SourceNode {
   }
 
  private:
+  // IMU and GNSS of one recording start within max_start_offset of each
+  // other; farther apart, one of them is on another time base (a time
+  // offset, epoch or week missing or wrong) and no filter could align them.
+  void checkTimeBases() const {
+    if (!imu_ || !gnss_ || max_start_offset_ <= 0) return;
+    const Timestamp apart = imu_->t > gnss_->t ? imu_->t - gnss_->t : gnss_->t - imu_->t;
+    if (apart <= max_start_offset_) return;
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "node '%s': the first IMU sample is at %.6g s and the first GNSS fix at %.6g s, %.3g s apart "
+                  "(more than max_start_offset %.6g s)",
+                  id_.c_str(), imanav::toSeconds(imu_->t), imanav::toSeconds(gnss_->t), imanav::toSeconds(apart),
+                  imanav::toSeconds(max_start_offset_));
+    throw imanav::ConfigError(gnss_where_, text,
+                              "the two files are on different time bases: check the IMU options' time_offset_s and "
+                              "time_unit, epoch_s and gps_week (docs/data-formats.md)");
+  }
+
   // The replay window [start_s, end_s]: records before it are read and
   // skipped, the first record after it ends the stream.
   bool before(Timestamp t) { return start_ && t < *start_ && ++skipped_ > 0; }
@@ -116,6 +141,9 @@ class CsvReplay final : public imanav::SourceNode {
   void nextGnss() { advance(gnss_, streams_.gnss, [](const auto& g) { return g.t; }); }
 
   std::shared_ptr<spdlog::logger> log_;
+  std::string id_;
+  imanav::SourceLocation gnss_where_;
+  Timestamp max_start_offset_ = 0;
   imanav::sources::ReplayStreams streams_;
   std::optional<Timestamp> start_, end_;
   std::uint64_t skipped_ = 0;
@@ -149,6 +177,8 @@ imanav::PluginDescriptor describe() {
             "imanav_truth: a dataset's truth.csv (docs/data-formats.md)");
   s.integers("reference_quality").def(std::vector<std::int64_t>{1}).in(1, 6)
       .help("rtklib reference: the Q flags kept (1 fix, 2 float, ..., 6 ppp); other records are skipped");
+  s.real("max_start_offset").si("s").def(86400.0).atLeast(0)
+      .help("the first IMU sample and the first GNSS fix at most this far apart, else the files are on different time bases (an error); 0: no check");
   s.real("start_s").si("s").help("replay from this time (after epoch_s); unset: from the first record");
   s.real("end_s").si("s").help("replay up to this time (after epoch_s); unset: to the end of the files");
   s.real("epoch_s").si("s").def(0.0).help("GPS seconds of week that become t = 0: KF-GINS files; RTKLIB files when gps_week is set");

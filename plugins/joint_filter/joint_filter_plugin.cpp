@@ -21,6 +21,7 @@
 #include "imanav/nodes/estimator_params.hpp"
 #include "imanav/nodes/initial_state_params.hpp"
 #include "imanav/nodes/param_files.hpp"
+#include "imanav/nodes/solution_guard.hpp"
 #include "imanav/runtime/plugin.hpp"
 
 namespace {
@@ -122,7 +123,7 @@ class JointFilterNode final : public imanav::Node {
   }
 
   void finish() override {
-    fn::requireInitialized(initialized_, init_, "joint_filter", id_);
+    fn::requireInitialized(initialized_, init_, "joint_filter", id_, aligner_ ? &*aligner_ : nullptr);
     if (unmatched_ > 0) log_->warn("{} epochs skipped (inputs did not match)", unmatched_);
     if (layer_->pendingFix().replaced() > 0)
       log_->warn("{} GNSS fixes replaced by a newer one before their epoch", layer_->pendingFix().replaced());
@@ -224,6 +225,7 @@ class JointFilterNode final : public imanav::Node {
     if (used_ < static_cast<std::uint32_t>(n_)) sol.flags |= imanav::kNavDegraded;
     sol.imus_used = used_;
     sol.imus_mask = mask_;
+    fn::requirePlausible(sol, id_);
     out.emit(nav_out_, imanav::Message(sol));
     if (step.recentre) {
       // Closed loop: every IMU restarts from Y*, the joint error is zero

@@ -11,6 +11,7 @@
 
 #include "imanav/base/config_error.hpp"
 #include "imanav/io/gps_time.hpp"
+#include "imanav/nodes/solution_guard.hpp"
 #include "imanav/runtime/plugin.hpp"
 #include "nav_file.hpp"
 
@@ -73,6 +74,7 @@ class NavWriter final : public imanav::Node {
   void process(const imanav::Input& in, imanav::Output&) override {
     const auto& n = in.as<imanav::NavSolution>();
     if (!producer_.empty() && n.producer.view() != producer_) return;
+    imanav::nodes::requirePlausible(n, n.producer.view(), imanav::nodes::SolutionCheck::kFinite);
     if (format_ == "csv") {
       if (dir_.empty()) return;
       auto it = files_.find(n.producer.view());

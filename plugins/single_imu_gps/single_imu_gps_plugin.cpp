@@ -9,6 +9,7 @@
 #include "imanav/nodes/estimator_params.hpp"
 #include "imanav/nodes/initial_state_params.hpp"
 #include "imanav/nodes/param_files.hpp"
+#include "imanav/nodes/solution_guard.hpp"
 #include "imanav/runtime/plugin.hpp"
 #include "imanav/fusion/single_imu_engine.hpp"
 
@@ -107,11 +108,12 @@ class SingleImuGpsNode final : public imanav::Node {
     sol.covariance = engine_->filter().covariance9();
     sol.flags = imanav::kNavHasAttitude | imanav::kNavHasCovariance | fn::gnssFlags(d, in.time());
     sol.imus_used = 1;
+    fn::requirePlausible(sol, id_);
     out.emit(nav_port_, imanav::Message(sol));
   }
 
   void finish() override {
-    fn::requireInitialized(initialized_, init_, "single_imu_gps", id_);
+    fn::requireInitialized(initialized_, init_, "single_imu_gps", id_, engine_->aligner());
     if (bad_ > 0) log_->warn("{} IMU samples rejected", bad_);
     log_->info("{} solutions", seq_);
     fn::logGnssCounts(*log_, engine_->filter().gate().stats());

@@ -13,6 +13,7 @@
 #include "imanav/nodes/estimator_params.hpp"
 #include "imanav/nodes/initial_state_params.hpp"
 #include "imanav/nodes/param_files.hpp"
+#include "imanav/nodes/solution_guard.hpp"
 #include "imanav/runtime/plugin.hpp"
 
 namespace {
@@ -116,7 +117,7 @@ class ThreeLayerNode final : public imanav::Node {
   }
 
   void finish() override {
-    fn::requireInitialized(initialized_, init_, "three_layer_engine", id_);
+    fn::requireInitialized(initialized_, init_, "three_layer_engine", id_, engine_->aligner());
     if (joiner_.incomplete() > 0) log_->warn("{} incomplete IMU epochs dropped", joiner_.incomplete());
     if (bad_ > 0) log_->warn("{} epochs rejected by the engine", bad_);
     log_->info("{} solutions, GNSS accepted {} rejected {}, reference IMU {}", seq_, engine_->gnssAccepted(),
@@ -166,6 +167,7 @@ class ThreeLayerNode final : public imanav::Node {
     if (used < static_cast<std::uint32_t>(n_)) sol.flags |= imanav::kNavDegraded;
     sol.imus_used = used;
     sol.imus_mask = fn::imuMask(engine_->compensationLayer().included(), n_);
+    fn::requirePlausible(sol, id_);
     out.emit(nav_port_, imanav::Message(sol));
 
     imanav::NavSolution ima;

@@ -13,6 +13,7 @@
 #include "imanav/nodes/estimator_params.hpp"
 #include "imanav/nodes/initial_state_params.hpp"
 #include "imanav/nodes/param_files.hpp"
+#include "imanav/nodes/solution_guard.hpp"
 #include "imanav/runtime/plugin.hpp"
 #include "imanav/fusion/three_layer_config.hpp"
 #include "imanav/fusion/virtual_imu_engine.hpp"
@@ -124,11 +125,12 @@ class VirtualImuGpsNode final : public imanav::Node {
     sol.covariance = engine_->engine().filter().covariance9();
     sol.flags = imanav::kNavHasAttitude | imanav::kNavHasCovariance | fn::gnssFlags(d, epoch_t_);
     sol.imus_used = static_cast<std::uint32_t>(n_);
+    fn::requirePlausible(sol, id_);
     out.emit(nav_port_, imanav::Message(sol));
   }
 
   void finish() override {
-    fn::requireInitialized(initialized_, init_, "virtual_imu_gps", id_);
+    fn::requireInitialized(initialized_, init_, "virtual_imu_gps", id_, engine_->engine().aligner());
     if (joiner_.incomplete() > 0) log_->warn("{} incomplete IMU epochs dropped", joiner_.incomplete());
     log_->info("{} solutions", seq_);
     fn::logGnssCounts(*log_, engine_->engine().filter().gate().stats());

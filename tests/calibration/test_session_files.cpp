@@ -298,3 +298,25 @@ TEST_CASE("calibration: rotation_from_reference in session.yaml, as the calibrat
   CHECK_THROWS_WITH(readSession(dir), Catch::Contains("session.yaml:" + std::to_string(line + 1)) &&
                                           Catch::Contains("IMU '1' is given twice"));
 }
+
+TEST_CASE("calibration: an IMU file cut short is refused at its last line", "[files]") {
+  // The mutation probe's unlocated case: imu_1.csv truncated at 45 s of a
+  // 230 s session gave "static segment 38: IMU1 has only 0 samples".
+  const auto [sim, dir] = threeImuSession(23, "test-calibration-cut-short", true);
+  const std::filesystem::path imu1 = dir / "imu_1.csv";
+  const std::string full = readText(imu1);
+  std::size_t cut = 0;
+  for (int line = 0; line < 4001; ++line) cut = full.find('\n', cut) + 1;  // the header and 4,000 samples
+  writeText(imu1, full.substr(0, cut));
+  CHECK_THROWS_WITH(readSession(dir), Catch::Contains("imu_1.csv:4001: error: IMU 1's samples end at 40 s, before the "
+                                                      "end of the last segment of session.yaml") &&
+                                          Catch::Contains("cut short"));
+  // Without labelled segments: against the other IMUs.
+  const std::filesystem::path yaml = sessionFile(dir);
+  const std::string text = readText(yaml);
+  writeText(yaml, text.substr(0, text.find("segments:")));
+  CHECK_THROWS_WITH(readSession(dir), Catch::Contains("imu_1.csv:4001: error: IMU 1's samples end at 40 s, before the "
+                                                      "other IMUs'"));
+  writeText(imu1, full);
+  CHECK_NOTHROW(readSession(dir));
+}

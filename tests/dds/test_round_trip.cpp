@@ -119,7 +119,7 @@ TEST_CASE("writing and reading allocate nothing in the steady state", "[dds][rou
   const int received = exchange(50, 200);
   const long allocations = alloc_counter::stopOperatorNew();
   CHECK(received == 150);
-  CHECK(allocations == 0);
+  if (alloc_counter::separatesOperatorNew()) CHECK(allocations == 0);
 }
 
 TEST_CASE("domains refuse bad configuration clearly", "[dds][domain]") {

@@ -227,3 +227,27 @@ TEST_CASE("fusion: the gate rejects only once armed and re-opens after reopen_af
   c.arm_after = 0;
   CHECK(GnssGate(c).check(big, 3) == GateAction::kReject);
 }
+
+TEST_CASE("fusion: before it is armed the gate still refuses an outlier beyond unarmed_limit gates", "[fusion][gate]") {
+  GnssGateConfig c;
+  c.arm_after = 20;
+  c.reopen_after = 3;
+  c.unarmed_limit = 1000.0;
+  GnssGate gate(c);
+  gate.restart();
+  const double gate3 = gate.threshold(3);
+  CHECK(gate.check(999.0 * gate3, 3) == GateAction::kBeforeArmed);
+  // A fix 1.1 km off a few-cm filter (NIS ~1e9): an outlier, armed or not.
+  const double outlier = 1e9;
+  CHECK(gate.check(outlier, 3) == GateAction::kReject);
+  gate.gated(1, outlier, 3);
+  CHECK(gate.check(outlier, 3) == GateAction::kReject);
+  gate.gated(2, outlier, 3);
+  CHECK(gate.check(outlier, 3) == GateAction::kReject);
+  gate.gated(3, outlier, 3);
+  // Three in a row: the filter, not the fixes, is what is off; re-open.
+  CHECK(gate.check(outlier, 3) == GateAction::kReopen);
+  CHECK_FALSE(gate.armed());
+  c.unarmed_limit = 0.5;
+  CHECK_THROWS_WITH(GnssGate(c), Catch::Contains("unarmed_limit must be >= 1"));
+}

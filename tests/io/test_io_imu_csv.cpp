@@ -256,6 +256,13 @@ validation: {max_gap_factor: 3, nominal_interval_s: 0.005, on_bad_record: warn, 
   CHECK(by_name.imus.front().imu_index == 4);
 }
 
+TEST_CASE("ImuCsvOptions: a data file that is a device or a folder is refused at its key", "[io]") {
+  CHECK_THROWS_WITH(parse("delimiter: comma\nfile: /dev/zero\n"),
+                    Contains("imu.yaml:2:7: error: file: /dev/zero is not a regular file (a directory, device or socket)"));
+  CHECK_THROWS_WITH(parse("file: /tmp\n"), Contains("imu.yaml:1:7: error: file: /tmp is not a regular file"));
+  CHECK_NOTHROW(parse("file: absent-until-the-reader-opens-it.csv\n"));
+}
+
 TEST_CASE("ImuCsvOptions::fromConfig errors name the YAML file, line and column", "[io]") {
   ConfigError e = parseError("file: a.csv\ngyro_units: deg/s\n");
   CHECK(e.file() == "imu.yaml");

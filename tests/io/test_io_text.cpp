@@ -45,6 +45,12 @@ TEST_CASE("formatDouble round-trips every double bit for bit", "[io]") {
   }
   CHECK(formatDouble(0.1) == "0.1");
   CHECK_THROWS_AS(formatDouble(std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
+  // In a message a non-finite value is named, not refused (the mutation
+  // probe's "cannot write a NaN or infinite value" in place of a located error).
+  CHECK(describeDouble(0.1) == "0.1");
+  CHECK(describeDouble(std::numeric_limits<double>::quiet_NaN()) == "nan");
+  CHECK(describeDouble(-std::numeric_limits<double>::infinity()) == "-inf");
+  CHECK(describeDouble(std::numeric_limits<double>::infinity()) == "inf");
 }
 
 TEST_CASE("appendFixed writes printf's fixed digits (std::to_chars fixed) for every magnitude", "[io]") {
@@ -164,6 +170,18 @@ TEST_CASE("LineReader names missing files and directories, skips blank lines, se
     CHECK_THAT(e.what(), Catch::Contains("file not found"));
   }
   CHECK_THROWS_WITH(LineReader(folder.path()), Catch::Contains("is a directory"));
+  // A device is not a data file; /dev/zero would be read as one endless line.
+  CHECK_THROWS_WITH(LineReader("/dev/zero"), Catch::Contains("/dev/zero: error: is a device or socket"));
+  {
+    LineReader endless(folder.write("endless.bin", std::string((1u << 20) + 1, 'x') + "\n"));
+    CHECK_THROWS_WITH(endless.next(), Catch::Contains("endless.bin:1: error: line longer than 1 MiB"));
+    LineReader just(folder.write("long.txt", std::string(1u << 20, 'x') + "\nb\n"));
+    REQUIRE(just.next());
+    CHECK(just.text().size() == (1u << 20));
+    REQUIRE(just.next());
+    CHECK(just.text() == "b");
+    CHECK(just.number() == 2);
+  }
 
   LineReader reader(folder.write("lines.txt", "a\r\n\n  \n# note\nb"));
   REQUIRE(reader.next());

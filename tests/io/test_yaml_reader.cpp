@@ -98,7 +98,7 @@ TEST_CASE("yaml reader: the file readers are strict too (meta.yaml, calibration,
 
   const auto mount = folder.write("mount.yaml", "format: imanav-dataset\nversion: 1\nimu_count: 1\n"
                                                 "imu_mounts: [{position_b_m: [0, 0, 0], q_bs_wxyz: [1e300, 1e300, 0, 0]}]\n");
-  CHECK_THAT(errorOf([&] { io::readDatasetMeta(mount); }).what(), Contains("not a unit quaternion (norm not finite)"));
+  CHECK_THAT(errorOf([&] { io::readDatasetMeta(mount); }).what(), Contains("not a unit quaternion (norm inf)"));
 
   const auto calibration = folder.write("cal.yaml", "imus:\n  - name: A\n    accel: {}\n    gyro: {}\n    solid: cube\n");
   CHECK_THAT(errorOf([&] { io::loadImuArrayCalibration(calibration.string()); }).what(),

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <vector>
 
@@ -52,8 +53,10 @@ struct Run {
 };
 
 // Replays the drive through the alignment; GNSS fixes at 4 Hz, 3.7 ms after
-// an IMU epoch, with the true position and velocity (1 cm / 2 cm/s sigmas).
-Run align(const MotionDefinition& drive, std::uint64_t seed, bool fix_velocity) {
+// an IMU epoch, with the true position and velocity (1 cm / 2 cm/s sigmas),
+// each passed through `corrupt` (with its speed) before the alignment sees it.
+using Corruption = std::function<void(GnssMeasurement&, double speed)>;
+Run align(const MotionDefinition& drive, std::uint64_t seed, bool fix_velocity, const Corruption& corrupt = {}) {
   ImuDeterministicErrors errors;
   errors.gyro.bias = Eigen::Vector3d(300.0, -200.0, 150.0) * kDegPerHour;
   errors.accel.bias = Eigen::Vector3d(0.02, -0.03, 0.05);
@@ -79,6 +82,7 @@ Run align(const MotionDefinition& drive, std::uint64_t seed, bool fix_velocity) 
       fix.pos_std_enu = Eigen::Vector3d::Constant(0.01);
       fix.vel_std_enu = Eigen::Vector3d::Constant(0.02);
       fix.has_velocity = fix_velocity;
+      if (corrupt) corrupt(fix, std::hypot(fix.vel_enu.x(), fix.vel_enu.y()));
       alignment.addGnss(fix);
       if (alignment.done()) run.truth = truth[k];
     }
@@ -135,7 +139,10 @@ TEST_CASE("alignment: a recording that starts moving aligns from the track with 
   INFO(r.summary);
   CHECK_FALSE(r.levelled);
   CHECK(r.gyro_bias.isZero());
-  CHECK(toSeconds(r.heading_fix_time) < 0.3);
+  // The second fix (0.5 s): the first has no earlier track to be checked against.
+  CHECK(toSeconds(r.heading_fix_time) > 0.3);
+  CHECK(toSeconds(r.heading_fix_time) < 0.55);
+  CHECK(r.inconsistent_fixes == 0);
   const EulerAngles err = attitudeError(run);
   CHECK(std::abs(err.yaw) < 1.0 * kDeg);
   // Roll 0 and the climb angle: the true -2 deg roll and 1.5 deg pitch are in the sigma.
@@ -165,6 +172,51 @@ TEST_CASE("alignment: no fix before the vehicle moves, invalid fixes ignored", "
   CHECK_FALSE(alignment.done());
   fix.valid = true;
   alignment.addGnss(fix);
+  CHECK_FALSE(alignment.done());  // 10 m/s at once after standing: not what an IMU at rest allows
+  fix.t += 1'000'000'000;          // 1 s later: 10 m/s^2 is
+  fix.llh.y() += 10.0 / (normalRadius(fix.llh.x()) * std::cos(fix.llh.x()));
+  alignment.addGnss(fix);
   REQUIRE(alignment.done());
+  CHECK(alignment.result().inconsistent_fixes == 1);
+  CHECK_THAT(alignment.result().summary, Catch::Contains("1 earlier fixes skipped"));
   CHECK(eulerFromQuat(alignment.result().state.q_nb).yaw == Approx(90.0 * kDeg));
+}
+
+TEST_CASE("alignment: one wrong fix is skipped, the fixes after it align", "[alignment]") {
+  // A corrupt record or a multipath jump in the first fix fast enough for the
+  // heading: a position 400 m off (without reported velocity its differenced
+  // track is 1,600 m/s off), a reported velocity 40 m/s off, or a position
+  // off while the reported velocity is right.
+  struct Kind {
+    const char* what;
+    bool fix_velocity;
+    std::function<void(GnssMeasurement&)> change;
+  };
+  const Kind kinds[] = {
+      {"position, differenced track", false, [](GnssMeasurement& f) { f.llh.x() += 400.0 / 6.4e6; }},
+      {"reported velocity", true, [](GnssMeasurement& f) { f.vel_enu.y() += 40.0; }},
+      {"position, reported velocity", true, [](GnssMeasurement& f) { f.llh.z() += 400.0; }},
+  };
+  for (const Kind& kind : kinds) {
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+      bool corrupted = false;
+      const Run run = align(carDrive(30.0, 0.0), seed, kind.fix_velocity, [&](GnssMeasurement& fix, double speed) {
+        if (corrupted || speed < 3.0) return;
+        kind.change(fix);
+        corrupted = true;
+      });
+      const AlignmentResult& r = run.result;
+      INFO(kind.what << ", seed " << seed << ": " << r.summary);
+      REQUIRE(corrupted);
+      CHECK(r.inconsistent_fixes >= 1);
+      // The wrong fix and the one after it (checked against the wrong one);
+      // a differenced track is wrong at two fixes, so one more.
+      CHECK(r.inconsistent_fixes <= (kind.fix_velocity ? 2 : 3));
+      CHECK_THAT(r.summary, Catch::Contains("earlier fixes skipped"));
+      // As good as without the wrong fix (the clean test's bounds).
+      CHECK(std::abs(attitudeError(run).yaw) < 1.0 * kDeg);
+      CHECK(llhDeltaToEnu(run.truth.nav.llh, r.state.llh - run.truth.nav.llh).norm() < 0.05);
+      CHECK((r.state.vel_enu - run.truth.nav.vel_enu).norm() < (kind.fix_velocity ? 0.1 : 0.3));
+    }
+  }
 }

@@ -40,3 +40,27 @@ TEST_CASE("configs/recorded: the CSV + RTKLIB pipeline builds on a user CSV and 
   const GraphSpec spec = loadGraphSpec((kRecorded / "csv_rtklib.yaml").string(), sets);
   CHECK_NOTHROW(Graph::build(spec, builtinPlugins(), BuildOptions{out.string(), "warn"}));
 }
+
+TEST_CASE("configs/recorded: IMU and GNSS files on different time bases are refused at the start", "[recorded]") {
+  // The mutation probe's case: time_offset_s of the IMU options changed, so
+  // the IMU samples start 1e8 s after the fixes; the alignment then waited
+  // for a fix among the IMU samples and the run ended "alignment never
+  // completed", without saying where.
+  const fs::path dir = freshDir("recorded_time_bases");
+  for (const char* f : {"imu_wide.csv", "rtklib_llh_week.pos"}) fs::copy_file(kSamples / f, dir / f);
+  std::string options = readFile(kSamples / "imu_wide.yaml");
+  const std::string offset = "time_offset_s: -1.0";
+  REQUIRE(options.find(offset) != std::string::npos);
+  writeFile(dir / "imu.yaml", options.replace(options.find(offset), offset.size(), "time_offset_s: 100000000"));
+  const std::string run = "run " + (kRecorded / "csv_rtklib.yaml").string() + " --out " + (dir / "out").string() +
+                          " --set nodes.replay.params.path=" + (dir / "imu.yaml").string() +
+                          " --set nodes.replay.params.gnss_path=" + (dir / "rtklib_llh_week.pos").string();
+  std::string output;
+  CHECK(runImanav(run, &output) != 0);
+  CHECK_THAT(output, Catch::Contains("node 'replay': the first IMU sample is at 1e+08 s and the first GNSS fix at 0 s") &&
+                         Catch::Contains("more than max_start_offset 86400 s") &&
+                         Catch::Contains("different time bases"));
+  // Without the check the same files go further (and are refused later, differently).
+  CHECK(runImanav(run + " --set nodes.replay.params.max_start_offset=0", &output) != 0);
+  CHECK_THAT(output, !Catch::Contains("different time bases"));
+}

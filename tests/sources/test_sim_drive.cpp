@@ -13,6 +13,9 @@
 #include <cstdio>
 #include <map>
 #include <numeric>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "imanav/io/kfgins.hpp"
 #include "imanav/nav/earth.hpp"
@@ -179,4 +182,72 @@ TEST_CASE("simulated car drive in KF-GINS files: imported, 10 x 15 s outages, sc
   CHECK(mean(navigation) > 4.0 * mean(as_is));
   // The issue's criterion: the bias-estimating filter within 1.5x of the oracle.
   CHECK(mean(as_is) < 1.5 * mean(oracle));
+}
+
+TEST_CASE("a wrong GNSS fix in a recording: the alignment skips it and the run is as good as without", "[sim_drive]") {
+  // The mutation probe's silent divergence (docs/reliability.md): one fix of
+  // gnss.txt moved by 0.01 deg of latitude (1.1 km), a plausible value. The
+  // alignment took the track from it (a speed of 4,400 m/s) and the filter
+  // ran off to 1e26 m with an exit status of 0.
+  const fs::path dir = freshDir("sim_drive_wrong_fix");
+  std::string output;
+  REQUIRE(runImanav("sim-drive --seed 4 --duration 60 --out " + dir.string(), &output) == 0);
+  REQUIRE(runImanav("import kfgins " + (dir / "kf-gins.yaml").string() + " --out " + (dir / "pipeline.yaml").string(),
+                    &output) == 0);
+  writeFile(dir / "aided.yaml",
+            "include: pipeline.yaml\nnodes:\n"
+            "  ins: {params: {initialization: align}}\n"
+            "  replay: {params: {reference_path: truth.nav}}\n"
+            "  metrics: {plugin: metrics, params: {series: false}}\n"
+            "connections:\n  - replay.truth -> metrics.truth\n  - ins.nav -> metrics.nav\n");
+  const std::string clean_fixes = readFile(dir / "gnss.txt");
+  std::vector<std::string> lines;
+  for (std::size_t at = 0; at < clean_fixes.size();) {
+    const std::size_t end = clean_fixes.find('\n', at);
+    lines.push_back(clean_fixes.substr(at, end - at));
+    at = end == std::string::npos ? clean_fixes.size() : end + 1;
+  }
+  REQUIRE(lines.size() == 240);
+  auto run = [&](const std::string& name) {
+    const fs::path out = dir / name;
+    REQUIRE(runImanav("run " + (dir / "aided.yaml").string() + " --out " + out.string(), &output) == 0);
+    return readRunSummary((out / "summary.json").string()).pipelines.at("ins").values.at("horizontal_rmse");
+  };
+  const double clean = run("clean");
+  CHECK(clean < 0.5);
+  // The first fix (standing), and each fix of the first metres where the
+  // alignment takes its heading (30-34 s).
+  std::vector<std::size_t> wrong = {0};
+  for (std::size_t k = 120; k <= 136; ++k) wrong.push_back(k);
+  double worst = 0.0;
+  for (const std::size_t k : wrong) {
+    std::vector<std::string> fields;
+    std::istringstream split(lines[k]);
+    for (std::string f; split >> f;) fields.push_back(f);
+    REQUIRE(fields.size() == 7);
+    char lat[32];
+    std::snprintf(lat, sizeof lat, "%.9f", std::stod(fields[1]) + 0.01);
+    fields[1] = lat;
+    std::string line;
+    for (const std::string& f : fields) line += (line.empty() ? "" : " ") + f;
+    std::string text;
+    for (std::size_t i = 0; i < lines.size(); ++i) text += (i == k ? line : lines[i]) + "\n";
+    writeFile(dir / "gnss.txt", text);
+    const double rmse = run("wrong-" + std::to_string(k));
+    INFO("fix " << k << " 1.1 km off: horizontal RMSE " << rmse << " m, clean " << clean << " m");
+    CHECK(rmse < clean + 0.2);
+    worst = std::max(worst, rmse);
+  }
+  // Cut after 29 fixes (7 s, standing): a valid recording too short to
+  // align on; the error says what the alignment saw.
+  std::string short_fixes;
+  for (std::size_t i = 0; i < 29; ++i) short_fixes += lines[i] + "\n";
+  writeFile(dir / "gnss.txt", short_fixes);
+  CHECK(runImanav("run " + (dir / "aided.yaml").string() + " --out " + (dir / "short").string(), &output) != 0);
+  CHECK_THAT(output, Catch::Contains("the initial alignment never completed: it needs GNSS fixes at a horizontal "
+                                     "speed of at least 3 m/s; it saw 6000 IMU samples (0.01-60 s) and 29 valid GNSS "
+                                     "fixes (0.0037-7.0037 s), the fastest track"));
+  writeFile(dir / "gnss.txt", clean_fixes);
+  std::printf("sim-drive seed 4, one fix 1.1 km off (%zu cases): horizontal RMSE at most %.4f m, clean %.4f m\n",
+              wrong.size(), worst, clean);
 }

@@ -32,6 +32,7 @@ namespace imanav::cli {
 namespace {
 
 namespace fs = std::filesystem;
+using io::describeDouble;
 using io::formatDouble;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
@@ -120,11 +121,11 @@ int simDrive(const DriveArgs& a) {
   const double per_fix = a.gnss_rate > 0.0 ? 1.0 / (a.gnss_rate * dt) : 0.0;
   const auto step = per_fix < 1e9 ? static_cast<std::size_t>(std::llround(per_fix)) : std::size_t{0};
   if (step == 0 || std::abs(per_fix - static_cast<double>(step)) > 1e-9) {
-    throw optionError("--gnss-rate", "the GNSS period must be a whole number of IMU periods (" + formatDouble(dt) + " s)",
+    throw optionError("--gnss-rate", "the GNSS period must be a whole number of IMU periods (" + describeDouble(dt) + " s)",
                       "e.g. 1, 2, 4, 5 or 10 Hz at 100 Hz");
   }
   if (a.gnss_offset < 0.0 || a.gnss_offset >= dt) {
-    throw optionError("--gnss-offset", "must be in [0, " + formatDouble(dt) + ") s", "the receiver's time after the IMU epoch");
+    throw optionError("--gnss-offset", "must be in [0, " + describeDouble(dt) + ") s", "the receiver's time after the IMU epoch");
   }
   const double end_s = a.sow + toSeconds(truth.back().nav.t) + 1.0;
   if (a.sow < 0.0 || end_s >= 604800.0) {

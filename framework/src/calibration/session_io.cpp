@@ -13,6 +13,7 @@
 #include "imanav/calibration/mounting.hpp"
 #include "imanav/io/data_error.hpp"
 #include "imanav/io/dataset.hpp"
+#include "imanav/io/fields.hpp"
 #include "imanav/io/imu_csv.hpp"
 #include "imanav/io/text_table.hpp"
 #include "imanav/nav/earth.hpp"
@@ -267,28 +268,62 @@ ImuFiles imuFiles(const ConfigMap& root, const std::filesystem::path& folder, co
   return f;
 }
 
+// Where one IMU's samples were read from, and how far the file went.
+struct ImuSource {
+  std::string file;
+  std::size_t lines = 0;  // physical lines read
+};
+
 std::vector<std::vector<nav::ImuMeasurement>> readImu(const ConfigMap& root, const ImuFiles& f,
-                                                      const std::filesystem::path& folder, double rate) {
+                                                      const std::filesystem::path& folder, double rate,
+                                                      std::vector<ImuSource>& sources) {
   std::vector<std::vector<nav::ImuMeasurement>> imu(f.count);
+  sources.assign(f.count, ImuSource{});
   if (f.csv.empty()) {
     io::ValidationOptions v = io::ValidationOptions::forImu();
     v.nominal_interval_s = 1.0 / rate;
     for (int k = 0; k < static_cast<int>(f.count); ++k) {
       io::DatasetImuFileReader reader(io::datasetImuFile(folder, k), k, v);
       imu[k] = io::readAll(reader);
-      checkRate(root, rate, imu[k], io::datasetImuFile(folder, k).string());
+      sources[k] = {io::datasetImuFile(folder, k).string(), reader.report().lines_read};
+      checkRate(root, rate, imu[k], sources[k].file);
     }
     return imu;
   }
-  std::vector<std::string> file(f.count);
-  for (io::ImuCsvOptions o : f.csv) {
+  for (const io::ImuCsvOptions& given : f.csv) {
+    io::ImuCsvOptions o = given;
     if (o.validation.nominal_interval_s <= 0.0) o.validation.nominal_interval_s = 1.0 / rate;
-    for (const auto& c : o.imus) file[c.imu_index] = o.file.string();
     io::ImuCsvReader reader(std::move(o));
     while (const auto m = reader.next()) imu[m->imu_index].push_back(*m);
+    for (const auto& c : given.imus) sources[c.imu_index] = {given.file.string(), reader.report().lines_read};
   }
-  for (std::size_t k = 0; k < imu.size(); ++k) checkRate(root, rate, imu[k], file[k]);
+  for (std::size_t k = 0; k < imu.size(); ++k) checkRate(root, rate, imu[k], sources[k].file);
   return imu;
+}
+
+// Every IMU's samples must reach the end of the last labelled segment, or
+// without labels within a second of the longest: an IMU file that stops
+// early is cut short (a copy that did not finish), which is said at its
+// last line rather than as a segment with too few samples.
+void checkCoverage(const CalibrationSession& s, const std::vector<ImuSource>& sources) {
+  Timestamp longest = 0;
+  for (const auto& v : s.imu) {
+    if (!v.empty()) longest = std::max(longest, v.back().t);
+  }
+  const bool labelled = !s.segments.empty();
+  const Timestamp needed = labelled ? s.segments.back().end : longest - kNanosPerSecond;
+  for (std::size_t k = 0; k < s.imu.size(); ++k) {
+    const auto& v = s.imu[k];
+    if (!v.empty() && v.back().t >= needed) continue;
+    std::ostringstream o;
+    o << "IMU " << k << "'s samples "
+      << (v.empty() ? std::string("are missing") : "end at " + io::describeDouble(toSeconds(v.back().t)) + " s") << ", before "
+      << (labelled ? "the end of the last segment of session.yaml (" : "the other IMUs' (")
+      << io::describeDouble(toSeconds(needed + (labelled ? 0 : kNanosPerSecond))) << " s)";
+    throw io::DataError(sources[k].file, sources[k].lines, 0, o.str(),
+                        "the file is cut short (a copy that did not finish?), or the session's segments belong to "
+                        "another recording");
+  }
 }
 
 }  // namespace
@@ -379,7 +414,9 @@ CalibrationSession readSession(const std::filesystem::path& folder, const std::f
   }
   if (root.has("rotation_from_reference")) s.rotation_from_reference = readRotations(root, s, count);
   if (root.has("detection")) s.detection = readDetection(root.map("detection"));
-  s.imu = readImu(root, files, folder, s.imu_rate_hz);
+  std::vector<ImuSource> sources;
+  s.imu = readImu(root, files, folder, s.imu_rate_hz, sources);
+  checkCoverage(s, sources);
   return s;
 }
 

@@ -172,10 +172,10 @@ void gainFromFactor(const Factor& L, Gain& K) {
   const Eigen::Index rows = kRows == Eigen::Dynamic ? K.rows() : kRows;
   double* k = K.data();  // column-major, compact: column j at k + j * rows
   // Distinct columns of K: __restrict lets the compiler vectorise.
-  auto axpy = [rows](double f, const double* __restrict x, double* __restrict y) {
+  auto axpy = [=](double f, const double* __restrict x, double* __restrict y) {
     for (Eigen::Index i = 0; i < rows; ++i) y[i] -= f * x[i];
   };
-  auto scale = [rows](double f, double* y) {
+  auto scale = [=](double f, double* y) {
     for (Eigen::Index i = 0; i < rows; ++i) y[i] *= f;
   };
   for (Eigen::Index j = 0; j < m; ++j) {

@@ -23,6 +23,7 @@ GnssGate::GnssGate(const GnssGateConfig& config) : config_(config) {
     throw std::invalid_argument("GnssGateConfig: probability must be in (0, 1)");
   if (config.arm_after < 0 || config.reopen_after < 0)
     throw std::invalid_argument("GnssGateConfig: arm_after and reopen_after must be >= 0");
+  if (!(config.unarmed_limit >= 1.0)) throw std::invalid_argument("GnssGateConfig: unarmed_limit must be >= 1");
   gate3_ = filters::chiSquareQuantile(config.probability, 3.0);
   gate6_ = filters::chiSquareQuantile(config.probability, 6.0);
 }
@@ -36,7 +37,7 @@ void GnssGate::restart() {
 GateAction GnssGate::check(double nis, int m) const {
   if (!config_.enabled || nis <= threshold(m)) return GateAction::kPass;
   if (!std::isfinite(nis)) return GateAction::kReject;
-  if (!armed()) return GateAction::kBeforeArmed;
+  if (!armed() && nis <= config_.unarmed_limit * threshold(m)) return GateAction::kBeforeArmed;
   if (config_.reopen_after > 0 && consecutive_gated_ >= config_.reopen_after) return GateAction::kReopen;
   return GateAction::kReject;
 }

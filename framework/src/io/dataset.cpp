@@ -52,8 +52,8 @@ constexpr double kMinGnssRate = 1e-3, kMaxGnssRate = 1e3; // Hz
 
 void checkRate(const ConfigMap& map, const char* key, double rate, double lo, double hi) {
   if (rate == 0.0 || (rate >= lo && rate <= hi)) return;
-  map.failAtKey(key, std::string(key) + " " + formatDouble(rate) + " Hz is not a plausible rate (" + formatDouble(lo) +
-                         " to " + formatDouble(hi) + " Hz)",
+  map.failAtKey(key, std::string(key) + " " + describeDouble(rate) + " Hz is not a plausible rate (" + describeDouble(lo) +
+                         " to " + describeDouble(hi) + " Hz)",
                 "0 or absent: unknown (taken from the data)");
 }
 
@@ -64,9 +64,9 @@ ImuMount readMount(const ConfigNodePtr& node) {
   const auto position = configNumberList(*map.required("position_b_m"), 3);
   mount.position_b = Eigen::Vector3d(position[0], position[1], position[2]);
   if (!(mount.position_b.cwiseAbs().maxCoeff() <= kMaxMountOffset)) {
-    map.failAtKey("position_b_m", "position_b_m " + formatDouble(mount.position_b.cwiseAbs().maxCoeff()) +
+    map.failAtKey("position_b_m", "position_b_m " + describeDouble(mount.position_b.cwiseAbs().maxCoeff()) +
                                       " m from the body origin: an IMU of one array is within " +
-                                      formatDouble(kMaxMountOffset) + " m",
+                                      describeDouble(kMaxMountOffset) + " m",
                   "metres, not millimetres");
   }
   const auto q = configNumberList(*map.required("q_bs_wxyz"), 4);
@@ -74,7 +74,7 @@ ImuMount readMount(const ConfigNodePtr& node) {
   const double norm = mount.q_bs.norm();
   if (!(std::abs(norm - 1.0) <= 1e-6)) {
     map.failAtKey("q_bs_wxyz", "q_bs_wxyz is not a unit quaternion (norm " +
-                                   (std::isfinite(norm) ? formatDouble(norm) : std::string("not finite")) + ")");
+                                   describeDouble(norm) + ")");
   }
   return mount;
 }
@@ -217,7 +217,7 @@ nav::TruthSample decodeTruth(const Row& row) {
   s.nav.t = row.time(0, kNanosPerSecond);
   s.nav.q_nb = Eigen::Quaterniond(row.number(1), row.number(2), row.number(3), row.number(4));
   if (std::abs(s.nav.q_nb.norm() - 1.0) > 1e-6) {
-    throw row.fieldError(1, "q_nb is not a unit quaternion (norm " + formatDouble(s.nav.q_nb.norm()) + ")");
+    throw row.fieldError(1, "q_nb is not a unit quaternion (norm " + describeDouble(s.nav.q_nb.norm()) + ")");
   }
   s.nav.vel_enu = Eigen::Vector3d(row.numberWithin(5, bounds::kSpeed, "velocity", "m/s"),
                                   row.numberWithin(6, bounds::kSpeed, "velocity", "m/s"),
@@ -319,7 +319,7 @@ void DatasetWriter::write(const nav::TruthSample& s) {
   const nav::NavState& n = s.nav;
   if (std::abs(n.q_nb.norm() - 1.0) > 1e-6) {
     throw DataError(datasetTruthFile(folder_).string(), truth_.recordsWritten() + 2, 0,
-                    "refusing to write q_nb with norm " + formatDouble(n.q_nb.norm()),
+                    "refusing to write q_nb with norm " + describeDouble(n.q_nb.norm()),
                     "truth attitudes must be unit quaternions");
   }
   const std::array<double, 16> values{n.q_nb.w(),   n.q_nb.x(),   n.q_nb.y(),   n.q_nb.z(),

@@ -163,6 +163,12 @@ std::string formatDouble(double value) {
   return out;
 }
 
+std::string describeDouble(double value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  return formatDouble(value);
+}
+
 void appendSeconds(std::string& out, Timestamp t) {
   const std::uint64_t magnitude = t < 0 ? 0 - static_cast<std::uint64_t>(t) : static_cast<std::uint64_t>(t);
   if (t < 0) out += '-';

@@ -13,6 +13,7 @@
 #include "imanav/io/data_error.hpp"
 #include "imanav/io/physical_bounds.hpp"
 #include "imanav/io/fields.hpp"
+#include "imanav/io/text_table.hpp"
 
 namespace imanav::io {
 
@@ -165,6 +166,15 @@ ImuCsvOptions ImuCsvOptions::fromConfig(const ConfigNodePtr& node) {
                          "accel_unit", "standard_gravity", "axes", "imu_index", "gyro", "accel", "imus", "validation"});
   ImuCsvOptions options;
   options.file = map.text("file");
+  {
+    std::filesystem::path data = options.file;
+    if (data.is_relative() && !map.source().empty()) data = std::filesystem::path(map.source()).parent_path() / data;
+    std::error_code ec;
+    const auto type = std::filesystem::status(data, ec).type();
+    if (!ec && type != std::filesystem::file_type::not_found && !isDataFileType(type))
+      map.failAtKey("file", "file: " + data.string() + " is not a regular file (a directory, device or socket)",
+                    "name the IMU data file; a relative path is taken from this file's folder");
+  }
   const std::string delimiter = map.text("delimiter", "comma");
   if (delimiter == "comma") {
     options.delimiter = Delimiter::Comma;
@@ -338,8 +348,8 @@ bool ImuCsvReader::plausible(const Row& row, double gyro_factor, double accel_fa
       const std::string what = gyro ? "angular rate" : "specific force";
       const char* unit = gyro ? " rad/s" : " m/s^2";
       table_.reject(row.fieldError(gyro ? imus_[k].gyro[a] : imus_[k].accel[a],
-                                   what + " " + formatDouble(gyro ? w : f) + unit + " (in SI) is beyond any physical value (|" +
-                                       what + "| <= " + formatDouble(gyro ? bounds::kAngularRate : bounds::kSpecificForce) +
+                                   what + " " + describeDouble(gyro ? w : f) + unit + " (in SI) is beyond any physical value (|" +
+                                       what + "| <= " + describeDouble(gyro ? bounds::kAngularRate : bounds::kSpecificForce) +
                                        unit + ")",
                                    "a corrupt record, or a unit other than the one declared (gyro_unit, accel_unit)"));
       return false;

@@ -20,6 +20,10 @@ bool isBlank(std::string_view text) {
 
 }  // namespace
 
+bool isDataFileType(std::filesystem::file_type type) {
+  return type == std::filesystem::file_type::regular || type == std::filesystem::file_type::fifo;
+}
+
 LineReader::LineReader(const std::filesystem::path& path, std::string comment_chars)
     : file_name_(path.string()), comment_chars_(std::move(comment_chars)) {
   std::error_code ec;
@@ -32,6 +36,9 @@ LineReader::LineReader(const std::filesystem::path& path, std::string comment_ch
   if (std::filesystem::is_directory(status)) {
     throw DataError(file_name_, 0, 0, "is a directory, expected a data file");
   }
+  if (!isDataFileType(status.type())) {
+    throw DataError(file_name_, 0, 0, "is a device or socket, expected a data file (a regular file or a pipe)");
+  }
   in_.open(path, std::ios::in | std::ios::binary);
   if (!in_) {
     throw DataError(file_name_, 0, 0, std::string("cannot open file: ") + std::strerror(errno),
@@ -39,16 +46,39 @@ LineReader::LineReader(const std::filesystem::path& path, std::string comment_ch
   }
 }
 
+bool LineReader::readLine() {
+  // std::getline without its unbounded growth: a file of one endless line
+  // (a pipe of zeros, a binary file) is refused at kMaxLineBytes.
+  text_.clear();
+  std::streambuf& buffer = *in_.rdbuf();
+  try {
+    for (;;) {
+      const int c = buffer.sbumpc();
+      if (c == std::char_traits<char>::eof()) {
+        ended_with_newline_ = false;
+        return !text_.empty();
+      }
+      if (c == '\n') {
+        ended_with_newline_ = true;
+        return true;
+      }
+      if (text_.size() >= kMaxLineBytes) {
+        throw DataError(file_name_, number_ + 1, 0, "line longer than 1 MiB",
+                        "not a text data file (a binary file, or a file without line breaks)");
+      }
+      text_.push_back(static_cast<char>(c));
+    }
+  } catch (const std::ios_base::failure&) {
+    throw DataError(file_name_, number_ + 1, 0, "read error", "the file or the disk may be damaged");
+  }
+}
+
 bool LineReader::next() {
-  while (std::getline(in_, text_)) {
+  while (readLine()) {
     ++number_;
-    ended_with_newline_ = !in_.eof();
     if (!text_.empty() && text_.back() == '\r') text_.pop_back();
     if (number_ == 1 && text_.rfind(kUtf8ByteOrderMark, 0) == 0) text_.erase(0, kUtf8ByteOrderMark.size());
     if (!isBlank(text_)) return true;
-  }
-  if (in_.bad()) {
-    throw DataError(file_name_, number_ + 1, 0, "read error", "the file or the disk may be damaged");
   }
   return false;
 }
@@ -104,8 +134,8 @@ DataError Row::lineError(std::string message, std::string hint) const {
 double Row::numberWithin(std::size_t i, double bound, const char* what, const char* unit) const {
   const double value = number(i);
   if (std::abs(value) > bound) {
-    throw fieldError(i, std::string(what) + " " + formatDouble(value) + " " + unit + " is beyond any physical value (|" +
-                            what + "| <= " + formatDouble(bound) + " " + unit + ")",
+    throw fieldError(i, std::string(what) + " " + describeDouble(value) + " " + unit + " is beyond any physical value (|" +
+                            what + "| <= " + describeDouble(bound) + " " + unit + ")",
                      "a corrupt record, or a unit other than the one declared");
   }
   return value;
@@ -160,7 +190,7 @@ Admission TimeSequenceCheck::admit(Timestamp t, const Row& row, std::size_t time
   const DataError error = row.fieldError(
       time_field,
       "time gap of " + formatSeconds(interval) + " s before this record (nominal interval " +
-          formatSeconds(nominal_interval_) + " s, limit " + formatDouble(options_.max_gap_factor) + " intervals)",
+          formatSeconds(nominal_interval_) + " s, limit " + describeDouble(options_.max_gap_factor) + " intervals)",
       "set on_gap to warn to accept gaps, or raise max_gap_factor");
   if (options_.on_gap == Policy::Error) throw error;
   report.countGap(error.what());

@@ -79,6 +79,7 @@ void InitialAlignment::propagate(const ImuMeasurement& m, double dt) {
 
 void InitialAlignment::addImu(const ImuMeasurement& m) {
   if (done()) return;
+  if (imu_samples_++ == 0) first_imu_t_ = m.t;
   const double dt = has_imu_ ? seconds(m.t - last_imu_.t) : 0.0;
   if (static_open_) {
     addToBlock(m);
@@ -100,27 +101,55 @@ void InitialAlignment::addImu(const ImuMeasurement& m) {
   }
   last_imu_ = m;
   has_imu_ = true;
+  max_f_since_fix_ = std::max(max_f_since_fix_, m.accel.norm());
+}
+
+bool InitialAlignment::agreesWithPrevious(const GnssMeasurement& fix, const TrackPoint& track) const {
+  if (!previous_track_ || !previous_fix_) return false;
+  constexpr double kMaxGravity = 9.84;  // m/s^2, at the poles and sea level, a little above
+  const double accel =
+      std::max(max_f_since_fix_, max_f_before_fix_) + kMaxGravity + config_.track_accel_margin;
+  const double dt = std::abs(seconds(track.t - previous_track_->t));
+  const double vel_sigma = std::hypot(track.vel_sigma.norm(), previous_track_->vel_sigma.norm());
+  if ((track.vel - previous_track_->vel).norm() > accel * dt + 3.0 * vel_sigma) return false;
+  if (!fix.has_velocity || !previous_fix_->has_velocity) return true;  // differenced: the positions agree
+  // Reported velocities: the position must follow from the previous one.
+  const double fix_dt = seconds(fix.t - previous_fix_->t);
+  const Eigen::Vector3d moved = llhDeltaToEnu(previous_fix_->llh, fix.llh - previous_fix_->llh);
+  const Eigen::Vector3d expected = 0.5 * (track.vel + previous_track_->vel) * fix_dt;
+  const double pos_sigma = std::hypot(fix.pos_std_enu.norm(), previous_fix_->pos_std_enu.norm());
+  return (moved - expected).norm() <= 0.5 * accel * fix_dt * fix_dt + 3.0 * (pos_sigma + vel_sigma * fix_dt);
 }
 
 void InitialAlignment::addGnss(const GnssMeasurement& fix) {
   if (done() || !fix.valid || !fix.llh.allFinite()) return;
-  std::optional<Eigen::Vector3d> vel, vel_sigma;
-  if (fix.has_velocity && fix.vel_enu.allFinite()) {
-    vel = fix.vel_enu;
-    vel_sigma = fix.vel_std_enu;
-  } else if (previous_fix_) {
-    const double dt = seconds(fix.t - previous_fix_->t);
-    if (dt > 0.0 && dt <= 2.0) {
-      vel = llhDeltaToEnu(previous_fix_->llh, fix.llh - previous_fix_->llh) / dt;
-      vel_sigma = (fix.pos_std_enu.cwiseProduct(fix.pos_std_enu) +
-                   previous_fix_->pos_std_enu.cwiseProduct(previous_fix_->pos_std_enu))
-                      .cwiseSqrt() / dt;
-    }
+  if (fixes_++ == 0) first_fix_t_ = fix.t;
+  last_fix_t_ = fix.t;
+  std::optional<TrackPoint> track;
+  const double dt = previous_fix_ ? seconds(fix.t - previous_fix_->t) : 0.0;
+  if (fix.has_velocity && fix.vel_enu.allFinite() && fix.vel_std_enu.allFinite()) {
+    track = TrackPoint{fix.t, fix.vel_enu, fix.vel_std_enu};
+  } else if (previous_fix_ && dt > 0.0 && dt <= 2.0) {
+    const Eigen::Vector3d vel = llhDeltaToEnu(previous_fix_->llh, fix.llh - previous_fix_->llh) / dt;
+    const Eigen::Vector3d vel_sigma = (fix.pos_std_enu.cwiseProduct(fix.pos_std_enu) +
+                                       previous_fix_->pos_std_enu.cwiseProduct(previous_fix_->pos_std_enu))
+                                          .cwiseSqrt() / dt;
+    track = TrackPoint{previous_fix_->t + (fix.t - previous_fix_->t) / 2, vel, vel_sigma};
   }
+  const bool checked = track && previous_track_;  // a track to compare with
+  const bool consistent = checked && agreesWithPrevious(fix, *track);
   previous_fix_ = fix;
-  if (!vel || !has_imu_ || std::hypot(vel->x(), vel->y()) < config_.heading_speed) return;
+  previous_track_ = track;
+  max_f_before_fix_ = max_f_since_fix_;
+  max_f_since_fix_ = 0.0;
+  if (track) fastest_track_ = std::max(fastest_track_, std::hypot(track->vel.x(), track->vel.y()));
+  if (!track || !has_imu_ || std::hypot(track->vel.x(), track->vel.y()) < config_.heading_speed) return;
+  if (!consistent) {
+    if (checked) ++inconsistent_fixes_;
+    return;
+  }
   if (static_open_) closeStaticPeriod();  // moving straight at constant speed looks static to an IMU
-  finish(fix, *vel, *vel_sigma);
+  finish(fix, track->vel, track->vel_sigma);
 }
 
 void InitialAlignment::finish(const GnssMeasurement& fix, const Eigen::Vector3d& vel, const Eigen::Vector3d& vel_sigma) {
@@ -150,6 +179,7 @@ void InitialAlignment::finish(const GnssMeasurement& fix, const Eigen::Vector3d&
   r.static_start = static_start_;
   r.static_end = static_end_;
   r.heading_fix_time = fix.t;
+  r.inconsistent_fixes = inconsistent_fixes_;
   char text[512];
   if (levelled_) {
     std::snprintf(text, sizeof text,
@@ -165,7 +195,29 @@ void InitialAlignment::finish(const GnssMeasurement& fix, const Eigen::Vector3d&
                   seconds(r.state.t), e.pitch * kRadToDeg, e.yaw * kRadToDeg, speed, tilt_sigma_ * kRadToDeg);
   }
   r.summary = text;
+  if (inconsistent_fixes_ > 0) {
+    std::snprintf(text, sizeof text, "; %d earlier fixes skipped: their track disagreed with the fix before",
+                  inconsistent_fixes_);
+    r.summary += text;
+  }
   result_ = std::move(r);
+}
+
+std::string InitialAlignment::progress() const {
+  char text[320];
+  if (imu_samples_ == 0) {
+    std::snprintf(text, sizeof text, "it saw no IMU sample and %zu valid GNSS fixes", fixes_);
+  } else {
+    std::snprintf(text, sizeof text,
+                  "it saw %zu IMU samples (%.9g-%.9g s) and %zu valid GNSS fixes (%.9g-%.9g s), the fastest track "
+                  "%.3g m/s",
+                  imu_samples_, seconds(first_imu_t_), seconds(last_imu_.t), fixes_, seconds(first_fix_t_),
+                  seconds(last_fix_t_), fastest_track_);
+  }
+  std::string out = text;
+  if (inconsistent_fixes_ > 0)
+    out += "; " + std::to_string(inconsistent_fixes_) + " fast enough disagreed with the fix before";
+  return out;
 }
 
 AlignmentResult atImu(AlignmentResult r, const Eigen::Vector3d& lever_arm) {

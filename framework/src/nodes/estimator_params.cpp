@@ -29,6 +29,8 @@ void declareGnssParams(ParamSchema& s) {
       .help("after this many consecutive gated fixes the gate re-opens with a raised covariance (0: never); unset: preset (5)");
   s.integer("gnss_gate_after_fixes").in(0, 100000)
       .help("accepted fixes before the gate may reject one; before, a fix above it raises the covariance (0: armed at once); unset: preset (20)");
+  s.real("gnss_gate_unarmed_limit").atLeast(1)
+      .help("before the gate is armed, a fix above it is used only with a NIS of at most this many gates; beyond it is gated (an outlier); unset: preset (1000)");
   s.text("gnss_gate_inflation").oneOf({"scale", "measured_states"})
       .help("how a re-opening (or a fix above the unarmed gate) raises P: scale = whole P x alpha with NIS = m, measured_states = measured variances only; unset: preset (scale)");
 }
@@ -312,6 +314,7 @@ void applyGnssParams(const ParamSet& p, fusion::GnssInsConfig& g) {
   if (p.has("initial_velocity_sigma")) g.initial_velocity_sigma = p.real("initial_velocity_sigma");
   if (p.has("gnss_gate_reset_after")) g.gate.reopen_after = static_cast<int>(p.integer("gnss_gate_reset_after"));
   if (p.has("gnss_gate_after_fixes")) g.gate.arm_after = static_cast<int>(p.integer("gnss_gate_after_fixes"));
+  if (p.has("gnss_gate_unarmed_limit")) g.gate.unarmed_limit = p.real("gnss_gate_unarmed_limit");
   if (p.has("gnss_gate_inflation"))
     g.gate.inflation =
         p.text("gnss_gate_inflation") == "scale" ? fusion::GateInflation::kScale : fusion::GateInflation::kMeasuredStates;

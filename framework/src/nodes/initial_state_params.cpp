@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -124,11 +125,15 @@ Initialization initialization(const NodeContext& ctx, const fusion::GnssInsConfi
   return out;
 }
 
-void requireInitialized(bool initialized, const Initialization& how, const char* plugin, const std::string& id) {
+void requireInitialized(bool initialized, const Initialization& how, const char* plugin, const std::string& id,
+                        const nav::InitialAlignment* aligner) {
   if (!initialized && how.alignment) {
-    throw std::runtime_error("node '" + id + "' (" + plugin + "): the initial alignment never completed: it needs GNSS fixes at a "
-                             "horizontal speed of at least " + std::to_string(how.alignment->heading_speed) +
-                             " m/s (docs/fusion.md, \"Initialisation without truth\")");
+    char speed[32];
+    std::snprintf(speed, sizeof speed, "%g", how.alignment->heading_speed);
+    throw std::runtime_error("node '" + id + "' (" + plugin + "): the initial alignment never completed: it needs GNSS "
+                             "fixes at a horizontal speed of at least " + speed + " m/s" +
+                             (aligner ? "; " + aligner->progress() : std::string()) +
+                             " (docs/fusion.md, \"Initialisation without truth\")");
   }
   requireInitialized(initialized, plugin, id);
 }

@@ -51,6 +51,11 @@
 // RTPSReader::~RTPSReader, at the peer's shutdown). That is Fast DDS's, not
 // this program's; the check stays on for everything imanav builds.
 extern "C" const char* __asan_default_options() { return "new_delete_type_mismatch=0"; }
+// Under TSan, Fast DDS 2.9's StatelessWriter::send_nts unlocks a mutex TSan
+// never saw locked (Fast DDS's timed mutexes lock through a call TSan does
+// not intercept): "unlock of an unlocked mutex", in Fast DDS, in this test
+// peer only. Races are still reported.
+extern "C" const char* __tsan_default_options() { return "report_mutex_bugs=0"; }
 #endif
 
 namespace fdds = eprosima::fastdds::dds;

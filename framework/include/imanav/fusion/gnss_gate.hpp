@@ -39,6 +39,12 @@ struct GnssGateConfig {
   double probability = 0.9999;
   // Accepted fixes before the gate may reject one (0: armed from the start).
   int arm_after = 20;
+  // Before it is armed, a fix above the gate is used (with P raised) only if
+  // its NIS is at most this many times the gate: the first covariance may be
+  // too small by that much, a fix a thousand sigmas off is still an outlier
+  // (a corrupt record, a multipath jump). Beyond, it is gated; reopen_after
+  // such fixes in a row re-open the gate as when armed.
+  double unarmed_limit = 1000.0;
   // Consecutive gated fixes after which the next one re-opens the gate (0: never).
   int reopen_after = 5;
   GateInflation inflation = GateInflation::kScale;
@@ -57,14 +63,14 @@ struct GnssGateStats {
 enum class GateAction {
   kPass,         // NIS inside the gate (or the gate off): update
   kReject,       // gated: no update
-  kBeforeArmed,  // above the gate, gate not armed: raise P, update
+  kBeforeArmed,  // above the gate, gate not armed, NIS within unarmed_limit: raise P, update
   kReopen,       // above the gate after reopen_after gated fixes: raise P, update
 };
 
 class GnssGate {
  public:
-  // Throws std::invalid_argument for a probability outside (0, 1) or a
-  // negative count.
+  // Throws std::invalid_argument for a probability outside (0, 1), a
+  // negative count or an unarmed_limit below 1.
   explicit GnssGate(const GnssGateConfig& config);
 
   const GnssGateConfig& config() const { return config_; }

@@ -46,6 +46,8 @@ class SingleImuEngine {
   bool initialized() const { return strapdown_.initialized(); }
   // What the alignment did, once it has initialised the engine.
   const std::optional<nav::AlignmentResult>& alignment() const { return aligned_; }
+  // The alignment under way (null once it has completed, or without config().alignment).
+  const nav::InitialAlignment* aligner() const { return aligner_ ? &*aligner_ : nullptr; }
 
   const nav::NavState& solution() const { return strapdown_.state(); }
   const GnssInsFilter& filter() const { return filter_; }

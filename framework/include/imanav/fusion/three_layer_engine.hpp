@@ -53,6 +53,8 @@ class ThreeLayerEngine {
   bool initialized() const { return initialized_; }
   // What the alignment did (config.alignment), once it has initialised the engine.
   const std::optional<nav::AlignmentResult>& alignment() const { return aligned_; }
+  // The alignment under way (null once it has completed, or without an alignment config).
+  const nav::InitialAlignment* aligner() const { return aligner_ ? &*aligner_ : nullptr; }
 
   // One sample per IMU, all with the same time stamp, samples[i].imu_index
   // ignored (position in the span is the IMU index).

@@ -33,6 +33,8 @@ Parsed<Timestamp> parseDecimalNanos(std::string_view text, std::int64_t nanos_pe
 // Throws std::invalid_argument for NaN or infinity.
 std::string formatDouble(double value);
 void appendDouble(std::string& out, double value);
+// A number in a message: formatDouble's text, or nan, inf, -inf (never throws).
+std::string describeDouble(double value);
 
 // printf("%.*f", decimals, value) for decimals in [0, 9] (the same bytes as
 // std::to_chars fixed: the exact binary value rounded half to even), by

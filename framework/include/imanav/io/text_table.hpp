@@ -20,6 +20,10 @@
 
 namespace imanav::io {
 
+// What a data reader can read: a regular file or a pipe (not a directory,
+// a device or a socket).
+bool isDataFileType(std::filesystem::file_type type);
+
 // Reads a text file one line at a time, remembering where it is, so every
 // error can name the file and the line. Blank lines are passed over; line
 // ends may be \n or \r\n; a UTF-8 byte order mark at the start is dropped.
@@ -27,7 +31,8 @@ class LineReader {
  public:
   // comment_chars: a line whose first non-blank character is one of these is a
   // comment (still handed out by next(), see isComment()).
-  // Throws DataError when the file is missing, a directory, or unreadable.
+  // Throws DataError when the file is missing, a directory, a device or
+  // socket, or unreadable, and (from next()) at a line longer than 1 MiB.
   explicit LineReader(const std::filesystem::path& path, std::string comment_chars = "#");
 
   // Advances to the next non-blank line; false at the end of the file.
@@ -42,6 +47,8 @@ class LineReader {
   const std::string& fileName() const { return file_name_; }
 
  private:
+  static constexpr std::size_t kMaxLineBytes = std::size_t{1} << 20;
+  bool readLine();  // the next physical line into text_; false at the end
   std::string file_name_;
   std::string comment_chars_;
   std::ifstream in_;

@@ -42,6 +42,12 @@ struct AlignmentConfig {
   double accel_bias_sigma = 0.1;         // uncalibrated accelerometer bias, tilts the levelling by b/g [m/s^2]
   double min_velocity_sigma = 0.05;      // floor of the initial velocity 1 sigma [m/s]
   double min_position_sigma = 0.02;      // floor of the initial position 1 sigma [m]
+  // A GNSS track velocity is used for the heading only when it agrees with
+  // the previous fix's: they may differ by what the IMU allows, (max |f| + g
+  // + track_accel_margin) times their time apart, plus 3 sigma of both. So
+  // one wrong fix (a corrupt record, a multipath jump) cannot align the
+  // filter at a wrong velocity or position; the fixes after it do.
+  double track_accel_margin = 1.0;       // [m/s^2]
 };
 
 struct AlignmentResult {
@@ -53,6 +59,7 @@ struct AlignmentResult {
   bool levelled = false;                   // roll, pitch from a static period
   Timestamp static_start = 0, static_end = 0;
   Timestamp heading_fix_time = 0;
+  int inconsistent_fixes = 0;              // skipped: their track disagreed with the previous fix's
   std::string summary;                     // what was done, for the log
 };
 
@@ -72,6 +79,9 @@ class InitialAlignment {
   const AlignmentResult& result() const { return *result_; }  // only when done()
   // The gyro bias to remove, once the static period is over (zero before).
   const Eigen::Vector3d& gyroBias() const { return gyro_bias_; }
+  // What it has seen, for the error when it never completes: "it saw 6000
+  // IMU samples (0.01-60 s) and 29 GNSS fixes (0.0037-7 s), the fastest track 0.02 m/s".
+  std::string progress() const;
 
  private:
   struct Block {
@@ -85,6 +95,12 @@ class InitialAlignment {
   void closeStaticPeriod();
   void propagate(const ImuMeasurement& m, double dt);
   void finish(const GnssMeasurement& fix, const Eigen::Vector3d& vel_enu, const Eigen::Vector3d& vel_sigma);
+  // The GNSS velocity at a fix: reported, or differenced from the previous fix.
+  struct TrackPoint {
+    Timestamp t = 0;  // of the velocity: the fix's, or the middle of a differenced interval
+    Eigen::Vector3d vel = Eigen::Vector3d::Zero(), vel_sigma = Eigen::Vector3d::Zero();
+  };
+  bool agreesWithPrevious(const GnssMeasurement& fix, const TrackPoint& track) const;
 
   AlignmentConfig config_;
   Block block_;
@@ -100,6 +116,13 @@ class InitialAlignment {
   ImuMeasurement last_imu_;
   bool has_imu_ = false;
   std::optional<GnssMeasurement> previous_fix_;
+  std::optional<TrackPoint> previous_track_;  // of previous_fix_
+  double max_f_since_fix_ = 0.0;              // max |f| of the samples since previous_fix_ [m/s^2]
+  double max_f_before_fix_ = 0.0;             // ... in the interval before it
+  int inconsistent_fixes_ = 0;
+  std::size_t imu_samples_ = 0, fixes_ = 0;
+  Timestamp first_imu_t_ = 0, first_fix_t_ = 0, last_fix_t_ = 0;
+  double fastest_track_ = 0.0;  // horizontal speed of the fastest track seen [m/s]
   std::optional<AlignmentResult> result_;
 };
 

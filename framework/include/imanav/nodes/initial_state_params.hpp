@@ -44,8 +44,10 @@ struct Initialization {
 Initialization initialization(const NodeContext& ctx, const fusion::GnssInsConfig& filter);
 
 // At finish(): throws unless the node was initialised, saying why for each
-// choice (an alignment that never completed, an init input that sent nothing).
-void requireInitialized(bool initialized, const Initialization& how, const char* plugin, const std::string& id);
+// choice (an alignment that never completed, with what `aligner` saw when
+// given; an init input that sent nothing).
+void requireInitialized(bool initialized, const Initialization& how, const char* plugin, const std::string& id,
+                        const nav::InitialAlignment* aligner = nullptr);
 
 // A list parameter of exactly 3 values (ConfigError at it with the hint otherwise).
 const std::vector<double>& threeValues(const ParamSet& p, const std::string& name, const std::string& hint);
