@@ -46,6 +46,8 @@ class CsvReplay final : public imanav::SourceNode {
     checkTimeBases();
   }
 
+  bool live() const override { return false; }  // replay: never waits for data
+
   std::optional<Timestamp> nextTime() override {
     std::optional<Timestamp> t;
     auto earliest = [&t](Timestamp v) { if (!t || v < *t) t = v; };

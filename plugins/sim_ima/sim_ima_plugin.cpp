@@ -85,6 +85,8 @@ class SimIma final : public imanav::SourceNode {
 
   int outputChannels(int port) const override { return port == imu_port_ ? count_ : -1; }
 
+  bool live() const override { return false; }  // replay: never waits for data
+
   std::optional<Timestamp> nextTime() override {
     if (k_ >= truth_.size()) return std::nullopt;
     return truth_[k_].nav.t;

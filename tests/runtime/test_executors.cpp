@@ -120,6 +120,35 @@ TEST_CASE("the threaded executor gives the same output as the deterministic one"
   }
 }
 
+// Thread layouts (`thread:`) of the diamond and the loop: the default (the
+// source on its own thread, the rest on "main"), everything on one thread,
+// a thread per node, and the replicas spread over two threads.
+const std::vector<std::vector<std::string>> kLayouts = {
+    {},
+    {"nodes.src.thread=main"},
+    {"nodes.src.thread=src", "nodes.a_{i}.thread=a_{i}", "nodes.join.thread=join", "nodes.rec.thread=rec"},
+    {"nodes.a_{i}.thread=half_{i % 2}", "nodes.rec.thread=half_1"},
+};
+
+TEST_CASE("every thread layout gives the deterministic executor's output", "[executor][determinism][threads]") {
+  for (const char* text : {kDiamond, kLoop}) {
+    const auto file = writeFile(freshDir("layout") / "g.yaml", text);
+    const std::string reference = runAndRead(file, {});
+    REQUIRE(!reference.empty());
+    for (std::size_t l = 0; l < kLayouts.size(); ++l) {
+      for (const char* capacity : {"2", "1024"}) {
+        INFO("layout " << l << ", queue capacity " << capacity);
+        std::vector<std::string> sets = kLayouts[l];
+        sets.push_back("executor.type=threaded");
+        sets.push_back(std::string("executor.queue_capacity=") + capacity);
+        RunStats stats;
+        CHECK(runAndRead(file, sets, &stats) == reference);
+        CHECK(stats.dropped == 0);
+      }
+    }
+  }
+}
+
 TEST_CASE("a different seed changes the output (the comparison can fail)", "[executor][determinism]") {
   const auto file = writeFile(freshDir("seed") / "g.yaml", kDiamond);
   CHECK(runAndRead(file, {}) != runAndRead(file, {"nodes.src.params.seed=4"}));

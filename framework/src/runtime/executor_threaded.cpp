@@ -1,15 +1,25 @@
-// Threaded executor: one thread per node, bounded queues per connection.
+// Threaded executor: a few threads, each running a group of nodes (the
+// `thread:` key; by default a source on a thread of its own and every other
+// node of the process on "main"), bounded queues per connection.
+//
 // Each node merges its inputs in (time, input port, channel) order, helped by
 // watermarks ("no message at or before t will follow on this channel"), so it
-// sees exactly the sequence the deterministic executor would give it. A
-// channel whose watermark reached the end counts as finished (a node whose
-// ordinary inputs ended still drains its feedback inputs before it closes).
-// The links to nodes in other processes are in remote_links.cpp.
+// sees exactly the sequence the deterministic executor would give it, however
+// the nodes are grouped. A thread steps its nodes cooperatively: a node whose
+// next input is not yet safe, or whose consumers' queues are full, yields to
+// the others; the thread sleeps only when none of its nodes can move.
+// Hand-overs between threads are batched in replay: a consumer thread is
+// woken after a batch of steps or when the producer runs out of work, at once
+// in real time and for live sources (SourceNode::live). A channel whose
+// watermark reached the end counts as finished (a node whose ordinary inputs
+// ended still drains its feedback inputs before it closes). The links to
+// nodes in other processes are in remote_links.cpp.
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <exception>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -26,25 +36,30 @@ namespace {
 constexpr Timestamp kNever = std::numeric_limits<Timestamp>::min();
 constexpr Timestamp kEnd = std::numeric_limits<Timestamp>::max();
 // How long a full queue whose consumer waits on another input is given to
-// drain before it grows (see ThreadedExecutor::push).
+// drain before it grows (Parks' rule for bounded process networks).
 constexpr auto kGrowAfter = std::chrono::milliseconds(50);
+// Steps of one node in a row before its thread turns to the next node.
+constexpr int kBurst = 64;
+// In replay, a thread wakes the consumers it fed at least every kBatch steps.
+constexpr int kBatch = 256;
 
-// Ring of messages, allocated once; grows only to break an artificial
-// deadlock (see push()).
+// Queue of messages bounded by a capacity: a producer steps only while its
+// consumers' queues are below it, so one step or one batch of hand-overs may
+// go beyond it, never more. Its storage grows as it fills (and is kept), so a
+// quiet connection costs little and a busy one allocates only while it warms
+// up. The capacity itself grows only to break an artificial deadlock.
 class Ring {
  public:
-  explicit Ring(std::size_t capacity) : items_(capacity) {}
-  std::size_t capacity() const { return items_.size(); }
-  void grow() {
-    std::vector<Message> bigger(items_.size() * 2);
-    for (std::size_t k = 0; k < size_; ++k) bigger[k] = items_[(head_ + k) % items_.size()];
-    items_.swap(bigger);
-    head_ = 0;
-  }
+  explicit Ring(std::size_t capacity) : items_(std::min<std::size_t>(capacity, 8)), capacity_(capacity) {}
+  std::size_t capacity() const { return capacity_; }
+  void grow() { capacity_ *= 2; }
   bool empty() const { return size_ == 0; }
-  bool full() const { return size_ == items_.size(); }
+  bool full() const { return size_ >= capacity_; }
+  // Drained to half its capacity: the moment to wake a producer held back by it.
+  bool atLowWater() const { return size_ == capacity_ / 2; }
   const Message& front() const { return items_[head_]; }
   void push(const Message& m) {
+    if (size_ == items_.size()) reserve(items_.size() * 2);
     items_[(head_ + size_) % items_.size()] = m;
     ++size_;
   }
@@ -54,7 +69,14 @@ class Ring {
   }
 
  private:
+  void reserve(std::size_t n) {
+    std::vector<Message> bigger(n);
+    for (std::size_t k = 0; k < size_; ++k) bigger[k] = items_[(head_ + k) % items_.size()];
+    items_.swap(bigger);
+    head_ = 0;
+  }
   std::vector<Message> items_;
+  std::size_t capacity_;
   std::size_t head_ = 0;
   std::size_t size_ = 0;
 };
@@ -70,21 +92,92 @@ struct Channel {
   bool tell_resume = false;
   int port = 0;
   int channel = 0;
+  int producer_thread = -1;  // the local thread feeding it; -1: a remote source
   std::uint64_t dropped = 0;
 };
 
 struct Inbox {
   std::mutex mutex;
-  std::condition_variable changed;
-  bool consumer_waiting = false;  // the node waits for a channel to become safe
+  bool shared = true;  // fed by another thread or process; else only its own thread touches it, unlocked
+  std::condition_variable space;  // a remote source waits for room
+  int space_waiters = 0;
+  bool consumer_waiting = false;  // the node's thread sleeps: it takes nothing until woken
   Timestamp promised = kNever;    // the node's latest published watermark (or processed time)
   std::vector<Channel> channels;  // by flat input index
+  int thread = 0;                 // the thread that runs the node
+};
+
+// Holds an inbox's mutex if other threads use the inbox.
+class InboxLock {
+ public:
+  explicit InboxLock(Inbox& inbox) : mutex_(inbox.shared ? &inbox.mutex : nullptr) {
+    if (mutex_) mutex_->lock();
+  }
+  ~InboxLock() { unlock(); }
+  InboxLock(const InboxLock&) = delete;
+  InboxLock& operator=(const InboxLock&) = delete;
+  void unlock() {
+    if (mutex_) mutex_->unlock();
+    mutex_ = nullptr;
+  }
+
+ private:
+  std::mutex* mutex_;
 };
 
 struct Link {  // one place a node's output lands
   int node;
   int flat;
 };
+
+// What a thread hands over to the node of another thread, in the next batch.
+struct Outbox {
+  int node = -1;
+  bool dirty = false;
+  std::vector<std::pair<int, Message>> messages;  // (flat input, message)
+  struct Mark {
+    int flat;
+    Timestamp watermark;
+    bool close;
+  };
+  std::vector<Mark> marks;
+};
+
+// A thread of the executor and the nodes it runs (in topological order).
+struct NodeThread {
+  std::string name;
+  std::vector<int> nodes;
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::uint64_t changes = 0;      // under `mutex`: +1 whenever one of its nodes may move
+  std::vector<char> to_wake;      // threads this one fed since it last woke them
+  std::vector<int> wake_list;
+  int unsignalled_steps = 0;
+  std::vector<Outbox> outboxes;   // one per node of another thread this one feeds
+  std::vector<int> outbox_of;     // by node, -1 if none
+  std::vector<int> dirty;         // outboxes with something to hand over
+  RunStats handover;              // drop_oldest at hand-over counts here
+};
+
+// Per node, what its thread keeps between steps.
+struct NodeRun {
+  bool done = false;
+  bool first = true;
+  bool full = false;  // its last step found a consumer's queue full
+  Timestamp published = kNever;
+  Message current;
+  std::uint64_t ticks = 0;
+  std::optional<std::chrono::steady_clock::time_point> due;  // real time: when the source's next epoch is due
+  RealtimeSchedule schedule;
+};
+
+enum class Step { Progress, Blocked, Full, Waiting, Done };
+
+// The thread a node runs on (docs/performance.md, "Threads").
+std::string threadOf(const NodeInstance& n) {
+  if (!n.spec.thread.empty()) return n.spec.thread;
+  return n.node->asSource() ? "source:" + n.spec.id : "main";
+}
 
 }  // namespace
 
@@ -100,13 +193,16 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
     failure_ = nullptr;
     aborted_ = false;
     findLocalNodes(graph);
+    makeThreads(graph);
     makeInboxes(graph);
     makeLocalLinks(graph);
+    makeOutboxes(graph);
+    runs_.assign(static_cast<std::size_t>(count), NodeRun{});
+    schedule_.reset();
     remote_.open(graph, deployment_ ? &*deployment_ : nullptr, local_);
 
     clearRealtimeSchedule();
     startAll(graph, &local_);
-    std::vector<std::thread> threads;
     std::vector<RunStats> per_node(count);
     std::vector<RunStats> per_source(remote_.sourceCount());
     std::vector<std::thread> readers;
@@ -119,24 +215,24 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
         }
       });
     }
-    for (int i = 0; i < count; ++i) {
-      if (!local_[static_cast<std::size_t>(i)]) continue;
-      threads.emplace_back([this, i, &per_node, &options] {
+    std::vector<std::thread> workers;
+    for (std::size_t k = 0; k < threads_.size(); ++k) {
+      workers.emplace_back([this, k, &per_node, &options] {
         try {
-          if (graph_->nodes()[i].node->asSource()) runSource(i, per_node[i], options);
-          else runNode(i, per_node[i]);
+          runThread(static_cast<int>(k), per_node, options);
         } catch (...) {
           fail(std::current_exception());
         }
       });
     }
-    for (auto& t : threads) t.join();
+    for (auto& t : workers) t.join();
     remote_.stop();
     for (auto& t : readers) t.join();
     stopAll(graph, &local_);
     remote_.close();
     if (failure_) std::rethrow_exception(failure_);
     RunStats stats = totals(per_node, per_source);
+    for (const auto& t : threads_) stats.dropped += t->handover.dropped;
     stats.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     return stats;
   }
@@ -151,14 +247,37 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
       local_[static_cast<std::size_t>(i)] = processOf(graph.nodes()[i].spec) == deployment_->process;
   }
 
+  // A thread per distinct thread name of the local nodes, in the order of
+  // their first node.
+  void makeThreads(const Graph& graph) {
+    threads_.clear();
+    thread_of_.assign(graph.nodes().size(), -1);
+    std::map<std::string, int> index;
+    for (int i : graph.topologicalOrder()) {
+      if (!local_[static_cast<std::size_t>(i)]) continue;
+      const std::string name = threadOf(graph.nodes()[i]);
+      auto [it, added] = index.emplace(name, static_cast<int>(threads_.size()));
+      if (added) {
+        threads_.push_back(std::make_unique<NodeThread>());
+        threads_.back()->name = name;
+      }
+      threads_[static_cast<std::size_t>(it->second)]->nodes.push_back(i);
+      thread_of_[static_cast<std::size_t>(i)] = it->second;
+    }
+    for (auto& t : threads_) t->to_wake.assign(threads_.size(), 0);
+  }
+
   // A channel per input channel of every node; fan-in channels that no
   // connection uses are closed from the start.
   void makeInboxes(const Graph& graph) {
     const int count = static_cast<int>(graph.nodes().size());
     inboxes_.clear();
     inboxes_.reserve(count);
-    for (const auto& n : graph.nodes()) {
+    indices_.clear();
+    for (int i = 0; i < count; ++i) {
+      const NodeInstance& n = graph.nodes()[i];
       auto inbox = std::make_unique<Inbox>();
+      inbox->thread = thread_of_[static_cast<std::size_t>(i)];
       InputIndex idx(n);
       inbox->channels.reserve(idx.total);
       for (std::size_t p = 0; p < n.input_channels.size(); ++p) {
@@ -174,16 +293,23 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
     }
     for (int i = 0; i < count; ++i) {
       std::vector<bool> used(inboxes_[i]->channels.size(), false);
-      for (const auto& m : graph.nodes()) {
-        for (const auto& out : m.outputs) {
+      for (int m = 0; m < count; ++m) {
+        for (const auto& out : graph.nodes()[m].outputs) {
           auto mark = [&](const Route& r) {
-            if (r.node == i) used[indices_[i].flat(r.port, r.channel)] = true;
+            if (r.node != i) return;
+            const int flat = indices_[i].flat(r.port, r.channel);
+            used[static_cast<std::size_t>(flat)] = true;
+            if (local_[static_cast<std::size_t>(m)]) inboxes_[i]->channels[flat].producer_thread = thread_of_[m];
           };
           for (const auto& ch : out.by_channel) std::for_each(ch.begin(), ch.end(), mark);
           std::for_each(out.every_channel.begin(), out.every_channel.end(), mark);
         }
       }
       for (std::size_t k = 0; k < used.size(); ++k) inboxes_[i]->channels[k].closed = !used[k];
+      inboxes_[i]->shared = false;
+      for (std::size_t k = 0; k < used.size(); ++k) {
+        if (used[k] && inboxes_[i]->channels[k].producer_thread != inboxes_[i]->thread) inboxes_[i]->shared = true;
+      }
     }
   }
 
@@ -204,6 +330,21 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
         };
         for (const auto& ch : out.by_channel) std::for_each(ch.begin(), ch.end(), add);
         std::for_each(out.every_channel.begin(), out.every_channel.end(), add);
+      }
+    }
+  }
+
+  void makeOutboxes(const Graph& graph) {
+    for (auto& t : threads_) {
+      t->outbox_of.assign(graph.nodes().size(), -1);
+      for (int i : t->nodes) {
+        for (const Link& l : links_[i]) {
+          const int k = thread_of_[static_cast<std::size_t>(l.node)];
+          if (k == thread_of_[static_cast<std::size_t>(i)] || t->outbox_of[l.node] >= 0) continue;
+          t->outbox_of[l.node] = static_cast<int>(t->outboxes.size());
+          t->outboxes.emplace_back();
+          t->outboxes.back().node = l.node;
+        }
       }
     }
   }
@@ -239,12 +380,13 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
       ++stats_.emitted;
       const auto& routes = n.outputs[port];
       if (channel >= 0 && channel < static_cast<int>(routes.by_channel.size())) {
-        for (const Route& r : routes.by_channel[channel]) ex_.push(r, m, stats_);
+        for (const Route& r : routes.by_channel[channel]) ex_.deliver(r, m, stats_);
       }
-      for (const Route& r : routes.every_channel) ex_.push(r, m, stats_);
+      for (const Route& r : routes.every_channel) ex_.deliver(r, m, stats_);
       ex_.remote_.write(node_, port, m, channel);
     }
     Timestamp now() const override { return now_; }
+    RunStats& stats() { return stats_; }
     Timestamp now_ = 0;
     bool in_feedback_ = false;
 
@@ -260,9 +402,10 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
       if (!failure_) failure_ = e;
     }
     aborted_ = true;
+    for (std::size_t k = 0; k < threads_.size(); ++k) wakeNow(static_cast<int>(k));
     for (auto& inbox : inboxes_) {
       std::lock_guard lock(inbox->mutex);
-      inbox->changed.notify_all();
+      inbox->space.notify_all();
     }
   }
 
@@ -270,93 +413,285 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
   // sources, and every other node drains and finishes normally.
   bool shouldAbort() const override { return aborted_.load(std::memory_order_relaxed); }
 
-  void push(const Route& r, const Message& m, RunStats& stats) override {
-    if (!local_[static_cast<std::size_t>(r.node)]) return;  // served by a RemoteSink
-    Inbox& inbox = *inboxes_[r.node];
-    std::unique_lock lock(inbox.mutex);
-    Channel& ch = inbox.channels[indices_[r.node].flat(r.port, r.channel)];
-    if (ch.ring.full()) {
-      if (spec_.overflow == "drop_oldest") {
-        ch.ring.pop();
-        ++ch.dropped;
-        ++stats.dropped;
-        if (ch.dropped == 1 || ch.dropped % 1000 == 0) {
-          graph_->nodes()[r.node].context.log->warn(
-              "input queue full (capacity {}): dropped the oldest message, {} dropped so far on this input",
-              spec_.queue_capacity, ch.dropped);
+  // Thread `k` has something new to look at.
+  void wakeNow(int k) {
+    NodeThread& t = *threads_[static_cast<std::size_t>(k)];
+    {
+      std::lock_guard lock(t.mutex);
+      ++t.changes;
+    }
+    t.changed.notify_one();
+  }
+
+  // From thread `self` (-1: a remote source's reader): thread `k` is to look
+  // again, now or with the next batch.
+  void wake(int self, int k) {
+    if (k == self) return;  // its own pass goes on
+    if (self < 0) return wakeNow(k);
+    NodeThread& t = *threads_[static_cast<std::size_t>(self)];
+    if (!t.to_wake[static_cast<std::size_t>(k)]) {
+      t.to_wake[static_cast<std::size_t>(k)] = 1;
+      t.wake_list.push_back(k);
+    }
+  }
+
+  // Hands the batch over: each consumer's inbox is locked once for all its
+  // messages and watermarks, then its thread is woken.
+  void handOver(NodeThread& t) {
+    for (int b : t.dirty) {
+      Outbox& o = t.outboxes[static_cast<std::size_t>(b)];
+      Inbox& inbox = *inboxes_[o.node];
+      {
+        InboxLock lock(inbox);
+        for (auto& [flat, m] : o.messages) {
+          Channel& ch = inbox.channels[flat];
+          if (ch.ring.full() && spec_.overflow == "drop_oldest") dropOldest(o.node, ch, t.handover);
+          ch.ring.push(m);
         }
-      } else {
-        // Block until there is room. If the consumer itself is waiting (for a
-        // message or watermark on another input, which may be behind this very
-        // producer), blocking could deadlock: grow this queue instead (Parks'
-        // rule for bounded process networks). Nothing is ever dropped. Most
-        // often what the consumer waits for is only slower and on its way (the
-        // local filters behind the IMU stream): growing then would let a source
-        // run ahead to the end of the data, memory growing with the run, so
-        // the queue grows only if the consumer has not taken from it within
-        // kGrowAfter.
-        inbox.changed.wait(lock, [&] { return !ch.ring.full() || inbox.consumer_waiting || shouldAbort(); });
-        if (shouldAbort()) return;
-        if (ch.ring.full()) inbox.changed.wait_for(lock, kGrowAfter, [&] { return !ch.ring.full() || shouldAbort(); });
-        if (shouldAbort()) return;
-        if (ch.ring.full()) {
-          ch.ring.grow();
-          graph_->nodes()[r.node].context.log->debug("input queue grown to {} messages to keep the graph moving",
-                                                     ch.ring.capacity());
+        for (const Outbox::Mark& mk : o.marks) {
+          Channel& ch = inbox.channels[mk.flat];
+          if (mk.close) ch.closed = true;
+          else ch.watermark = std::max(ch.watermark, mk.watermark);
         }
       }
+      o.messages.clear();
+      o.marks.clear();
+      o.dirty = false;
+      wake(current_thread, inbox.thread);
     }
+    t.dirty.clear();
+    for (int k : t.wake_list) {
+      t.to_wake[static_cast<std::size_t>(k)] = 0;
+      wakeNow(k);
+    }
+    t.wake_list.clear();
+    t.unsignalled_steps = 0;
+  }
+
+  // An emission of a local node into local node r.node (run by thread
+  // `self_thread_`). The producer found room before its step; a step that
+  // emits more than the room there was grows the queue.
+  void deliver(const Route& r, const Message& m, RunStats& stats) {
+    if (!local_[static_cast<std::size_t>(r.node)]) return;  // served by a RemoteSink
+    const int flat = indices_[r.node].flat(r.port, r.channel);
+    if (Outbox* o = outboxTo(r.node)) {
+      o->messages.emplace_back(flat, m);
+      return;
+    }
+    Inbox& inbox = *inboxes_[r.node];
+    InboxLock lock(inbox);
+    Channel& ch = inbox.channels[flat];
+    if (ch.ring.full() && spec_.overflow == "drop_oldest") dropOldest(r.node, ch, stats);
     ch.ring.push(m);
-    inbox.changed.notify_all();
+  }
+
+  // The outbox of the calling thread to node `node` on another thread (marked
+  // for the next hand-over), or null when the node is on this thread.
+  Outbox* outboxTo(int node) {
+    NodeThread& t = *threads_[static_cast<std::size_t>(current_thread)];
+    const int b = t.outbox_of[static_cast<std::size_t>(node)];
+    if (b < 0) return nullptr;
+    Outbox& o = t.outboxes[static_cast<std::size_t>(b)];
+    if (!o.dirty) {
+      o.dirty = true;
+      t.dirty.push_back(b);
+    }
+    return &o;
+  }
+
+  void dropOldest(int node, Channel& ch, RunStats& stats) {
+    ch.ring.pop();
+    ++ch.dropped;
+    ++stats.dropped;
+    if (ch.dropped == 1 || ch.dropped % 1000 == 0) {
+      graph_->nodes()[node].context.log->warn(
+          "input queue full (capacity {}): dropped the oldest message, {} dropped so far on this input",
+          spec_.queue_capacity, ch.dropped);
+    }
+  }
+
+  // A message from a remote producer (a reader thread). It waits for room;
+  // if the consumer itself sleeps (it waits for a message or watermark on
+  // another input, which may be behind this very producer) the queue grows
+  // after kGrowAfter instead (Parks' rule). Nothing is ever dropped in replay.
+  void push(const Route& r, const Message& m, RunStats& stats) override {
+    if (!local_[static_cast<std::size_t>(r.node)]) return;
+    Inbox& inbox = *inboxes_[r.node];
+    {
+      std::unique_lock lock(inbox.mutex);
+      Channel& ch = inbox.channels[indices_[r.node].flat(r.port, r.channel)];
+      if (ch.ring.full()) {
+        if (spec_.overflow == "drop_oldest") {
+          dropOldest(r.node, ch, stats);
+        } else {
+          ++inbox.space_waiters;
+          inbox.space.wait(lock, [&] { return !ch.ring.full() || inbox.consumer_waiting || shouldAbort(); });
+          if (ch.ring.full() && !shouldAbort())
+            inbox.space.wait_for(lock, kGrowAfter, [&] { return !ch.ring.full() || shouldAbort(); });
+          --inbox.space_waiters;
+          if (shouldAbort()) return;
+          if (ch.ring.full()) {
+            ch.ring.grow();
+            graph_->nodes()[r.node].context.log->debug("input queue grown to {} messages to keep the graph moving",
+                                                       ch.ring.capacity());
+          }
+        }
+      }
+      ch.ring.push(m);
+    }
+    wake(-1, inbox.thread);
+  }
+
+  // Whether every local queue node i feeds has room for its next step.
+  bool outputsHaveRoom(int i) {
+    if (spec_.overflow == "drop_oldest") return true;
+    for (const Link& l : links_[i]) {
+      Inbox& inbox = *inboxes_[l.node];
+      InboxLock lock(inbox);
+      if (inbox.channels[l.flat].ring.full()) return false;
+    }
+    return true;
   }
 
   // Tells every consumer of node `i` that nothing at or before `w` follows.
   void publish(int i, Timestamp w, bool close) {
     for (const Link& l : links_[i]) {
+      if (Outbox* o = outboxTo(l.node)) {
+        o->marks.push_back({l.flat, w, close});
+        continue;
+      }
       Inbox& inbox = *inboxes_[l.node];
-      std::lock_guard lock(inbox.mutex);
+      InboxLock lock(inbox);
       Channel& ch = inbox.channels[l.flat];
       if (close) ch.closed = true;
       else if (w > ch.watermark) ch.watermark = w;
-      else continue;
-      inbox.changed.notify_all();
     }
     remote_.publish(i, w, close);
   }
 
-  void runSource(int i, RunStats& stats, const RunOptions& options) {
-    SourceNode& src = *graph_->nodes()[i].node->asSource();
-    NodeOutput out(*this, i, stats);
-    const auto wall0 = std::chrono::steady_clock::now();
-    bool first = true;
-    Timestamp t0 = 0;
-    std::uint64_t ticks = 0;
-    for (;;) {
-      if (shouldAbort()) break;
-      if (stopRequested()) {
-        stats.interrupted = true;
-        break;
+  // The thread's loop: steps its nodes until all of them are done.
+  void runThread(int k, std::vector<RunStats>& per_node, const RunOptions& options) {
+    NodeThread& t = *threads_[static_cast<std::size_t>(k)];
+    current_thread = k;
+    std::vector<NodeOutput> outs;
+    outs.reserve(t.nodes.size());
+    for (int i : t.nodes) outs.emplace_back(*this, i, per_node[static_cast<std::size_t>(i)]);
+    std::size_t remaining = t.nodes.size();
+    const int first_source = firstSource();
+    while (remaining > 0 && !shouldAbort()) {
+      std::uint64_t seen;
+      {
+        std::lock_guard lock(t.mutex);
+        seen = t.changes;
       }
-      const auto t = src.nextTime();
-      if (!t) break;
-      if (first) {
-        t0 = *t, stats.first_time = *t, first = false;
-        if (spec_.realtime) setRealtimeSchedule({wall0, t0, spec_.speed});
+      bool progress = false, full = false;
+      std::optional<std::chrono::steady_clock::time_point> due;
+      for (std::size_t j = 0; j < t.nodes.size() && !shouldAbort(); ++j) {
+        const int i = t.nodes[j];
+        NodeRun& run = runs_[static_cast<std::size_t>(i)];
+        if (run.done) continue;
+        SourceNode* src = graph_->nodes()[i].node->asSource();
+        // A live source's or real-time epoch is handed over at once.
+        const bool at_once = spec_.realtime || (src && src->live());
+        for (int b = 0; b < kBurst; ++b) {
+          const Step s = src ? stepSource(i, run, outs[j], options, i == first_source)
+                             : stepNode(i, run, outs[j]);
+          run.full = s == Step::Full;
+          if (s == Step::Progress || s == Step::Done) {
+            progress = true;
+            if (at_once || ++t.unsignalled_steps >= kBatch) handOver(t);
+          }
+          if (s == Step::Done) --remaining;
+          if (s == Step::Full) full = true;
+          if (s == Step::Waiting) due = due ? std::min(*due, *run.due) : *run.due;
+          if (s != Step::Progress || at_once) break;
+        }
       }
-      if (spec_.realtime) {
-        const auto due = wall0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                     std::chrono::duration<double>(toSeconds(*t - t0) / spec_.speed));
-        std::this_thread::sleep_until(due);
-      }
-      out.now_ = *t;
-      src.emitNext(out);
-      stats.last_time = *t;
-      const auto next = src.nextTime();
-      publish(i, next ? *next - 1 : kEnd, false);
-      if (options.progress && i == firstSource() && (++ticks & 0x3ff) == 0) options.progress(*t);
+      handOver(t);
+      if (progress || remaining == 0) continue;
+      sleep(t, seen, due, full);
     }
-    if (!shouldAbort()) src.finish();  // as the deterministic executor: every node's finish()
-    publish(i, kEnd, true);
+  }
+
+  // Nothing of thread t can move: sleep until a producer, consumer or
+  // watermark changes something (or a real-time epoch is due). A node held
+  // back by a full queue whose consumer sleeps too grows it after kGrowAfter.
+  void sleep(NodeThread& t, std::uint64_t seen, std::optional<std::chrono::steady_clock::time_point> due, bool full) {
+    setWaiting(t, true);
+    bool timed_out = false;
+    {
+      std::unique_lock lock(t.mutex);
+      auto moved = [&] { return t.changes != seen || shouldAbort(); };
+      if (due) timed_out = !t.changed.wait_until(lock, *due, moved);
+      else if (full) timed_out = !t.changed.wait_for(lock, kGrowAfter, moved);
+      else t.changed.wait(lock, moved);
+    }
+    setWaiting(t, false);
+    if (timed_out && full) growHeldQueues(t);
+  }
+
+  void setWaiting(NodeThread& t, bool waiting) {
+    for (int i : t.nodes) {
+      Inbox& inbox = *inboxes_[i];
+      InboxLock lock(inbox);
+      inbox.consumer_waiting = waiting;
+      if (waiting && inbox.space_waiters > 0) inbox.space.notify_all();
+    }
+  }
+
+  void growHeldQueues(NodeThread& t) {
+    for (int i : t.nodes) {
+      if (!runs_[static_cast<std::size_t>(i)].full) continue;
+      for (const Link& l : links_[i]) {
+        Inbox& inbox = *inboxes_[l.node];
+        InboxLock lock(inbox);
+        Channel& ch = inbox.channels[l.flat];
+        if (!ch.ring.full() || !inbox.consumer_waiting) continue;
+        ch.ring.grow();
+        graph_->nodes()[l.node].context.log->debug("input queue grown to {} messages to keep the graph moving",
+                                                   ch.ring.capacity());
+      }
+    }
+  }
+
+  // One epoch of source i, if it is due and its consumers have room.
+  Step stepSource(int i, NodeRun& run, NodeOutput& out, const RunOptions& options, bool reports_progress) {
+    SourceNode& src = *graph_->nodes()[i].node->asSource();
+    RunStats& stats = out.stats();
+    std::optional<Timestamp> t;
+    if (stopRequested()) stats.interrupted = true;
+    else t = src.nextTime();
+    if (!t) {
+      if (!shouldAbort()) src.finish();  // as the deterministic executor: every node's finish()
+      publish(i, kEnd, true);
+      run.done = true;
+      return Step::Done;
+    }
+    if (run.first) {
+      stats.first_time = *t;
+      run.first = false;
+      if (spec_.realtime) {
+        std::lock_guard lock(schedule_mutex_);
+        if (!schedule_) schedule_ = RealtimeSchedule{std::chrono::steady_clock::now(), *t, spec_.speed};
+        setRealtimeSchedule(*schedule_);
+        run.schedule = *schedule_;
+      }
+    }
+    if (spec_.realtime) {
+      const auto due = run.schedule.due(*t);
+      if (std::chrono::steady_clock::now() < due) {
+        run.due = due;
+        return Step::Waiting;
+      }
+    }
+    if (!outputsHaveRoom(i)) return Step::Full;
+    out.now_ = *t;
+    src.emitNext(out);
+    stats.last_time = *t;
+    const auto next = src.nextTime();
+    publish(i, next ? *next - 1 : kEnd, false);
+    if (options.progress && reports_progress && (++run.ticks & 0x3ff) == 0) options.progress(*t);
+    return Step::Progress;
   }
 
   int firstSource() const {
@@ -386,19 +721,21 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
   // Watermark or end of a channel fed from another process.
   void advance(const Route& r, Timestamp w, bool close, bool lost) override {
     Inbox& inbox = *inboxes_[r.node];
-    std::lock_guard lock(inbox.mutex);
-    Channel& ch = inbox.channels[indices_[r.node].flat(r.port, r.channel)];
-    if (close) {
-      if (ch.closed) return;
-      ch.closed = true;
-      ch.lost = lost;
-      ch.tell_end = lost;
-    } else if (w > ch.watermark) {
-      ch.watermark = w;
-    } else {
-      return;
+    {
+      std::lock_guard lock(inbox.mutex);
+      Channel& ch = inbox.channels[indices_[r.node].flat(r.port, r.channel)];
+      if (close) {
+        if (ch.closed) return;
+        ch.closed = true;
+        ch.lost = lost;
+        ch.tell_end = lost;
+      } else if (w > ch.watermark) {
+        ch.watermark = w;
+      } else {
+        return;
+      }
     }
-    inbox.changed.notify_all();
+    wake(-1, inbox.thread);
   }
 
   bool canResume(const Route& r, Timestamp t) override {
@@ -410,12 +747,14 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
   // The channel takes up its producer where its consumer's promise ends.
   void reopen(const Route& r) override {
     Inbox& inbox = *inboxes_[r.node];
-    std::lock_guard lock(inbox.mutex);
-    Channel& ch = inbox.channels[indices_[r.node].flat(r.port, r.channel)];
-    ch.closed = ch.lost = ch.tell_end = false;
-    ch.tell_resume = true;
-    ch.watermark = inbox.promised;
-    inbox.changed.notify_all();
+    {
+      std::lock_guard lock(inbox.mutex);
+      Channel& ch = inbox.channels[indices_[r.node].flat(r.port, r.channel)];
+      ch.closed = ch.lost = ch.tell_end = false;
+      ch.tell_resume = true;
+      ch.watermark = inbox.promised;
+    }
+    wake(-1, inbox.thread);
   }
 
   // Nothing at or before the returned time can still arrive on the node's
@@ -430,123 +769,119 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
     return low;
   }
 
-  // Waits, holding `lock` on `inbox`, until the channel with the earliest
-  // message is safe to take and returns its index; -2 once every input has
-  // ended. An abort returns at once (-1, or a channel found before it).
-  int waitForInput(int i, Inbox& inbox, std::unique_lock<std::mutex>& lock, Timestamp& published) {
+  // The channel with the earliest message if it is safe to take, -1 if it
+  // is not yet (or there is none), -2 once every input has ended.
+  static int safeInput(const Inbox& inbox) {
     int pick = -1;
-    for (;;) {
-      if (shouldAbort()) break;
-      pick = -1;
-      bool all_done = true;
-      Timestamp best = kEnd;
-      for (std::size_t k = 0; k < inbox.channels.size(); ++k) {
-        const Channel& ch = inbox.channels[k];
-        if (!ch.ring.empty()) {
-          all_done = false;
-          const Timestamp t = header(ch.ring.front()).t;
-          if (pick < 0 || t < best) best = t, pick = static_cast<int>(k);
-        } else if (!ch.closed && ch.watermark != kEnd) {
-          all_done = false;
-        }
+    bool all_done = true;
+    Timestamp best = kEnd;
+    for (std::size_t k = 0; k < inbox.channels.size(); ++k) {
+      const Channel& ch = inbox.channels[k];
+      if (!ch.ring.empty()) {
+        all_done = false;
+        const Timestamp t = header(ch.ring.front()).t;
+        if (pick < 0 || t < best) best = t, pick = static_cast<int>(k);
+      } else if (!ch.closed && ch.watermark != kEnd) {
+        all_done = false;
       }
-      if (all_done) {
-        pick = -2;
-        break;
-      }
-      if (pick >= 0) {
-        // A feedback message stamped t precedes ordinary inputs stamped
-        // > t: the channel is safe once everything before `best` is known.
-        bool safe = true;
-        for (std::size_t k = 0; k < inbox.channels.size(); ++k) {
-          const Channel& ch = inbox.channels[k];
-          const Timestamp needed = ch.feedback ? best - 1 : best;
-          if (ch.ring.empty() && !ch.closed && ch.watermark < needed) {
-            safe = false;
-            break;
-          }
-        }
-        if (safe) break;
-      }
-      // Before waiting, tell consumers what can no longer come from this
-      // node, so that a loop closed through a feedback input moves on.
-      if (const Timestamp bound = ordinaryBound(inbox); bound > published) {
-        published = bound;
-        inbox.promised = std::max(inbox.promised, bound);
-        lock.unlock();
-        publish(i, bound, false);
-        lock.lock();
-        continue;
-      }
-      inbox.consumer_waiting = true;
-      inbox.changed.notify_all();
-      inbox.changed.wait(lock);
-      inbox.consumer_waiting = false;
+    }
+    if (all_done) return -2;
+    if (pick < 0) return -1;
+    // A feedback message stamped t precedes ordinary inputs stamped > t:
+    // the channel is safe once everything before `best` is known.
+    for (const Channel& ch : inbox.channels) {
+      const Timestamp needed = ch.feedback ? best - 1 : best;
+      if (ch.ring.empty() && !ch.closed && ch.watermark < needed) return -1;
     }
     return pick;
   }
 
-  void runNode(int i, RunStats& stats) {
+  // One input of node i, if it is safe to take and its consumers have room;
+  // else, what can no longer come from the node is told downstream (so that
+  // a loop closed through a feedback input moves on).
+  Step stepNode(int i, NodeRun& run, NodeOutput& out) {
     NodeInstance& n = graph_->nodes()[i];
     Inbox& inbox = *inboxes_[i];
-    NodeOutput out(*this, i, stats);
-    Message current;
-    bool first = true;
-    Timestamp published = kNever;
-    for (;;) {
-      int pick = -1;
-      Timestamp low = kEnd;
-      int notice = 0, notice_port = 0, notice_channel = 0;
-      {
-        std::unique_lock lock(inbox.mutex);
-        pick = waitForInput(i, inbox, lock, published);
-        if (pick != -1) notice = takeNotice(inbox, notice_port, notice_channel);
-        if (pick >= 0) {
-          Channel& ch = inbox.channels[pick];
-          current = ch.ring.front();
-          ch.ring.pop();
-          inbox.changed.notify_all();
-          low = ordinaryBound(inbox);
-          inbox.promised = std::max(inbox.promised, std::max(header(current).t, low));
-        }
+    const bool room = outputsHaveRoom(i);
+    int pick;
+    Timestamp low = kEnd;
+    int notice = 0, notice_port = 0, notice_channel = 0;
+    int producer = -1;
+    {
+      InboxLock lock(inbox);
+      pick = safeInput(inbox);
+      if (pick == -1 || (pick >= 0 && !room)) {
+        const Timestamp bound = ordinaryBound(inbox);
+        if (bound <= run.published) return pick == -1 ? Step::Blocked : Step::Full;
+        run.published = bound;
+        inbox.promised = std::max(inbox.promised, bound);
+        lock.unlock();
+        publish(i, bound, false);
+        return Step::Progress;
       }
-      if (notice != 0) {  // a remote producer was lost or came back (Deployment)
-        out.in_feedback_ = true;
-        if (notice > 0) n.node->inputEnded(notice_port, notice_channel);
-        else n.node->inputResumed(notice_port, notice_channel);
-        out.in_feedback_ = false;
-      }
-      if (pick < 0) break;
-      const Channel& ch = inbox.channels[pick];
-      const Timestamp t = header(current).t;
-      if (first) stats.first_time = t, first = false;
-      stats.last_time = t;
-      out.now_ = t;
-      out.in_feedback_ = ch.feedback;
-      n.node->process(Input{ch.port, ch.channel, current}, out);
-      out.in_feedback_ = false;
-      ++stats.delivered;
-      if (low > published) {
-        published = low;
-        publish(i, low, false);
+      notice = takeNotice(inbox, notice_port, notice_channel);
+      if (pick >= 0) {
+        Channel& ch = inbox.channels[pick];
+        run.current = ch.ring.front();
+        ch.ring.pop();
+        if (ch.ring.atLowWater()) producer = ch.producer_thread;
+        if (ch.producer_thread < 0 && inbox.space_waiters > 0) inbox.space.notify_all();
+        low = ordinaryBound(inbox);
+        inbox.promised = std::max(inbox.promised, std::max(header(run.current).t, low));
       }
     }
-    if (!shouldAbort()) n.node->finish();
-    publish(i, kEnd, true);
+    if (producer >= 0) wake(current_thread, producer);  // it may wait for room: there is plenty now
+    if (notice != 0) {  // a remote producer was lost or came back (Deployment)
+      out.in_feedback_ = true;
+      if (notice > 0) n.node->inputEnded(notice_port, notice_channel);
+      else n.node->inputResumed(notice_port, notice_channel);
+      out.in_feedback_ = false;
+    }
+    if (pick < 0) {
+      if (!shouldAbort()) n.node->finish();
+      publish(i, kEnd, true);
+      run.done = true;
+      return Step::Done;
+    }
+    RunStats& stats = out.stats();
+    const Channel& ch = inbox.channels[pick];
+    const Timestamp t = header(run.current).t;
+    if (run.first) stats.first_time = t, run.first = false;
+    stats.last_time = t;
+    out.now_ = t;
+    out.in_feedback_ = ch.feedback;
+    n.node->process(Input{ch.port, ch.channel, run.current}, out);
+    out.in_feedback_ = false;
+    ++stats.delivered;
+    if (low > run.published) {
+      run.published = low;
+      publish(i, low, false);
+    }
+    return Step::Progress;
   }
+
+  // The thread this executor runs on the calling thread; -1 on others.
+  static thread_local int current_thread;
 
   ExecutorSpec spec_;
   std::optional<Deployment> deployment_;
-  std::vector<bool> local_;                       // nodes run by this process
+  std::vector<bool> local_;  // nodes run by this process
   RemoteLinks remote_;
   Graph* graph_ = nullptr;
+  std::vector<std::unique_ptr<NodeThread>> threads_;
+  std::vector<int> thread_of_;  // by node, -1 if not local
   std::vector<std::unique_ptr<Inbox>> inboxes_;
   std::vector<InputIndex> indices_;
   std::vector<std::vector<Link>> links_;
+  std::vector<NodeRun> runs_;
+  std::mutex schedule_mutex_;
+  std::optional<RealtimeSchedule> schedule_;  // real time: shared by the sources, set by the first to start
   std::mutex failure_mutex_;
   std::exception_ptr failure_;
   std::atomic<bool> aborted_{false};
 };
+
+thread_local int ThreadedExecutor::current_thread = -1;
 
 std::unique_ptr<Executor> makeDeterministicExecutor();
 

@@ -26,7 +26,7 @@ namespace {
 
 const std::vector<std::string> kTopLevelKeys = {"graph", "include", "plugin_paths", "vars", "executor",
                                                 "logging", "nodes", "connections", "disconnect", "processes"};
-const std::vector<std::string> kNodeKeys = {"plugin", "count", "params", "log_level", "process"};
+const std::vector<std::string> kNodeKeys = {"plugin", "count", "params", "log_level", "process", "thread"};
 const std::vector<std::string> kExecutorKeys = {"type", "queue_capacity", "overflow", "realtime", "speed"};
 
 std::string formatNumber(double v) {
@@ -381,7 +381,7 @@ std::optional<NodeSpec> readNodeDefinition(const ConfigNode::Entry& e, IssueList
     if (std::find(kNodeKeys.begin(), kNodeKeys.end(), ne.key) == kNodeKeys.end()) {
       const std::string near = closestMatch(ne.key, kNodeKeys);
       issues.add(ne.key_location, "unknown key '" + ne.key + "' in node '" + e.key + "'",
-                 near.empty() ? "node keys: plugin, count, params, log_level, process" : "did you mean '" + near + "'?");
+                 near.empty() ? "node keys: plugin, count, params, log_level, process, thread" : "did you mean '" + near + "'?");
     }
   }
   NodeSpec base;
@@ -399,6 +399,7 @@ std::optional<NodeSpec> readNodeDefinition(const ConfigNode::Entry& e, IssueList
     if (!logging::isLevelName(base.log_level)) issues.add(l->location(), "unknown log level '" + base.log_level + "'");
   }
   if (auto p = e.value->get("process")) base.process = scalarOf(p, "process", issues);
+  if (auto t = e.value->get("thread")) base.thread = scalarOf(t, "thread", issues);
   return base;
 }
 
@@ -444,6 +445,7 @@ void addNodeCopies(const ConfigNode::Entry& e, const NodeSpec& base, int count, 
         n.id = substitute(e.key, vars, false, e.key_location);
         n.params = substituteTree(base.params, vars, false);
         n.process = substitute(base.process, vars, false, e.key_location);
+        n.thread = substitute(base.thread, vars, false, e.key_location);
         n.replica = i;
         n.group = e.key;
       } else {

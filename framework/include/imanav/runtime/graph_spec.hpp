@@ -17,6 +17,9 @@ struct NodeSpec {
   ConfigNodePtr params;       // map or null; placeholders substituted
   std::string log_level;      // empty = graph default
   std::string process;        // deployment: process name, empty = "main"
+  // Threaded executor: nodes of a process with the same thread name run on
+  // one thread; empty = the process's "main" thread (a source: its own).
+  std::string thread;
   SourceLocation where;       // of the node's id key
   SourceLocation plugin_where;
 };

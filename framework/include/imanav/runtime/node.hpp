@@ -104,6 +104,11 @@ class SourceNode : public Node {
   virtual std::optional<Timestamp> nextTime() = 0;
   // Emits the messages of the next epoch; each stamped >= nextTime().
   virtual void emitNext(Output& out) = 0;
+  // Whether nextTime() may wait for data from outside (a subscription, a
+  // device): the threaded executor then hands each epoch to its consumers at
+  // once. A replay source (a file, a simulation) answers false, and its
+  // epochs are handed over in batches.
+  virtual bool live() const { return true; }
   SourceNode* asSource() final { return this; }
 };
 
