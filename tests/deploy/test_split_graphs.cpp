@@ -61,6 +61,28 @@ TEST_CASE("the DDS-deployed paper pipeline writes the in-process summary.json", 
   for (int s = 1; s <= 4; ++s) CHECK(fs::exists(dir / "dds" / "logs" / ("lf_" + std::to_string(s) + ".log")));
 }
 
+TEST_CASE("16 IMUs, four local filters per process on two threads, write the deterministic summary.json", "[deploy]") {
+  const auto dir = freshDir("paper16");
+  const std::string graph = std::string(IMANAV_SOURCE_DIR) + "/configs/paper/three_layer_dds.yaml";
+  const std::string sets = " --set vars.imus=16 --set vars.duration=5 --set nodes.metrics.params.series=false";
+  REQUIRE(runImanav("run " + graph + " --out " + (dir / "one").string() + sets + " --set executor.type=deterministic",
+                    dir / "one.log") == 0);
+  const std::string one = readFile(dir / "one" / "summary.json");
+  REQUIRE(one.find("\"three_layer\"") != std::string::npos);
+  // In one process, the local filters spread over two threads.
+  REQUIRE(runImanav("run " + graph + " --out " + (dir / "threads").string() + sets +
+                        " --set nodes.local_{i+1}.thread=lf_{i%2}",
+                    dir / "threads.log") == 0);
+  CHECK(readFile(dir / "threads" / "summary.json") == one);
+  const int rc = runImanav("launch " + graph + " --out " + (dir / "dds").string() + sets +
+                               " --set nodes.local_{i+1}.process=lf_{i%4} --set nodes.local_{i+1}.thread=t_{i%2}",
+                           dir / "launch.log");
+  INFO(readFile(dir / "launch.log") << allLogs(dir / "dds"));
+  REQUIRE(rc == 0);
+  CHECK(readFile(dir / "launch.log").find("5 processes") != std::string::npos);
+  CHECK(readFile(dir / "dds" / "summary.json") == one);
+}
+
 TEST_CASE("a QoS mismatch between the two ends of a link is reported clearly", "[deploy]") {
   const auto dir = freshDir("qos");
   const std::string head = std::string("graph: qos-mismatch\nplugin_paths: [") + IMANAV_BINARY_DIR + R"(/tests/plugins]

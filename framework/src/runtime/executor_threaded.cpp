@@ -15,6 +15,7 @@
 // ended still drains its feedback inputs before it closes). The links to
 // nodes in other processes are in remote_links.cpp.
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <exception>
@@ -93,18 +94,24 @@ struct Channel {
   int port = 0;
   int channel = 0;
   int producer_thread = -1;  // the local thread feeding it; -1: a remote source
+  int producer_node = -1;
   std::uint64_t dropped = 0;
 };
 
 struct Inbox {
   std::mutex mutex;
   bool shared = true;  // fed by another thread or process; else only its own thread touches it, unlocked
+  // Private and not fed by its own node: the node reads its input in place.
+  bool in_place = false;
   std::condition_variable space;  // a remote source waits for room
   int space_waiters = 0;
   bool consumer_waiting = false;  // the node's thread sleeps: it takes nothing until woken
   Timestamp promised = kNever;    // the node's latest published watermark (or processed time)
   std::vector<Channel> channels;  // by flat input index
   int thread = 0;                 // the thread that runs the node
+  // Something changed for the node (an input, a watermark, room downstream)
+  // since its thread last found it unable to move.
+  std::atomic<bool> touched{true};
 };
 
 // Holds an inbox's mutex if other threads use the inbox.
@@ -145,6 +152,7 @@ struct Outbox {
 
 // A thread of the executor and the nodes it runs (in topological order).
 struct NodeThread {
+  int index = 0;
   std::string name;
   std::vector<int> nodes;
   std::mutex mutex;
@@ -176,7 +184,8 @@ enum class Step { Progress, Blocked, Full, Waiting, Done };
 // The thread a node runs on (docs/performance.md, "Threads").
 std::string threadOf(const NodeInstance& n) {
   if (!n.spec.thread.empty()) return n.spec.thread;
-  return n.node->asSource() ? "source:" + n.spec.id : "main";
+  const SourceNode* src = n.node->asSource();
+  return src && src->live() ? "source:" + n.spec.id : "main";
 }
 
 }  // namespace
@@ -260,6 +269,7 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
       if (added) {
         threads_.push_back(std::make_unique<NodeThread>());
         threads_.back()->name = name;
+        threads_.back()->index = it->second;
       }
       threads_[static_cast<std::size_t>(it->second)]->nodes.push_back(i);
       thread_of_[static_cast<std::size_t>(i)] = it->second;
@@ -299,7 +309,10 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
             if (r.node != i) return;
             const int flat = indices_[i].flat(r.port, r.channel);
             used[static_cast<std::size_t>(flat)] = true;
-            if (local_[static_cast<std::size_t>(m)]) inboxes_[i]->channels[flat].producer_thread = thread_of_[m];
+            if (local_[static_cast<std::size_t>(m)]) {
+              inboxes_[i]->channels[flat].producer_thread = thread_of_[m];
+              inboxes_[i]->channels[flat].producer_node = m;
+            }
           };
           for (const auto& ch : out.by_channel) std::for_each(ch.begin(), ch.end(), mark);
           std::for_each(out.every_channel.begin(), out.every_channel.end(), mark);
@@ -309,6 +322,10 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
       inboxes_[i]->shared = false;
       for (std::size_t k = 0; k < used.size(); ++k) {
         if (used[k] && inboxes_[i]->channels[k].producer_thread != inboxes_[i]->thread) inboxes_[i]->shared = true;
+      }
+      inboxes_[i]->in_place = !inboxes_[i]->shared;
+      for (const auto& c : inboxes_[i]->channels) {
+        if (c.producer_node == i) inboxes_[i]->in_place = false;
       }
     }
   }
@@ -380,9 +397,9 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
       ++stats_.emitted;
       const auto& routes = n.outputs[port];
       if (channel >= 0 && channel < static_cast<int>(routes.by_channel.size())) {
-        for (const Route& r : routes.by_channel[channel]) ex_.deliver(r, m, stats_);
+        for (const Route& r : routes.by_channel[channel]) ex_.deliver(r, m, stats_, ex_.thread_of_[static_cast<std::size_t>(node_)]);
       }
-      for (const Route& r : routes.every_channel) ex_.deliver(r, m, stats_);
+      for (const Route& r : routes.every_channel) ex_.deliver(r, m, stats_, ex_.thread_of_[static_cast<std::size_t>(node_)]);
       ex_.remote_.write(node_, port, m, channel);
     }
     Timestamp now() const override { return now_; }
@@ -454,12 +471,14 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
           else ch.watermark = std::max(ch.watermark, mk.watermark);
         }
       }
+      inbox.touched = true;
       o.messages.clear();
       o.marks.clear();
       o.dirty = false;
-      wake(current_thread, inbox.thread);
+      wake(t.index, inbox.thread);
     }
     t.dirty.clear();
+    for (int i : t.nodes) remote_.flush(i);
     for (int k : t.wake_list) {
       t.to_wake[static_cast<std::size_t>(k)] = 0;
       wakeNow(k);
@@ -468,13 +487,12 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
     t.unsignalled_steps = 0;
   }
 
-  // An emission of a local node into local node r.node (run by thread
-  // `self_thread_`). The producer found room before its step; a step that
+  // An emission of a local node, on thread `self`, into local node r.node. The producer found room before its step; a step that
   // emits more than the room there was grows the queue.
-  void deliver(const Route& r, const Message& m, RunStats& stats) {
+  void deliver(const Route& r, const Message& m, RunStats& stats, int self) {
     if (!local_[static_cast<std::size_t>(r.node)]) return;  // served by a RemoteSink
     const int flat = indices_[r.node].flat(r.port, r.channel);
-    if (Outbox* o = outboxTo(r.node)) {
+    if (Outbox* o = outboxTo(self, r.node)) {
       o->messages.emplace_back(flat, m);
       return;
     }
@@ -483,12 +501,13 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
     Channel& ch = inbox.channels[flat];
     if (ch.ring.full() && spec_.overflow == "drop_oldest") dropOldest(r.node, ch, stats);
     ch.ring.push(m);
+    inbox.touched = true;
   }
 
   // The outbox of the calling thread to node `node` on another thread (marked
   // for the next hand-over), or null when the node is on this thread.
-  Outbox* outboxTo(int node) {
-    NodeThread& t = *threads_[static_cast<std::size_t>(current_thread)];
+  Outbox* outboxTo(int self, int node) {
+    NodeThread& t = *threads_[static_cast<std::size_t>(self)];
     const int b = t.outbox_of[static_cast<std::size_t>(node)];
     if (b < 0) return nullptr;
     Outbox& o = t.outboxes[static_cast<std::size_t>(b)];
@@ -539,6 +558,7 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
       }
       ch.ring.push(m);
     }
+    inbox.touched = true;
     wake(-1, inbox.thread);
   }
 
@@ -556,7 +576,7 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
   // Tells every consumer of node `i` that nothing at or before `w` follows.
   void publish(int i, Timestamp w, bool close) {
     for (const Link& l : links_[i]) {
-      if (Outbox* o = outboxTo(l.node)) {
+      if (Outbox* o = outboxTo(thread_of_[static_cast<std::size_t>(i)], l.node)) {
         o->marks.push_back({l.flat, w, close});
         continue;
       }
@@ -565,6 +585,7 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
       Channel& ch = inbox.channels[l.flat];
       if (close) ch.closed = true;
       else if (w > ch.watermark) ch.watermark = w;
+      inbox.touched = true;
     }
     remote_.publish(i, w, close);
   }
@@ -572,7 +593,6 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
   // The thread's loop: steps its nodes until all of them are done.
   void runThread(int k, std::vector<RunStats>& per_node, const RunOptions& options) {
     NodeThread& t = *threads_[static_cast<std::size_t>(k)];
-    current_thread = k;
     std::vector<NodeOutput> outs;
     outs.reserve(t.nodes.size());
     for (int i : t.nodes) outs.emplace_back(*this, i, per_node[static_cast<std::size_t>(i)]);
@@ -591,6 +611,7 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
         NodeRun& run = runs_[static_cast<std::size_t>(i)];
         if (run.done) continue;
         SourceNode* src = graph_->nodes()[i].node->asSource();
+        if (!src && !inboxes_[i]->touched.exchange(false)) continue;
         // A live source's or real-time epoch is handed over at once.
         const bool at_once = spec_.realtime || (src && src->live());
         for (int b = 0; b < kBurst; ++b) {
@@ -604,7 +625,11 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
           if (s == Step::Done) --remaining;
           if (s == Step::Full) full = true;
           if (s == Step::Waiting) due = due ? std::min(*due, *run.due) : *run.due;
-          if (s != Step::Progress || at_once) break;
+          if (s != Step::Progress) break;
+          if (at_once || b + 1 == kBurst) {
+            inboxes_[i]->touched = true;  // more may be waiting: its turn comes again
+            break;
+          }
         }
       }
       handOver(t);
@@ -648,6 +673,7 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
         Channel& ch = inbox.channels[l.flat];
         if (!ch.ring.full() || !inbox.consumer_waiting) continue;
         ch.ring.grow();
+        inboxes_[i]->touched = true;
         graph_->nodes()[l.node].context.log->debug("input queue grown to {} messages to keep the graph moving",
                                                    ch.ring.capacity());
       }
@@ -735,6 +761,7 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
         return;
       }
     }
+    inbox.touched = true;
     wake(-1, inbox.thread);
   }
 
@@ -754,6 +781,7 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
       ch.tell_resume = true;
       ch.watermark = inbox.promised;
     }
+    inbox.touched = true;
     wake(-1, inbox.thread);
   }
 
@@ -820,17 +848,12 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
         return Step::Progress;
       }
       notice = takeNotice(inbox, notice_port, notice_channel);
-      if (pick >= 0) {
-        Channel& ch = inbox.channels[pick];
-        run.current = ch.ring.front();
-        ch.ring.pop();
-        if (ch.ring.atLowWater()) producer = ch.producer_thread;
-        if (ch.producer_thread < 0 && inbox.space_waiters > 0) inbox.space.notify_all();
-        low = ordinaryBound(inbox);
-        inbox.promised = std::max(inbox.promised, std::max(header(run.current).t, low));
+      if (pick >= 0 && !inbox.in_place) {
+        run.current = inbox.channels[pick].ring.front();
+        take(inbox, inbox.channels[pick], header(run.current).t, low, producer);
       }
     }
-    if (producer >= 0) wake(current_thread, producer);  // it may wait for room: there is plenty now
+    if (producer >= 0) wake(thread_of_[static_cast<std::size_t>(i)], producer);  // it may wait for room: there is plenty now
     if (notice != 0) {  // a remote producer was lost or came back (Deployment)
       out.in_feedback_ = true;
       if (notice > 0) n.node->inputEnded(notice_port, notice_channel);
@@ -844,15 +867,20 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
       return Step::Done;
     }
     RunStats& stats = out.stats();
-    const Channel& ch = inbox.channels[pick];
-    const Timestamp t = header(run.current).t;
+    Channel& ch = inbox.channels[pick];
+    const Message& m = inbox.in_place ? ch.ring.front() : run.current;
+    const Timestamp t = header(m).t;
     if (run.first) stats.first_time = t, run.first = false;
     stats.last_time = t;
     out.now_ = t;
     out.in_feedback_ = ch.feedback;
-    n.node->process(Input{ch.port, ch.channel, run.current}, out);
+    n.node->process(Input{ch.port, ch.channel, m}, out);
     out.in_feedback_ = false;
     ++stats.delivered;
+    if (inbox.in_place) {
+      take(inbox, ch, t, low, producer);
+      if (producer >= 0) wake(thread_of_[static_cast<std::size_t>(i)], producer);
+    }
     if (low > run.published) {
       run.published = low;
       publish(i, low, false);
@@ -860,8 +888,19 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
     return Step::Progress;
   }
 
-  // The thread this executor runs on the calling thread; -1 on others.
-  static thread_local int current_thread;
+  // Removes the front message (stamped t) of the node's channel `ch`: what
+  // the node can still receive is then bounded by `low`; `producer` is the
+  // thread to wake when the queue drained to its low-water mark.
+  void take(Inbox& inbox, Channel& ch, Timestamp t, Timestamp& low, int& producer) {
+    ch.ring.pop();
+    if (ch.ring.atLowWater() && ch.producer_node >= 0) {
+      producer = ch.producer_thread;
+      inboxes_[ch.producer_node]->touched = true;
+    }
+    if (ch.producer_thread < 0 && inbox.space_waiters > 0) inbox.space.notify_all();
+    low = ordinaryBound(inbox);
+    inbox.promised = std::max(inbox.promised, std::max(t, low));
+  }
 
   ExecutorSpec spec_;
   std::optional<Deployment> deployment_;
@@ -880,8 +919,6 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
   std::exception_ptr failure_;
   std::atomic<bool> aborted_{false};
 };
-
-thread_local int ThreadedExecutor::current_thread = -1;
 
 std::unique_ptr<Executor> makeDeterministicExecutor();
 

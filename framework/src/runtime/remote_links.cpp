@@ -118,11 +118,21 @@ void RemoteLinks::publish(int node, Timestamp w, bool close) {
   if (sinks_.empty()) return;
   for (SinkLink& l : sinks_[static_cast<std::size_t>(node)]) {
     if (close) {
+      l.watermark_pending = false;  // the end says more
       l.sink->close();
     } else if (w > l.watermark) {
       l.watermark = w;
-      l.sink->watermark(w);
+      l.watermark_pending = true;
     }
+  }
+}
+
+void RemoteLinks::flush(int node) {
+  if (sinks_.empty()) return;
+  for (SinkLink& l : sinks_[static_cast<std::size_t>(node)]) {
+    if (!l.watermark_pending) continue;
+    l.watermark_pending = false;
+    l.sink->watermark(l.watermark);
   }
 }
 

@@ -37,6 +37,7 @@ struct SinkLink {  // an output port of a local node read in other processes
   std::vector<int> channels;  // else these channels
   std::unique_ptr<RemoteSink> sink;
   Timestamp watermark = std::numeric_limits<Timestamp>::min();
+  bool watermark_pending = false;  // not yet sent (flush())
   bool wants(int channel) const {
     return all_channels || std::find(channels.begin(), channels.end(), channel) != channels.end();
   }
@@ -71,7 +72,10 @@ class RemoteLinks {
       if (l.port == port && l.wants(channel)) l.sink->write(m, channel);
   }
   // Watermark `w`, or with `close` the end, of local node `node`'s outputs.
+  // A watermark is sent with the next flush(node) (or before the end):
+  // several per batch of hand-overs cost one sample.
   void publish(int node, Timestamp w, bool close);
+  void flush(int node);
 
  private:
   bool resume(SourceLink& link, Timestamp t, LocalInputs& inputs);
