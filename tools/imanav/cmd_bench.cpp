@@ -72,10 +72,11 @@ Timing timeGraph(const std::string& file, const std::vector<std::string>& sets, 
   return t;
 }
 
-// The paper pipeline on the threaded executor (a thread per node, a bounded
-// queue per connection, watermarks) against the deterministic one (one
-// thread, one queue): the difference per delivered message is what handing a
-// message to another thread costs on this machine, net of any parallelism.
+// The paper pipeline on the threaded executor with a thread per node (a
+// bounded queue per connection, watermarks) against the deterministic one
+// (one thread, one queue): the difference per delivered message is what
+// handing a message to another thread costs on this machine, net of any
+// parallelism.
 void benchThreadHandover(const std::string& pipeline, const std::vector<int>& sizes, const BenchArgs& a,
                          PluginRegistry& registry) {
   if (!a.json) {
@@ -91,6 +92,8 @@ void benchThreadHandover(const std::string& pipeline, const std::vector<int>& si
     sets.insert(sets.end(), a.sets.begin(), a.sets.end());
     const Timing det = timeGraph(pipeline, sets, registry);
     sets.push_back("executor.type=threaded");
+    for (const char* node : {"sim", "ins_{i}", "local_{i+1}", "reference", "ima", "three_layer", "metrics", "writer"})
+      sets.push_back(std::string("nodes.") + node + ".thread=" + node);
     const Timing thr = timeGraph(pipeline, sets, registry);
     if (thr.delivered != det.delivered) {
       throw std::runtime_error("bench: the threaded run delivered " + std::to_string(thr.delivered) +
