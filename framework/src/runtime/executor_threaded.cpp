@@ -12,8 +12,10 @@
 // woken after a batch of steps or when the producer runs out of work, at once
 // in real time and for live sources (SourceNode::live). A channel whose
 // watermark reached the end counts as finished (a node whose ordinary inputs
-// ended still drains its feedback inputs before it closes). The links to
-// nodes in other processes are in remote_links.cpp.
+// ended still drains its feedback inputs before it closes). A graph whose
+// nodes all land on one thread, with nothing remote and no pacing, is run by
+// the deterministic executor: that is the same schedule without queues. The
+// links to nodes in other processes are in remote_links.cpp.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -190,6 +192,8 @@ std::string threadOf(const NodeInstance& n) {
 
 }  // namespace
 
+std::unique_ptr<Executor> makeDeterministicExecutor();
+
 class ThreadedExecutor final : public Executor, private LocalInputs {
  public:
   explicit ThreadedExecutor(const ExecutorSpec& spec, const Deployment* deployment = nullptr)
@@ -203,6 +207,9 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
     aborted_ = false;
     findLocalNodes(graph);
     makeThreads(graph);
+    // One thread, nothing remote, no pacing: that is the deterministic
+    // executor's schedule, run by it (no queues, no watermarks).
+    if (threads_.size() == 1 && !deployment_ && !spec_.realtime) return makeDeterministicExecutor()->run(graph, options);
     makeInboxes(graph);
     makeLocalLinks(graph);
     makeOutboxes(graph);
@@ -919,8 +926,6 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
   std::exception_ptr failure_;
   std::atomic<bool> aborted_{false};
 };
-
-std::unique_ptr<Executor> makeDeterministicExecutor();
 
 }  // namespace imanav::detail
 
