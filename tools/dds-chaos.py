@@ -81,7 +81,7 @@ def run_trial(args, index, schedule_rng, domain):
     env = dict(os.environ, IMANAV_DDS_DOMAIN=str(domain))
     rogues = []
     if index > 0:
-        for topic, type_, mode, rate in ((f"imanav/{args.graph_topic}/sim/imu", "imu", "garbage", 300),
+        for topic, type_, mode, rate in ((f"imanav/{args.graph_topic}/sim/truth", "nav", "garbage", 300),
                                           (f"imanav/{args.graph_topic}/local_1/local", "error_state", "wrong-type", 50)):
             log = open(os.path.join(out, f"rogue-{mode}.log"), "w")
             rogues.append(subprocess.Popen([args.rogue, "--topic", topic, "--type", type_, "--mode", mode, "--rate",

@@ -41,8 +41,9 @@ TEST_CASE("a rogue participant's samples are refused and counted, the run unchan
 
   const std::string env = "IMANAV_DDS_DOMAIN=" + std::to_string(testDomain()) + " ";
   const std::string rogue = env + "timeout -k 2 200 " + IMANAV_DDS_ROGUE;
-  // The IMU stream is read by the four local-filter processes, local_1 by main.
-  const int garbage = startInBackground(rogue + " --topic imanav/paper_three_layer_dds/sim/imu --type imu" +
+  // The truth stream is read by the four local-filter processes (their
+  // `init`; each IMU channel has a topic of its own), local_1 by main.
+  const int garbage = startInBackground(rogue + " --topic imanav/paper_three_layer_dds/sim/truth --type nav" +
                                         " --mode garbage --rate 500 --seconds 180 --seed 7 > " +
                                         (dir / "garbage.log").string() + " 2>&1");
   const int wrong = startInBackground(rogue + " --topic imanav/paper_three_layer_dds/local_1/local --type error_state" +
@@ -54,7 +55,7 @@ TEST_CASE("a rogue participant's samples are refused and counted, the run unchan
   INFO(readFile(dir / "launch.log") << allLogs(dir / "dds") << readFile(dir / "garbage.log") << readFile(dir / "wrong.log"));
   REQUIRE(rc == 0);
   CHECK(readFile(dir / "dds" / "summary.json") == readFile(dir / "one" / "summary.json"));
-  // Every reader of the IMU stream refused garbage, and said so.
+  // Every reader of the truth stream refused garbage, and said so.
   for (int s = 1; s <= 4; ++s) {
     const std::string log = readFile(dir / "dds" / "logs" / ("lf_" + std::to_string(s) + ".log"));
     CHECK(refusedIn(log) > 0);

@@ -154,15 +154,16 @@ DdsTransport::DdsTransport(DdsTransportOptions options) : options_(std::move(opt
 
 DdsTransport::~DdsTransport() = default;
 
-std::string DdsTransport::topicOf(const Graph& g, int node, int port) {
+std::string DdsTransport::topicOf(const Graph& g, int node, int port, int channel) {
   const NodeInstance& n = g.nodes()[static_cast<std::size_t>(node)];
-  return dds::topicName(g.spec().name, n.spec.id, outputSpec(n, port).name);
+  const std::string name = outputSpec(n, port).name;
+  return dds::topicName(g.spec().name, n.spec.id, channel < 0 ? name : name + "[" + std::to_string(channel) + "]");
 }
 
-std::unique_ptr<RemoteSink> DdsTransport::makeSink(const Graph& g, int node, int port, const ConnectionSpec& connection,
-                                                   int readers) {
+std::unique_ptr<RemoteSink> DdsTransport::makeSink(const Graph& g, int node, int port, int channel,
+                                                   const ConnectionSpec& connection, int readers) {
   const NodeInstance& n = g.nodes()[static_cast<std::size_t>(node)];
-  const std::string topic = topicOf(g, node, port);
+  const std::string topic = topicOf(g, node, port, channel);
   auto sink = std::make_unique<DdsSink>(*domain_, topic, outputSpec(n, port).type, qosOf(connection),
                                         writerName(options_.process, topic));
   pending_.push_back(std::make_unique<Pending>(
@@ -170,11 +171,11 @@ std::unique_ptr<RemoteSink> DdsTransport::makeSink(const Graph& g, int node, int
   return sink;
 }
 
-std::unique_ptr<RemoteSource> DdsTransport::makeSource(const Graph& g, int node, int port,
+std::unique_ptr<RemoteSource> DdsTransport::makeSource(const Graph& g, int node, int port, int channel,
                                                        const ConnectionSpec& connection) {
   const NodeInstance& n = g.nodes()[static_cast<std::size_t>(node)];
   const dds::QosSpec q = qosOf(connection);
-  const std::string topic = topicOf(g, node, port);
+  const std::string topic = topicOf(g, node, port, channel);
   // Only the producing process's writer is read: whatever else writes on
   // the topic (another run on the domain, a rogue participant) is refused.
   return std::make_unique<DdsSource>(*domain_, topic, outputSpec(n, port).type, q,

@@ -51,6 +51,25 @@ std::vector<PortRoutes> portsInto(const Graph& g, int i, const std::vector<bool>
   return out;
 }
 
+// Whether the links of output `port` of node i carry a channel each: it is an
+// array port that no process but its producer's reads whole. Both ends
+// decide from the whole graph, so they agree on the topics.
+bool readByChannel(const Graph& g, int i, int port) {
+  const NodeInstance& n = g.nodes()[static_cast<std::size_t>(i)];
+  int index = 0;
+  bool multi = false;
+  for (const auto& p : n.plugin->ports) {
+    if (p.direction != PortDirection::Output) continue;
+    if (index++ == port) multi = p.multi;
+  }
+  if (!multi) return false;
+  const auto& out = n.outputs[static_cast<std::size_t>(port)];
+  const std::string home = processOf(n.spec);
+  for (const Route& r : out.every_channel)
+    if (processOf(g.nodes()[static_cast<std::size_t>(r.node)].spec) != home) return false;
+  return true;
+}
+
 // Calls f(route) for every local route of `link`, or of its channel `channel` only.
 template <class F>
 void forRoutes(const SourceLink& link, int channel, F&& f) {
@@ -76,28 +95,59 @@ void RemoteLinks::open(const Graph& g, const Deployment* deployment, const std::
   for (int i = 0; i < static_cast<int>(g.nodes().size()); ++i) {
     const bool here = local[static_cast<std::size_t>(i)];
     for (PortRoutes& pr : portsInto(g, i, local, !here)) {
-      const ConnectionSpec& c = g.connections()[static_cast<std::size_t>(pr.first().connection)];
+      const auto connection = [&](const Route& r) -> const ConnectionSpec& {
+        return g.connections()[static_cast<std::size_t>(r.connection)];
+      };
+      const bool per_channel = readByChannel(g, i, pr.port);
       if (here) {
-        std::set<std::string> readers;
-        SinkLink l;
-        l.port = pr.port;
-        l.all_channels = !pr.every_channel.empty();
-        for (const Route& r : pr.every_channel) readers.insert(processOf(g.nodes()[r.node].spec));
-        for (std::size_t k = 0; k < pr.by_channel.size(); ++k) {
-          if (pr.by_channel[k].empty()) continue;
-          l.channels.push_back(static_cast<int>(k));
-          for (const Route& r : pr.by_channel[k]) readers.insert(processOf(g.nodes()[r.node].spec));
+        // One sink for the port, or one per channel read elsewhere.
+        auto add = [&](int channel, const std::vector<int>& channels, bool all) {
+          std::set<std::string> readers;
+          SinkLink l;
+          l.port = pr.port;
+          l.all_channels = all;
+          l.channels = channels;
+          if (all)
+            for (const Route& r : pr.every_channel) readers.insert(processOf(g.nodes()[r.node].spec));
+          for (int k : channels)
+            for (const Route& r : pr.by_channel[static_cast<std::size_t>(k)]) readers.insert(processOf(g.nodes()[r.node].spec));
+          const Route& first = all && !pr.every_channel.empty() ? pr.every_channel.front()
+                                                                : pr.by_channel[static_cast<std::size_t>(channels.front())].front();
+          l.sink = deployment->transport->makeSink(g, i, pr.port, channel, connection(first),
+                                                   static_cast<int>(readers.size()));
+          sinks_[static_cast<std::size_t>(i)].push_back(std::move(l));
+        };
+        std::vector<int> channels;
+        for (std::size_t k = 0; k < pr.by_channel.size(); ++k)
+          if (!pr.by_channel[k].empty()) channels.push_back(static_cast<int>(k));
+        if (per_channel) {
+          for (int k : channels) add(k, {k}, false);
+        } else {
+          add(-1, channels, !pr.every_channel.empty());
         }
-        l.sink = deployment->transport->makeSink(g, i, pr.port, c, static_cast<int>(readers.size()));
-        sinks_[static_cast<std::size_t>(i)].push_back(std::move(l));
       } else {
-        SourceLink l;
-        l.node = i;
-        l.log = g.nodes()[i].context.log;
-        l.source = deployment->transport->makeSource(g, i, pr.port, c);
-        l.by_channel = std::move(pr.by_channel);
-        l.every_channel = std::move(pr.every_channel);
-        sources_.push_back(std::move(l));
+        auto add = [&](int channel, std::vector<std::vector<Route>> by_channel, std::vector<Route> every_channel) {
+          SourceLink l;
+          l.node = i;
+          l.log = g.nodes()[i].context.log;
+          PortRoutes routes;
+          routes.by_channel = by_channel;
+          routes.every_channel = every_channel;
+          l.source = deployment->transport->makeSource(g, i, pr.port, channel, connection(routes.first()));
+          l.by_channel = std::move(by_channel);
+          l.every_channel = std::move(every_channel);
+          sources_.push_back(std::move(l));
+        };
+        if (per_channel) {
+          for (std::size_t k = 0; k < pr.by_channel.size(); ++k) {
+            if (pr.by_channel[k].empty()) continue;
+            std::vector<std::vector<Route>> only(pr.by_channel.size());
+            only[k] = pr.by_channel[k];
+            add(static_cast<int>(k), std::move(only), {});
+          }
+        } else {
+          add(-1, std::move(pr.by_channel), std::move(pr.every_channel));
+        }
       }
     }
   }

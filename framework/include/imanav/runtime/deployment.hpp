@@ -21,7 +21,9 @@ std::string processOf(const NodeSpec& node);
 
 // One output port of a node of this process, read by nodes in other
 // processes: one ordered stream for all its channels, so that a consumer of
-// the whole array port sees the in-process interleaving.
+// the whole array port sees the in-process interleaving. When no other
+// process reads the array port whole, each channel read elsewhere is a
+// stream of its own instead, so a process receives only its channels.
 class RemoteSink {
  public:
   virtual ~RemoteSink() = default;
@@ -51,15 +53,16 @@ class RemoteSource {
   virtual std::string describe() const = 0;  // e.g. the topic
 };
 
-// Makes the links of one process, one per output port. `connection` is the
+// Makes the links of one process, one per output port, or per channel of
+// an array port (`channel` >= 0; -1: the whole port). `connection` is the
 // first graph connection the link serves (its `qos:` and location);
 // `readers` the number of other processes reading.
 class Transport {
  public:
   virtual ~Transport() = default;
-  virtual std::unique_ptr<RemoteSink> makeSink(const Graph& g, int node, int port, const ConnectionSpec& connection,
-                                               int readers) = 0;
-  virtual std::unique_ptr<RemoteSource> makeSource(const Graph& g, int node, int port,
+  virtual std::unique_ptr<RemoteSink> makeSink(const Graph& g, int node, int port, int channel,
+                                               const ConnectionSpec& connection, int readers) = 0;
+  virtual std::unique_ptr<RemoteSource> makeSource(const Graph& g, int node, int port, int channel,
                                                    const ConnectionSpec& connection) = 0;
   // After every link exists and before any data flows: wait until the other
   // processes are there (throws with the missing links on timeout).
