@@ -9,6 +9,7 @@
 #include <fstream>
 #include <vector>
 
+#include "imanav/base/atomic_file.hpp"
 #include "imanav/runtime/executor.hpp"
 #include "imanav/runtime/plugin.hpp"
 
@@ -56,7 +57,7 @@ class LatencyProbe final : public imanav::Node {
                   v.size(), quantile(0.5), quantile(0.99), v.back(), mean);
     log_->info("latency over {} solutions: p50 {:.1f} us, p99 {:.1f} us, max {:.1f} us", v.size(), quantile(0.5) * 1e6,
                quantile(0.99) * 1e6, v.back() * 1e6);
-    if (!path_.empty()) std::ofstream(path_) << json;
+    if (!path_.empty()) imanav::writeFileAtomically(path_, json);
   }
 
  private:

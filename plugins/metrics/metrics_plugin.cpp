@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "imanav/base/atomic_file.hpp"
 #include "imanav/nav/earth.hpp"
 #include "imanav/nodes/conversions.hpp"
 #include "imanav/nodes/initial_state_params.hpp"
@@ -86,7 +87,7 @@ class Metrics final : public Node {
       p->close();
     }
     json += "}}\n";
-    if (!summary_path_.empty()) std::ofstream(summary_path_) << json;
+    if (!summary_path_.empty()) imanav::writeFileAtomically(summary_path_, json);
   }
 
  private:

@@ -70,6 +70,46 @@ TEST_CASE("data, watermarks and END arrive in the writer's order", "[dds][round_
   CHECK(reader.stats().publishers_lost == 0);
 }
 
+TEST_CASE("a data sample can carry the watermark that follows it", "[dds][round_trip]") {
+  Domain domain(test::testDomainId(), test::kLoopbackConfig);
+  const std::string topic = test::testTopic("data_with_watermark");
+  StreamReader reader(domain, topic, MessageType::Imu, QosSpec::replay());
+  StreamWriter writer(domain, topic, MessageType::Imu, QosSpec::replay(), "data_with_watermark_writer");
+  REQUIRE(writer.waitForReaders(1, 5s));
+  constexpr int kCount = 200;
+  for (int i = 0; i < kCount; ++i) {
+    const Message m = test::sampleMessage(MessageType::Imu, i);
+    // Every other sample announces its own time; the others keep the last.
+    if (i % 2 == 0) writer.write(m, 0, header(m).t);
+    else writer.write(m);
+  }
+  CHECK(writer.nextSequence() == kCount);  // one sample per message
+  Timestamp announced = kNoWatermark;
+  for (int i = 0; i < kCount; ++i) {
+    const auto data = test::nextEvent(reader, 5s);
+    REQUIRE(data);
+    REQUIRE(data->kind == Kind::Data);
+    CHECK(header(data->message).t == header(test::sampleMessage(MessageType::Imu, i)).t);
+    CHECK(header(data->message).t > announced);
+    if (i % 2 == 0) {
+      const auto mark = test::nextEvent(reader, 5s);
+      REQUIRE(mark);
+      REQUIRE(mark->kind == Kind::Watermark);
+      CHECK(mark->watermark == header(data->message).t);
+      announced = mark->watermark;
+    }
+  }
+  CHECK_FALSE(test::nextEvent(reader, 200ms));
+  CHECK(reader.stats().data == kCount);
+  CHECK(reader.stats().gaps == 0);
+  NavSolution nav;
+  nav.header.t = 300;
+  StreamWriter checked(domain, test::testTopic("data_with_watermark_checked"), MessageType::Nav, QosSpec::replay(),
+                       "checked_writer");
+  checked.watermark(200);
+  CHECK_THROWS_WITH(checked.write(nav, 0, 100), Catch::Contains("below the previous one"));
+}
+
 TEST_CASE("writers refuse bad input with a clear error", "[dds][round_trip]") {
   Domain domain(test::testDomainId(), test::kLoopbackConfig);
   const std::string topic = test::testTopic("bad_input");

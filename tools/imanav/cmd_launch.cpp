@@ -56,7 +56,8 @@ struct Child {
 
 pid_t spawn(const LaunchArgs& a, const std::string& exe, const std::string& process, const fs::path& out,
             int domain) {
-  std::vector<std::string> args = {exe, "run", a.file, "--process", process, "--out", out.string()};
+  // The parts print no Table 2: launch prints it once, when main has written summary.json.
+  std::vector<std::string> args = {exe, "run", a.file, "--process", process, "--out", out.string(), "--no-table"};
   for (const auto& s : a.sets) args.insert(args.end(), {"--set", s});
   if (!a.log_level.empty()) args.insert(args.end(), {"--log-level", a.log_level});
   const fs::path log = out / "logs" / (process + ".log");

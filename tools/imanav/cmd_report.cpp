@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "imanav/base/atomic_file.hpp"
 #include "imanav/runtime/run_summary.hpp"
 #include "imanav/runtime/seed_sweep.hpp"
 
@@ -39,7 +40,7 @@ int mergeReport(const ReportArgs& a) {
   const RunSummary merged = mergeSweeps(a.merge);
   std::filesystem::create_directories(a.out);
   const auto path = std::filesystem::path(a.out) / "summary.json";
-  std::ofstream(path) << runSummaryJson(merged);
+  writeFileAtomically(path, runSummaryJson(merged));
   const SeedRange seeds{merged.sweep->first_seed, merged.sweep->last_seed};
   std::cout << "merged " << a.merge.size() << " folder" << (a.merge.size() > 1 ? "s" : "") << " into " << path.string()
             << "\nmean over " << seeds.count() << " seeds (" << formatSeedRange(seeds) << "):\n"

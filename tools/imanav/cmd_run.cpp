@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "run_plots.hpp"
+#include "imanav/base/atomic_file.hpp"
 #include "imanav/deploy/dds_transport.hpp"
 #include "imanav/runtime/deployment.hpp"
 #include "imanav/runtime/executor.hpp"
@@ -182,7 +183,7 @@ int runSeeds(const RunArgs& a) {
     }
   }
   const RunSummary mean = aggregateSeeds(a.out, range, config_hash);
-  std::ofstream(std::filesystem::path(a.out) / sweepSummaryName(range, shard)) << runSummaryJson(mean);
+  writeFileAtomically(std::filesystem::path(a.out) / sweepSummaryName(range, shard), runSummaryJson(mean));
   std::cout << "mean over " << range.count() << " seeds (" << formatSeedRange(range) << "):\n" << formatTable2(mean);
   return kExitOk;
 }

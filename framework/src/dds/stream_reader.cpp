@@ -181,8 +181,15 @@ struct StreamReader::State {
     switch (env.kind) {
       case StreamKind::Data:
         ++stats.data;
+        // A data sample may carry the watermark that follows it
+        // (StreamWriter::write with a watermark): announced after the data.
+        if (env.watermark > rec.watermark) {
+          rec.watermark = env.watermark;
+          push(StreamEvent::Kind::Watermark, env.writer_id, env.seq).watermark = env.watermark;
+        }
         break;
       case StreamKind::Watermark:
+        rec.watermark = std::max(rec.watermark, env.watermark);
         push(StreamEvent::Kind::Watermark, env.writer_id, env.seq).watermark = env.watermark;
         ++stats.watermarks;
         break;

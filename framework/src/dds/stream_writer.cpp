@@ -40,7 +40,7 @@ void StreamWriter::send(StreamKind kind, std::uint32_t channel) {
   ++seq_;
 }
 
-void StreamWriter::write(const Message& message, std::uint32_t channel) {
+void StreamWriter::checkMessage(const Message& message) const {
   if (closed_) throw std::logic_error("write on the closed DDS stream '" + topic_ + "'");
   if (messageType(message) != type_) {
     throw std::invalid_argument("DDS stream '" + topic_ + "' carries " + std::string(messageTypeName(type_)) +
@@ -50,16 +50,32 @@ void StreamWriter::write(const Message& message, std::uint32_t channel) {
     throw std::invalid_argument("message at t = " + std::to_string(header(message).t) + " ns on DDS stream '" +
                                 topic_ + "' is not after the watermark " + std::to_string(watermark_) + " ns");
   }
-  encodeMessage(message, sample_.at(0));
-  send(StreamKind::Data, channel);
 }
 
-void StreamWriter::watermark(Timestamp w) {
+void StreamWriter::checkWatermark(Timestamp w) const {
   if (closed_) throw std::logic_error("watermark on the closed DDS stream '" + topic_ + "'");
   if (w < watermark_) {
     throw std::invalid_argument("watermark " + std::to_string(w) + " ns on DDS stream '" + topic_ +
                                 "' is below the previous one, " + std::to_string(watermark_) + " ns");
   }
+}
+
+void StreamWriter::write(const Message& message, std::uint32_t channel) {
+  checkMessage(message);
+  encodeMessage(message, sample_.at(0));
+  send(StreamKind::Data, channel);
+}
+
+void StreamWriter::write(const Message& message, std::uint32_t channel, Timestamp watermark) {
+  checkMessage(message);
+  checkWatermark(watermark);
+  encodeMessage(message, sample_.at(0));
+  watermark_ = watermark;
+  send(StreamKind::Data, channel);
+}
+
+void StreamWriter::watermark(Timestamp w) {
+  checkWatermark(w);
   watermark_ = w;
   send(StreamKind::Watermark);
 }

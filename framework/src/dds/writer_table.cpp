@@ -10,7 +10,7 @@ WriterTable::Result WriterTable::accept(std::uint64_t writer_id, dds_instance_ha
   }
   if (!r || r->publication != publication) {
     if (!r) r = &records_.emplace_back();
-    *r = WriterRecord{writer_id, publication, instance, seq + 1, false, false, false};
+    *r = WriterRecord{writer_id, publication, instance, seq + 1, kNoWatermark, false, false, false};
     return {Verdict::InOrder, 0, r};
   }
   r->instance = instance;

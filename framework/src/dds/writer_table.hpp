@@ -9,6 +9,8 @@
 
 #include <dds/dds.h>
 
+#include "imanav/dds/stream_envelope.hpp"
+
 namespace imanav::dds {
 
 struct WriterRecord {
@@ -16,6 +18,7 @@ struct WriterRecord {
   dds_instance_handle_t publication = 0;
   dds_instance_handle_t instance = 0;
   std::uint64_t next_seq = 0;
+  Timestamp watermark = kNoWatermark;  // the latest the writer announced, on any sample
   bool ended = false;
   bool lost = false;
   bool maybe_gone = false;  // DDS said it may be gone; decided once the reader is drained

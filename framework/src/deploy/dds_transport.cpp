@@ -1,6 +1,7 @@
 #include "imanav/deploy/dds_transport.hpp"
 
 #include <chrono>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -34,6 +35,11 @@ dds::QosSpec qosOf(const ConnectionSpec& c) {
   return c.qos ? dds::parseQos(*c.qos, "qos of " + connectionText(c)) : dds::QosSpec::replay();
 }
 
+// The last message written is held until the next one, the next watermark
+// or the end, so that a watermark right after a message (the usual case: a
+// node emits at t, then promises nothing more at or before t) travels in
+// the message's own sample. The executor announces a node's watermark once
+// its outputs of that time are emitted, so a held message waits no longer.
 class DdsSink final : public RemoteSink {
  public:
   DdsSink(dds::Domain& d, const std::string& topic, MessageType type, const dds::QosSpec& q, const std::string& name)
@@ -41,10 +47,23 @@ class DdsSink final : public RemoteSink {
   ~DdsSink() override {
     if (!writer_.closed()) close();
   }
-  void write(const Message& m, int channel) override { writer_.write(m, static_cast<std::uint32_t>(channel)); }
-  void watermark(Timestamp w) override { writer_.watermark(w); }
+  void write(const Message& m, int channel) override {
+    if (held_) writer_.write(*held_, held_channel_);
+    held_ = m;
+    held_channel_ = static_cast<std::uint32_t>(channel);
+  }
+  void watermark(Timestamp w) override {
+    if (held_) {
+      writer_.write(*held_, held_channel_, w);
+      held_.reset();
+    } else {
+      writer_.watermark(w);
+    }
+  }
   void close() override {
     if (writer_.closed()) return;
+    if (held_) writer_.write(*held_, held_channel_);
+    held_.reset();
     writer_.close();
     writer_.waitForAcknowledgments(std::chrono::seconds(10));  // nothing written is lost on exit
   }
@@ -52,6 +71,8 @@ class DdsSink final : public RemoteSink {
 
  private:
   dds::StreamWriter writer_;
+  std::optional<Message> held_;
+  std::uint32_t held_channel_ = 0;
 };
 
 // A writer whose QoS the reader cannot accept is refused, as a rogue's

@@ -35,6 +35,10 @@ class StreamWriter {
   // `channel`: the output channel of an array port (all channels of a port
   // share one stream, so their interleaving is kept); 0 otherwise.
   void write(const Message& message, std::uint32_t channel = 0);
+  // The message and, in the same sample, the watermark that follows it
+  // ("no data with t <= watermark after this one"): one sample where
+  // write() and watermark() send two. Throws as both do.
+  void write(const Message& message, std::uint32_t channel, Timestamp watermark);
 
   // "No data with t <= w will follow." Throws std::invalid_argument when w is
   // below the previous watermark, std::logic_error after close().
@@ -66,6 +70,8 @@ class StreamWriter {
 
  private:
   void send(StreamKind kind, std::uint32_t channel = 0);
+  void checkMessage(const Message& message) const;
+  void checkWatermark(Timestamp w) const;
 
   std::string topic_;
   MessageType type_;

@@ -27,6 +27,8 @@ std::string processOf(const NodeSpec& node);
 class RemoteSink {
  public:
   virtual ~RemoteSink() = default;
+  // A sink may hold the last message written until the next write(),
+  // watermark() or close(), to send it with the watermark in one sample.
   virtual void write(const Message& m, int channel) = 0;
   virtual void watermark(Timestamp w) = 0;  // nothing at or before w follows
   virtual void close() = 0;                 // end of the stream
