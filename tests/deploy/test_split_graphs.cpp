@@ -44,6 +44,16 @@ TEST_CASE("a graph split over five processes records what one process records", 
   REQUIRE(rc == 0);
   CHECK(readFile(dir / "dds" / "rec.txt") == reference);
   CHECK(readFile(dir / "launch.log").find("5 processes") != std::string::npos);
+  // Queues of two messages: the source runs ahead, so the DDS readers find
+  // queues full and hold their samples back (the writers wait) until the
+  // consumers take, or let a queue grow while its consumer waits for
+  // another input.
+  const int small = runImanav("launch " + graph + " --out " + (dir / "small").string() +
+                                  " --set executor.queue_capacity=2 --log-level debug",
+                              dir / "small.log");
+  INFO(readFile(dir / "small.log") << allLogs(dir / "small"));
+  REQUIRE(small == 0);
+  CHECK(readFile(dir / "small" / "rec.txt") == reference);
 }
 
 TEST_CASE("the DDS-deployed paper pipeline writes the in-process summary.json", "[deploy]") {

@@ -57,6 +57,29 @@ connections:
   - a_{i}.nav -> rec.nav
 )";
 
+// The loop with every node also reading the source's other stream: with
+// queues of two, each mixer's output queue and the join's feedback queues
+// fill at once, and the loop moves on only because a feedback input is
+// taken while the consumer's own outputs are full (it cannot emit).
+const char* kWideLoop = R"(graph: wide-loop
+vars: {imus: 3}
+executor: {type: deterministic, queue_capacity: 1024}
+nodes:
+  src: {plugin: test_ticker, params: {channels: "${imus}", count: 400, gnss_every: 7, seed: 3}}
+  a_{i}: {plugin: test_mixer, count: "${imus}", params: {gain: 0.7}}
+  join: {plugin: test_mixer, params: {gain: 0.95}}
+  rec: {plugin: test_recorder}
+connections:
+  - src.imu[{i}] -> a_{i}.imu
+  - src.gnss -> a_{i}.gnss
+  - a_{i}.nav -> join.nav
+  - src.gnss -> join.gnss
+  - src.imu -> join.imu
+  - join.nav -> a_{i}.feedback
+  - join.nav -> rec.nav
+  - a_{i}.nav -> rec.nav
+)";
+
 std::string runAndRead(const std::string& file, const std::vector<std::string>& sets, RunStats* stats = nullptr) {
   const auto out = freshDir("out");
   const RunStats s = runGraphFile(file, out.string(), sets);
@@ -131,7 +154,7 @@ const std::vector<std::vector<std::string>> kLayouts = {
 };
 
 TEST_CASE("every thread layout gives the deterministic executor's output", "[executor][determinism][threads]") {
-  for (const char* text : {kDiamond, kLoop}) {
+  for (const char* text : {kDiamond, kLoop, kWideLoop}) {
     const auto file = writeFile(freshDir("layout") / "g.yaml", text);
     const std::string reference = runAndRead(file, {});
     REQUIRE(!reference.empty());

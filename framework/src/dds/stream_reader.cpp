@@ -65,6 +65,12 @@ struct StreamReader::State {
     checkDds(dds_waitset_attach(waitset.get(), guard.get(), 0), "waitset of the " + where);
   }
 
+  // A listener call in progress ends before dds_set_listener returns, so
+  // `ready` is not called once the state goes.
+  ~State() {
+    if (ready) dds_set_listener(reader.get(), nullptr);
+  }
+
   // Entities are deleted in reverse order of declaration: waitset first.
   std::string topic;
   MessageType type;
@@ -78,6 +84,7 @@ struct StreamReader::State {
   std::array<void*, kBatch> buffers{};
   std::array<dds_sample_info_t, kBatch> infos{};
   EventRing events;
+  std::function<void()> ready;  // onDataAvailable()
   WriterTable writers;
   ReaderStats stats;
   std::atomic<bool> interrupted{false};
@@ -332,6 +339,16 @@ bool StreamReader::next(StreamEvent& event, std::chrono::nanoseconds timeout) { 
 void StreamReader::interrupt() {
   state_->interrupted = true;
   dds_set_guardcondition(state_->guard.get(), true);
+}
+
+void StreamReader::onDataAvailable(std::function<void()> ready) {
+  State& s = *state_;
+  s.ready = std::move(ready);
+  dds_listener_t* listener = dds_create_listener(&s);
+  dds_lset_data_available(listener, [](dds_entity_t, void* arg) { static_cast<State*>(arg)->ready(); });
+  const dds_return_t rc = dds_set_listener(s.reader.get(), listener);
+  dds_delete_listener(listener);
+  checkDds(rc, "data listener of the DDS reader on topic '" + s.topic + "'");
 }
 
 void StreamReader::acceptOnly(std::uint64_t writer_id) {

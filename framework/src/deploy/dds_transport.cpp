@@ -144,7 +144,7 @@ class DdsSource final : public RemoteSource {
       }
     }
   }
-  void interrupt() override { reader_.interrupt(); }
+  void listen(std::function<void()> ready) override { reader_.onDataAvailable(std::move(ready)); }
   std::string describe() const override { return reader_.topic(); }
 
  private:

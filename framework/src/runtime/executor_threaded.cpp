@@ -41,6 +41,8 @@ constexpr Timestamp kEnd = std::numeric_limits<Timestamp>::max();
 // How long a full queue whose consumer waits on another input is given to
 // drain before it grows (Parks' rule for bounded process networks).
 constexpr auto kGrowAfter = std::chrono::milliseconds(50);
+// take()'s producer for remote source k: kRemoteProducer - k.
+constexpr int kRemoteProducer = -2;
 // Steps of one node in a row before its thread turns to the next node.
 constexpr int kBurst = 64;
 // In replay, a thread wakes the consumers it fed at least every kBatch steps.
@@ -97,6 +99,7 @@ struct Channel {
   int channel = 0;
   int producer_thread = -1;  // the local thread feeding it; -1: a remote source
   int producer_node = -1;
+  int remote_source = -1;  // the remote source feeding it (RemoteLinks)
   std::uint64_t dropped = 0;
 };
 
@@ -105,8 +108,6 @@ struct Inbox {
   bool shared = true;  // fed by another thread or process; else only its own thread touches it, unlocked
   // Private and not fed by its own node: the node reads its input in place.
   bool in_place = false;
-  std::condition_variable space;  // a remote source waits for room
-  int space_waiters = 0;
   bool consumer_waiting = false;  // the node's thread sleeps: it takes nothing until woken
   Timestamp promised = kNever;    // the node's latest published watermark (or processed time)
   std::vector<Channel> channels;  // by flat input index
@@ -216,16 +217,21 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
     runs_.assign(static_cast<std::size_t>(count), NodeRun{});
     schedule_.reset();
     remote_.open(graph, deployment_ ? &*deployment_ : nullptr, local_);
+    for (std::size_t k = 0; k < remote_.sourceCount(); ++k) {
+      remote_.forEachRoute(k, [&](const Route& r) {
+        if (local_[static_cast<std::size_t>(r.node)])
+          inboxes_[r.node]->channels[indices_[r.node].flat(r.port, r.channel)].remote_source = static_cast<int>(k);
+      });
+    }
 
     clearRealtimeSchedule();
     startAll(graph, &local_);
     std::vector<RunStats> per_node(count);
-    std::vector<RunStats> per_source(remote_.sourceCount());
     std::vector<std::thread> readers;
-    for (std::size_t k = 0; k < remote_.sourceCount(); ++k) {
-      readers.emplace_back([this, k, &per_source] {
+    if (remote_.sourceCount() > 0) {
+      readers.emplace_back([this] {
         try {
-          remote_.runSource(k, *this, per_source[k]);
+          remote_.runSources(*this);
         } catch (...) {
           fail(std::current_exception());
         }
@@ -247,7 +253,7 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
     stopAll(graph, &local_);
     remote_.close();
     if (failure_) std::rethrow_exception(failure_);
-    RunStats stats = totals(per_node, per_source);
+    RunStats stats = totals(per_node, remote_.sourceStats());
     for (const auto& t : threads_) stats.dropped += t->handover.dropped;
     stats.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     return stats;
@@ -379,6 +385,7 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
       stats.remote_gaps += s.remote_gaps;
       stats.remote_lost += s.remote_lost;
       stats.remote_refused += s.remote_refused;
+      stats.dropped += s.dropped;
     }
     stats.first_time = kEnd;
     for (const auto& s : per_node) {
@@ -427,10 +434,6 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
     }
     aborted_ = true;
     for (std::size_t k = 0; k < threads_.size(); ++k) wakeNow(static_cast<int>(k));
-    for (auto& inbox : inboxes_) {
-      std::lock_guard lock(inbox->mutex);
-      inbox->space.notify_all();
-    }
   }
 
   // A failed node aborts everything; a stop request (SIGINT) only stops the
@@ -536,31 +539,36 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
     }
   }
 
-  // A message from a remote producer (a reader thread). It waits for room;
-  // if the consumer itself sleeps (it waits for a message or watermark on
-  // another input, which may be behind this very producer) the queue grows
-  // after kGrowAfter instead (Parks' rule). Nothing is ever dropped in replay.
+  // A remote source (RemoteLinks, on the transport's thread or a consumer's)
+  // pushes into a queue with room; else it holds its message until the
+  // consumer takes from the queue (take()), or, if the consumer sleeps
+  // kGrowAfter meanwhile (it waits for another input, which may be behind
+  // this very source), grows the queue (growForSources(), Parks' rule).
+  // Nothing is ever dropped in replay.
+  bool hasRoom(const Route& r) override {
+    if (!local_[static_cast<std::size_t>(r.node)] || spec_.overflow == "drop_oldest") return true;
+    Inbox& inbox = *inboxes_[r.node];
+    std::lock_guard lock(inbox.mutex);
+    return !inbox.channels[indices_[r.node].flat(r.port, r.channel)].ring.full();
+  }
+
+  void held(const Route& r) override {
+    if (local_[static_cast<std::size_t>(r.node)]) wake(-1, inboxes_[r.node]->thread);
+  }
+
   void push(const Route& r, const Message& m, RunStats& stats) override {
     if (!local_[static_cast<std::size_t>(r.node)]) return;
     Inbox& inbox = *inboxes_[r.node];
     {
-      std::unique_lock lock(inbox.mutex);
+      std::lock_guard lock(inbox.mutex);
       Channel& ch = inbox.channels[indices_[r.node].flat(r.port, r.channel)];
       if (ch.ring.full()) {
         if (spec_.overflow == "drop_oldest") {
           dropOldest(r.node, ch, stats);
         } else {
-          ++inbox.space_waiters;
-          inbox.space.wait(lock, [&] { return !ch.ring.full() || inbox.consumer_waiting || shouldAbort(); });
-          if (ch.ring.full() && !shouldAbort())
-            inbox.space.wait_for(lock, kGrowAfter, [&] { return !ch.ring.full() || shouldAbort(); });
-          --inbox.space_waiters;
-          if (shouldAbort()) return;
-          if (ch.ring.full()) {
-            ch.ring.grow();
-            graph_->nodes()[r.node].context.log->debug("input queue grown to {} messages to keep the graph moving",
-                                                       ch.ring.capacity());
-          }
+          ch.ring.grow();
+          graph_->nodes()[r.node].context.log->debug("input queue grown to {} messages to keep the graph moving",
+                                                     ch.ring.capacity());
         }
       }
       ch.ring.push(m);
@@ -650,16 +658,18 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
   // back by a full queue whose consumer sleeps too grows it after kGrowAfter.
   void sleep(NodeThread& t, std::uint64_t seen, std::optional<std::chrono::steady_clock::time_point> due, bool full) {
     setWaiting(t, true);
+    const bool held = remoteHeld(t);
     bool timed_out = false;
     {
       std::unique_lock lock(t.mutex);
       auto moved = [&] { return t.changes != seen || shouldAbort(); };
       if (due) timed_out = !t.changed.wait_until(lock, *due, moved);
-      else if (full) timed_out = !t.changed.wait_for(lock, kGrowAfter, moved);
+      else if (full || held) timed_out = !t.changed.wait_for(lock, kGrowAfter, moved);
       else t.changed.wait(lock, moved);
     }
     setWaiting(t, false);
     if (timed_out && full) growHeldQueues(t);
+    if (timed_out && held) growForSources(t);
   }
 
   void setWaiting(NodeThread& t, bool waiting) {
@@ -667,7 +677,33 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
       Inbox& inbox = *inboxes_[i];
       InboxLock lock(inbox);
       inbox.consumer_waiting = waiting;
-      if (waiting && inbox.space_waiters > 0) inbox.space.notify_all();
+    }
+  }
+
+  // Whether a remote source is held back by a full queue of a node of t.
+  bool remoteHeld(const NodeThread& t) const {
+    for (int i : t.nodes)
+      for (const Channel& ch : inboxes_[i]->channels)
+        if (ch.remote_source >= 0 && remote_.stalled(static_cast<std::size_t>(ch.remote_source))) return true;
+    return false;
+  }
+
+  // Thread t slept kGrowAfter while remote sources were held back by full
+  // queues of its nodes: the queues grow, and the sources go on.
+  void growForSources(NodeThread& t) {
+    for (int i : t.nodes) {
+      Inbox& inbox = *inboxes_[i];
+      for (Channel& ch : inbox.channels) {
+        if (ch.remote_source < 0 || !remote_.stalled(static_cast<std::size_t>(ch.remote_source))) continue;
+        {
+          InboxLock lock(inbox);
+          if (!ch.ring.full()) continue;
+          ch.ring.grow();
+        }
+        graph_->nodes()[i].context.log->debug("input queue grown to {} messages to keep the graph moving",
+                                              ch.ring.capacity());
+        remote_.resumeIfStalled(static_cast<std::size_t>(ch.remote_source), *this);
+      }
     }
   }
 
@@ -845,7 +881,9 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
     {
       InboxLock lock(inbox);
       pick = safeInput(inbox);
-      if (pick == -1 || (pick >= 0 && !room)) {
+      // A feedback input is taken without room downstream: its handler
+      // cannot emit, and a loop whose queues are all full moves on by it.
+      if (pick == -1 || (pick >= 0 && !room && !inbox.channels[static_cast<std::size_t>(pick)].feedback)) {
         const Timestamp bound = ordinaryBound(inbox);
         if (bound <= run.published) return pick == -1 ? Step::Blocked : Step::Full;
         run.published = bound;
@@ -860,7 +898,7 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
         take(inbox, inbox.channels[pick], header(run.current).t, low, producer);
       }
     }
-    if (producer >= 0) wake(thread_of_[static_cast<std::size_t>(i)], producer);  // it may wait for room: there is plenty now
+    resumeProducer(i, producer);  // it may wait for room: there is plenty now
     if (notice != 0) {  // a remote producer was lost or came back (Deployment)
       out.in_feedback_ = true;
       if (notice > 0) n.node->inputEnded(notice_port, notice_channel);
@@ -886,7 +924,7 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
     ++stats.delivered;
     if (inbox.in_place) {
       take(inbox, ch, t, low, producer);
-      if (producer >= 0) wake(thread_of_[static_cast<std::size_t>(i)], producer);
+      resumeProducer(i, producer);
     }
     if (low > run.published) {
       run.published = low;
@@ -895,16 +933,25 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
     return Step::Progress;
   }
 
+  void resumeProducer(int i, int producer) {
+    if (producer >= 0) wake(thread_of_[static_cast<std::size_t>(i)], producer);
+    else if (producer <= kRemoteProducer) remote_.resumeIfStalled(static_cast<std::size_t>(kRemoteProducer - producer), *this);
+  }
+
   // Removes the front message (stamped t) of the node's channel `ch`: what
   // the node can still receive is then bounded by `low`; `producer` is the
-  // thread to wake when the queue drained to its low-water mark.
+  // thread to wake when the queue drained to its low-water mark, or
+  // kRemoteProducer - k for remote source k (resumeProducer()).
   void take(Inbox& inbox, Channel& ch, Timestamp t, Timestamp& low, int& producer) {
     ch.ring.pop();
-    if (ch.ring.atLowWater() && ch.producer_node >= 0) {
-      producer = ch.producer_thread;
-      inboxes_[ch.producer_node]->touched = true;
+    if (ch.ring.atLowWater()) {
+      if (ch.producer_node >= 0) {
+        producer = ch.producer_thread;
+        inboxes_[ch.producer_node]->touched = true;
+      } else if (ch.remote_source >= 0) {
+        producer = kRemoteProducer - ch.remote_source;
+      }
     }
-    if (ch.producer_thread < 0 && inbox.space_waiters > 0) inbox.space.notify_all();
     low = ordinaryBound(inbox);
     inbox.promised = std::max(inbox.promised, std::max(t, low));
   }

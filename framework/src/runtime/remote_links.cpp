@@ -87,6 +87,8 @@ void forRoutes(const SourceLink& link, int channel, F&& f) {
 
 void RemoteLinks::open(const Graph& g, const Deployment* deployment, const std::vector<bool>& local) {
   done_ = false;
+  listen_error_ = nullptr;
+  stats_.clear();
   sinks_.clear();
   sinks_.resize(g.nodes().size());
   sources_.clear();
@@ -127,16 +129,16 @@ void RemoteLinks::open(const Graph& g, const Deployment* deployment, const std::
         }
       } else {
         auto add = [&](int channel, std::vector<std::vector<Route>> by_channel, std::vector<Route> every_channel) {
-          SourceLink l;
-          l.node = i;
-          l.log = g.nodes()[i].context.log;
           PortRoutes routes;
           routes.by_channel = by_channel;
           routes.every_channel = every_channel;
-          l.source = deployment->transport->makeSource(g, i, pr.port, channel, connection(routes.first()));
+          auto source = deployment->transport->makeSource(g, i, pr.port, channel, connection(routes.first()));
+          SourceLink& l = sources_.emplace_back();
+          l.node = i;
+          l.log = g.nodes()[i].context.log;
+          l.source = std::move(source);
           l.by_channel = std::move(by_channel);
           l.every_channel = std::move(every_channel);
-          sources_.push_back(std::move(l));
         };
         if (per_channel) {
           for (std::size_t k = 0; k < pr.by_channel.size(); ++k) {
@@ -151,6 +153,7 @@ void RemoteLinks::open(const Graph& g, const Deployment* deployment, const std::
       }
     }
   }
+  stats_.assign(sources_.size(), RunStats{});
   deployment->transport->connect();
 }
 
@@ -160,8 +163,9 @@ void RemoteLinks::close() {
 }
 
 void RemoteLinks::stop() {
+  std::lock_guard lock(poll_mutex_);
   done_ = true;
-  for (auto& l : sources_) l.source->interrupt();
+  poll_.notify_all();
 }
 
 void RemoteLinks::publish(int node, Timestamp w, bool close) {
@@ -186,47 +190,102 @@ void RemoteLinks::flush(int node) {
   }
 }
 
-void RemoteLinks::runSource(std::size_t k, LocalInputs& inputs, RunStats& stats) {
+void RemoteLinks::runSources(LocalInputs& inputs) {
+  for (std::size_t k = 0; k < sources_.size(); ++k) {
+    sources_[k].source->listen([this, k, &inputs] {
+      try {
+        drain(k, inputs);
+      } catch (...) {
+        std::lock_guard lock(poll_mutex_);
+        if (!listen_error_) listen_error_ = std::current_exception();
+        poll_.notify_all();
+      }
+    });
+  }
+  std::unique_lock lock(poll_mutex_);
+  while (!inputs.shouldAbort() && !done_) {
+    if (listen_error_) std::rethrow_exception(listen_error_);
+    lock.unlock();
+    bool all_ended = true;
+    for (std::size_t k = 0; k < sources_.size(); ++k) {
+      drain(k, inputs);
+      if (!sources_[k].ended) all_ended = false;
+    }
+    lock.lock();
+    if (all_ended) break;
+    poll_.wait_for(lock, std::chrono::milliseconds(100), [&] { return done_ || listen_error_; });
+  }
+  if (listen_error_) std::rethrow_exception(listen_error_);
+}
+
+void RemoteLinks::drain(std::size_t k, LocalInputs& inputs) {
   SourceLink& link = sources_[k];
+  RunStats& stats = stats_[k];
+  std::lock_guard lock(link.mutex);
+  for (;;) {
+    if (!link.held) {
+      if (link.ended || done_ || inputs.shouldAbort() || !link.source->next(link.event, std::chrono::milliseconds(0)))
+        return;
+      link.held = true;
+    }
+    if (handle(link, link.event, inputs, stats)) {
+      link.held = false;
+      link.stalled.store(false);
+      continue;
+    }
+    // No room: say so, then look once more, so that a consumer which took
+    // from the queue in between, before it could see the stall, is not missed.
+    if (link.stalled.load()) {
+      forRoutes(link, -1, [&](const Route& r) { inputs.held(r); });
+      return;
+    }
+    link.stalled.store(true);
+  }
+}
+
+bool RemoteLinks::handle(SourceLink& link, RemoteSource::Event& e, LocalInputs& inputs, RunStats& stats) {
   const auto& log = link.log;
-  RemoteSource::Event e;
-  bool lost = false;
   // A flood of refused samples (a rogue writer) is counted, and only its
   // first few are logged.
   constexpr std::uint64_t kRefusedLogged = 5;
-  std::uint64_t refused = 0;
-  while (!inputs.shouldAbort() && !done_) {
-    if (!link.source->next(e, std::chrono::milliseconds(100))) continue;
-    switch (e.kind) {
-      case RemoteSource::Event::Kind::Data:
-        if (lost) lost = !resume(link, header(e.message).t, inputs);
-        if (!lost) forRoutes(link, e.channel, [&](const Route& r) { inputs.push(r, e.message, stats); });
-        break;
-      case RemoteSource::Event::Kind::Watermark:
-        if (!lost) forRoutes(link, -1, [&](const Route& r) { inputs.advance(r, e.watermark, false, false); });
-        break;
-      case RemoteSource::Event::Kind::End:
-        forRoutes(link, -1, [&](const Route& r) { inputs.advance(r, kEnd, true, false); });
-        return;
-      case RemoteSource::Event::Kind::Lost:
-        ++stats.remote_lost;
-        log->warn("{}: producer lost ({}); its consumers here go on without it", link.source->describe(), e.text);
-        forRoutes(link, -1, [&](const Route& r) { inputs.advance(r, kEnd, true, true); });
-        lost = true;
-        break;
-      case RemoteSource::Event::Kind::Gap:
-        stats.remote_gaps += e.missing;
-        log->warn("{}: {} samples missing ({})", link.source->describe(), e.missing, e.text);
-        break;
-      case RemoteSource::Event::Kind::Refused:
-        ++stats.remote_refused;
-        if (++refused <= kRefusedLogged) {
-          log->warn("{}: sample refused ({}){}", link.source->describe(), e.text,
-                    refused == kRefusedLogged ? "; further refused samples on this link are counted, not logged" : "");
-        }
-        break;
-    }
+  switch (e.kind) {
+    case RemoteSource::Event::Kind::Data:
+      if (link.lost) link.lost = !resume(link, header(e.message).t, inputs);
+      if (!link.lost) {
+        // The routes' queues are filled by this source alone: room found stays.
+        bool room = true;
+        forRoutes(link, e.channel, [&](const Route& r) { room = room && inputs.hasRoom(r); });
+        if (!room) return false;
+        forRoutes(link, e.channel, [&](const Route& r) { inputs.push(r, e.message, stats); });
+      }
+      break;
+    case RemoteSource::Event::Kind::Watermark:
+      if (!link.lost) forRoutes(link, -1, [&](const Route& r) { inputs.advance(r, e.watermark, false, false); });
+      break;
+    case RemoteSource::Event::Kind::End:
+      forRoutes(link, -1, [&](const Route& r) { inputs.advance(r, kEnd, true, false); });
+      link.ended = true;
+      break;
+    case RemoteSource::Event::Kind::Lost:
+      ++stats.remote_lost;
+      log->warn("{}: producer lost ({}); its consumers here go on without it", link.source->describe(), e.text);
+      forRoutes(link, -1, [&](const Route& r) { inputs.advance(r, kEnd, true, true); });
+      link.lost = true;
+      break;
+    case RemoteSource::Event::Kind::Gap:
+      stats.remote_gaps += e.missing;
+      log->warn("{}: {} samples missing ({})", link.source->describe(), e.missing, e.text);
+      break;
+    case RemoteSource::Event::Kind::Refused:
+      ++stats.remote_refused;
+      if (++link.refused <= kRefusedLogged) {
+        log->warn("{}: sample refused ({}){}", link.source->describe(), e.text,
+                  link.refused == kRefusedLogged ? "; further refused samples on this link are counted, not logged"
+                                                 : "");
+      }
+      break;
   }
+  return true;
 }
 
 // A lost producer came back. Its messages can only continue after what

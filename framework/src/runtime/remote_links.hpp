@@ -5,8 +5,12 @@
 // Private to the runtime library.
 #include <algorithm>
 #include <atomic>
+#include <condition_variable>
+#include <exception>
 #include <limits>
+#include <deque>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "imanav/runtime/deployment.hpp"
@@ -18,7 +22,16 @@ namespace imanav::detail {
 class LocalInputs {
  public:
   virtual bool shouldAbort() const = 0;
+  // Whether the channel of `r` takes a message now: it has room, or its
+  // consumer sleeps (it waits for another input, which may be behind this
+  // very source) and the queue grows for it (Parks' rule).
+  virtual bool hasRoom(const Route& r) = 0;
+  // Never waits: a full queue grows (or, with overflow drop_oldest, drops
+  // its oldest message). Call after hasRoom().
   virtual void push(const Route& r, const Message& m, RunStats& stats) = 0;
+  // The source feeding `r` is held back by a full queue: its consumer is to
+  // know before it sleeps (it lets the queue grow if it sleeps long).
+  virtual void held(const Route& r) = 0;
   // Watermark `w`, or with `close` the end, of the channel of `r`; `lost`:
   // ended because its producer was lost.
   virtual void advance(const Route& r, Timestamp w, bool close, bool lost) = 0;
@@ -49,6 +62,16 @@ struct SourceLink {  // an output port of a remote node read here
   std::unique_ptr<RemoteSource> source;
   std::vector<std::vector<Route>> by_channel;  // into local nodes, per channel
   std::vector<Route> every_channel;            // into local nodes, whole port
+  std::mutex mutex;  // one drain() at a time
+  bool lost = false;   // its producer was lost and has not come back
+  bool ended = false;  // END (or the run's stop) came
+  std::uint64_t refused = 0;
+  // A message its consumer had no room for: it waits here, and the rest in
+  // the transport (whose reliable writer then waits: flow control across
+  // processes), until the consumer takes from the queue.
+  RemoteSource::Event event;  // the one being handled, or held
+  bool held = false;
+  std::atomic<bool> stalled{false};
 };
 
 class RemoteLinks {
@@ -60,10 +83,30 @@ class RemoteLinks {
   void close();
 
   std::size_t sourceCount() const { return sources_.size(); }
-  // Feeds remote source `k` into the local inputs until it ends, the run
-  // aborts or stop() is called.
-  void runSource(std::size_t k, LocalInputs& inputs, RunStats& stats);
-  // Ends every runSource(), once the local nodes have finished.
+  // Feeds the remote sources into the local inputs until they end, the run
+  // aborts or stop() is called: each as its data arrives, on the
+  // transport's thread (no thread of ours wakes in between), and all of
+  // them every 100 ms for what comes without data (a lost producer, a QoS
+  // mismatch that times out). An error on the transport's thread is thrown
+  // here. per_source[k]: source k's counts.
+  void runSources(LocalInputs& inputs);
+  // Every source's counts (after stop(), also after close()).
+  const std::vector<RunStats>& sourceStats() const { return stats_; }
+  // The local routes source k feeds.
+  template <class F>
+  void forEachRoute(std::size_t k, F&& f) const {
+    const SourceLink& link = sources_[k];
+    for (const auto& c : link.by_channel)
+      for (const Route& r : c) f(r);
+    for (const Route& r : link.every_channel) f(r);
+  }
+  // A consumer of source k took from a queue it had filled, or went to
+  // sleep: the source goes on if it was held back.
+  void resumeIfStalled(std::size_t k, LocalInputs& inputs) {
+    if (stalled(k)) drain(k, inputs);
+  }
+  bool stalled(std::size_t k) const { return sources_[k].stalled.load(); }
+  // Ends runSources(), once the local nodes have finished.
   void stop();
 
   // An emission of local node `node` on output `port`.
@@ -79,10 +122,18 @@ class RemoteLinks {
 
  private:
   bool resume(SourceLink& link, Timestamp t, LocalInputs& inputs);
+  // Hands everything source k has now to the local inputs.
+  void drain(std::size_t k, LocalInputs& inputs);
+  // False when a message found no room (it is then held).
+  bool handle(SourceLink& link, RemoteSource::Event& e, LocalInputs& inputs, RunStats& stats);
 
   std::vector<std::vector<SinkLink>> sinks_;  // per node
-  std::vector<SourceLink> sources_;
+  std::deque<SourceLink> sources_;
+  std::vector<RunStats> stats_;  // per source
   std::atomic<bool> done_{false};
+  std::mutex poll_mutex_;
+  std::condition_variable poll_;     // stop() wakes the poller
+  std::exception_ptr listen_error_;  // thrown on the transport's thread (poll_mutex_)
 };
 
 }  // namespace imanav::detail

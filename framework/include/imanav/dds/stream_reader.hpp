@@ -18,6 +18,7 @@
 // Samples are taken in batches into buffers allocated once; in the steady
 // state next() does not allocate.
 #include <chrono>
+#include <functional>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -54,6 +55,12 @@ class StreamReader {
 
   // Wakes a next() blocked in another thread (it returns false). Thread-safe.
   void interrupt();
+  // Calls `ready` on Cyclone's receive thread whenever samples arrived, so
+  // that a caller can take them with next(event, 0) at once instead of
+  // waking a thread of its own to wait in next(). Call once, before the
+  // first next(); `ready` must not block for long (it holds up every reader
+  // of the participant). The listener goes with the reader.
+  void onDataAvailable(std::function<void()> ready);
 
   int matchedWriters() const;
   // Polls until at least `count` writers matched; false on timeout.

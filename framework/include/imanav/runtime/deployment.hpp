@@ -9,6 +9,7 @@
 // w follows") and the end of the stream, so a split graph delivers to every
 // node exactly the input sequence of the single-process run.
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -49,9 +50,12 @@ class RemoteSource {
     std::string text;           // Lost, Gap, Refused: what happened
   };
   virtual ~RemoteSource() = default;
-  // The next event, waiting at most `timeout`; false on timeout or interrupt().
+  // The next event, waiting at most `timeout`; false on timeout.
   virtual bool next(Event& e, std::chrono::milliseconds timeout) = 0;
-  virtual void interrupt() = 0;
+  // From now on `ready` is called, on a transport thread, whenever data
+  // arrived for next() (which then has it without waiting). Called once,
+  // before the first next(); `ready` must not block for long.
+  virtual void listen(std::function<void()> ready) = 0;
   virtual std::string describe() const = 0;  // e.g. the topic
 };
 
