@@ -15,7 +15,13 @@ in-process run of the same graph:
     no solution is of an epoch the clean run does not have;
   * the rogue's samples were refused and counted by the readers;
   * memory stayed bounded: every process's peak RSS within --rss-ratio of
-    the same process's peak in the first, undisturbed trial.
+    the same process's peak in the first, undisturbed trial, plus
+    --queue-allowance MB: while a consumer is stopped or lost, the producers
+    upstream of it run ahead until their queues (executor.queue_capacity
+    messages each) are full, which an undisturbed run, whose local filters
+    keep up, never does (docs/reliability.md, "Chaos": measured at queue
+    capacity 1024, main 34 -> 60 MB; at capacity 64, 23 -> 33 MB; during an
+    8 s stop main's RSS rose 41 -> 53 MB within 2 s and then stayed flat).
 
   tools/dds-chaos.py [--trials 20] [--seed 1] [--duration 600] [--events 4]
                      [--build build] [--out DIR] [--graph FILE]
@@ -192,6 +198,8 @@ def main():
     p.add_argument("--graph", default=os.path.join(ROOT, "configs/paper/three_layer_dds.yaml"))
     p.add_argument("--graph-topic", default="paper_three_layer_dds", help="the graph's name as in its topics")
     p.add_argument("--rss-ratio", type=float, default=1.5)
+    p.add_argument("--queue-allowance", type=float, default=32.0,
+                   help="MB a process's full queues may hold beyond --rss-ratio (see above)")
     p.add_argument("--timeout", type=float, default=1800.0, help="seconds of wall time per trial")
     args = p.parse_args()
     args.imanav = os.path.join(args.build, "bin", "imanav")
@@ -226,8 +234,9 @@ def main():
         else:
             for name, kb in peaks.items():
                 base = baseline.get(name) or baseline.get("lf_1", 0)
-                if base and kb > args.rss_ratio * base:
-                    problems.append(f"{name} peak RSS {kb / 1024:.0f} MB > {args.rss_ratio}x {base / 1024:.0f} MB")
+                if base and kb > args.rss_ratio * base + args.queue_allowance * 1024:
+                    problems.append(f"{name} peak RSS {kb / 1024:.0f} MB > {args.rss_ratio}x {base / 1024:.0f} MB "
+                                    f"+ {args.queue_allowance:.0f} MB of queues")
             if counts.get("refused", 0) == 0:
                 problems.append("no rogue sample refused")
         peak_text = ", ".join(f"{n} {kb / 1024:.0f}" for n, kb in sorted(peaks.items()))

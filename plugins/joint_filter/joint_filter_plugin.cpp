@@ -122,6 +122,10 @@ class JointFilterNode final : public imanav::Node {
     }
   }
 
+  // feedback, health and correction answer `gnss`: once the array runs,
+  // they are emitted only at the epoch a held fix is used (or rejected).
+  bool owesAnswer(int) const override { return !initialized_ || layer_->pendingFix().held(); }
+
   void finish() override {
     fn::requireInitialized(initialized_, init_, "joint_filter", id_, aligner_ ? &*aligner_ : nullptr);
     if (unmatched_ > 0) log_->warn("{} epochs skipped (inputs did not match)", unmatched_);
@@ -289,11 +293,13 @@ imanav::PluginDescriptor describe() {
       imanav::PortSpec::input("compensated", imanav::MessageType::Nav, "Y*_IMA of layer 2 (eq. 23)"),
       imanav::PortSpec::output("nav", imanav::MessageType::Nav, "final solution Y* (eqs. 27-28) at every epoch"),
       imanav::PortSpec::output("feedback", imanav::MessageType::Nav,
-                               "closed loop: Y* when the IMUs are to be re-centred; first the initial state (no init input)"),
-      imanav::PortSpec::output("health", imanav::MessageType::Health, "one message per rejected GNSS fix"),
+                               "closed loop: Y* when the IMUs are to be re-centred; first the initial state (no init input)")
+          .answering("gnss"),
+      imanav::PortSpec::output("health", imanav::MessageType::Health, "one message per rejected GNSS fix").answering("gnss"),
       imanav::PortSpec::output("correction", imanav::MessageType::ErrorState,
                                "the array's common sensor correction (12 states): at the start, then at every re-centring "
-                               "with sensor states"),
+                               "with sensor states")
+          .answering("gnss"),
   };
   d.create_node = [] { return std::make_unique<JointFilterNode>(); };
   return d;

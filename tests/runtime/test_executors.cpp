@@ -80,6 +80,26 @@ connections:
   - a_{i}.nav -> rec.nav
 )";
 
+// The loop closed through an output that answers the GNSS input (as the
+// paper graph's layer-3 feedback): the mixers run ahead between fixes.
+const char* kAnswerLoop = R"(graph: answer-loop
+vars: {imus: 3}
+executor: {type: deterministic, queue_capacity: 1024}
+nodes:
+  src: {plugin: test_ticker, params: {channels: "${imus}", count: 400, gnss_every: 9, seed: 5}}
+  a_{i}: {plugin: test_mixer, count: "${imus}", params: {gain: 0.7}}
+  join: {plugin: test_mixer, params: {gain: 0.95}}
+  rec: {plugin: test_recorder}
+connections:
+  - src.imu[{i}] -> a_{i}.imu
+  - a_{i}.nav -> join.nav
+  - src.gnss -> join.gnss
+  - join.fix -> a_{i}.feedback
+  - join.fix -> rec.nav
+  - join.nav -> rec.nav
+  - a_{i}.nav -> rec.nav
+)";
+
 std::string runAndRead(const std::string& file, const std::vector<std::string>& sets, RunStats* stats = nullptr) {
   const auto out = freshDir("out");
   const RunStats s = runGraphFile(file, out.string(), sets);
@@ -154,7 +174,7 @@ const std::vector<std::vector<std::string>> kLayouts = {
 };
 
 TEST_CASE("every thread layout gives the deterministic executor's output", "[executor][determinism][threads]") {
-  for (const char* text : {kDiamond, kLoop, kWideLoop}) {
+  for (const char* text : {kDiamond, kLoop, kWideLoop, kAnswerLoop}) {
     const auto file = writeFile(freshDir("layout") / "g.yaml", text);
     const std::string reference = runAndRead(file, {});
     REQUIRE(!reference.empty());
@@ -258,6 +278,16 @@ TEST_CASE("a loop closed through feedback inputs runs, in the same order on both
   for (const char* capacity : {"2", "5", "1024"}) {
     INFO("queue capacity " << capacity);
     CHECK(runAndRead(file, {"executor.type=threaded", std::string("executor.queue_capacity=") + capacity}) == reference);
+  }
+}
+
+TEST_CASE("an answer emitted while the node said it owed none is a runtime fault", "[executor][answers]") {
+  const auto file = writeFile(freshDir("answer") / "g.yaml", kAnswerLoop);
+  try {
+    runAndRead(file, {"executor.type=threaded", "nodes.join.thread=join", "nodes.join.params.owe_nothing=true"});
+    FAIL("no fault raised");
+  } catch (const RuntimeFault& e) {
+    CHECK(std::string(e.what()).find("which answers an input, while it owed no answer") != std::string::npos);
   }
 }
 

@@ -66,6 +66,12 @@ void portIssues(const PluginDescriptor& d, std::vector<std::string>& out) {
     if (static_cast<int>(p.type) >= kMessageTypeCount) {
       out.push_back(what + " has an unknown message type");
     }
+    if (!p.answers.empty()) {
+      bool found = false;
+      for (const auto& q : d.ports) found = found || (q.direction == PortDirection::Input && q.name == p.answers);
+      if (is_in) out.push_back(what + " answers '" + p.answers + "': only an output port answers an input");
+      else if (!found) out.push_back(what + " answers '" + p.answers + "', which is not an input port");
+    }
   }
   if (d.kind == PluginKind::Source && outputs == 0) out.push_back("a source declares no output port");
   if (d.kind == PluginKind::Source && inputs > 0) out.push_back("a source declares input ports");

@@ -138,6 +138,13 @@ class InboxLock {
 struct Link {  // one place a node's output lands
   int node;
   int flat;
+  int port;  // the output port it comes from
+};
+
+// An output port that answers an input port (PortSpec::answers).
+struct AnswerPort {
+  int port;   // output
+  int input;  // input
 };
 
 // What a thread hands over to the node of another thread, in the next batch.
@@ -176,6 +183,7 @@ struct NodeRun {
   bool first = true;
   bool full = false;  // its last step found a consumer's queue full
   Timestamp published = kNever;
+  std::vector<Timestamp> answered;  // per AnswerPort: its latest published watermark
   Message current;
   std::uint64_t ticks = 0;
   std::optional<std::chrono::steady_clock::time_point> due;  // real time: when the source's next epoch is due
@@ -215,6 +223,7 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
     makeLocalLinks(graph);
     makeOutboxes(graph);
     runs_.assign(static_cast<std::size_t>(count), NodeRun{});
+    findAnswerPorts(graph);
     schedule_.reset();
     remote_.open(graph, deployment_ ? &*deployment_ : nullptr, local_);
     for (std::size_t k = 0; k < remote_.sourceCount(); ++k) {
@@ -267,6 +276,31 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
     if (!deployment_) return;
     for (int i = 0; i < count; ++i)
       local_[static_cast<std::size_t>(i)] = processOf(graph.nodes()[i].spec) == deployment_->process;
+  }
+
+  void findAnswerPorts(const Graph& graph) {
+    answers_.assign(graph.nodes().size(), {});
+    for (std::size_t i = 0; i < graph.nodes().size(); ++i) {
+      const auto& ports = graph.nodes()[i].plugin->ports;
+      int output = 0;
+      for (const auto& p : ports) {
+        if (p.direction != PortDirection::Output) continue;
+        const int port = output++;
+        if (p.answers.empty()) continue;
+        int input = 0, found = -1;
+        for (const auto& q : ports) {
+          if (q.direction != PortDirection::Input) continue;
+          if (q.name == p.answers) found = input;
+          ++input;
+        }
+        if (found < 0 || port >= 64) {
+          throw RuntimeFault("node '" + graph.nodes()[i].spec.id + "': output port '" + p.name + "' answers '" +
+                             p.answers + "', which is not an input port of its plugin");
+        }
+        answers_[i].push_back({port, found});
+      }
+      runs_[i].answered.assign(answers_[i].size(), kNever);
+    }
   }
 
   // A thread per distinct thread name of the local nodes, in the order of
@@ -349,10 +383,12 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
     links_.assign(count, {});
     for (int i = 0; i < count; ++i) {
       if (!local_[static_cast<std::size_t>(i)]) continue;
-      for (const auto& out : graph.nodes()[i].outputs) {
+      const auto& outputs = graph.nodes()[i].outputs;
+      for (std::size_t p = 0; p < outputs.size(); ++p) {
+        const auto& out = outputs[p];
         auto add = [&](const Route& r) {
           if (!local_[static_cast<std::size_t>(r.node)]) return;
-          Link l{r.node, indices_[r.node].flat(r.port, r.channel)};
+          Link l{r.node, indices_[r.node].flat(r.port, r.channel), static_cast<int>(p)};
           for (const auto& e : links_[i]) {
             if (e.node == l.node && e.flat == l.flat) return;
           }
@@ -408,6 +444,11 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
     void emit(int port, const Message& m, int channel) override {
       const NodeInstance& n = ex_.graph_->nodes()[node_];
       checkEmission(n, port, m, now_, in_feedback_);
+      if ((no_answer_ >> port) & 1u) {
+        throw RuntimeFault("node '" + n.spec.id + "' emitted on output #" + std::to_string(port) +
+                           ", which answers an input, while it owed no answer (Node::owesAnswer) and handled another "
+                           "input; its consumers were told nothing would come before that input's next message");
+      }
       ++stats_.emitted;
       const auto& routes = n.outputs[port];
       if (channel >= 0 && channel < static_cast<int>(routes.by_channel.size())) {
@@ -420,6 +461,7 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
     RunStats& stats() { return stats_; }
     Timestamp now_ = 0;
     bool in_feedback_ = false;
+    std::uint64_t no_answer_ = 0;  // bit p: output p answers an input and may not emit now
 
    private:
     ThreadedExecutor& ex_;
@@ -590,19 +632,62 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
 
   // Tells every consumer of node `i` that nothing at or before `w` follows.
   void publish(int i, Timestamp w, bool close) {
-    for (const Link& l : links_[i]) {
-      if (Outbox* o = outboxTo(thread_of_[static_cast<std::size_t>(i)], l.node)) {
-        o->marks.push_back({l.flat, w, close});
-        continue;
-      }
-      Inbox& inbox = *inboxes_[l.node];
-      InboxLock lock(inbox);
-      Channel& ch = inbox.channels[l.flat];
-      if (close) ch.closed = true;
-      else if (w > ch.watermark) ch.watermark = w;
-      inbox.touched = true;
-    }
+    for (const Link& l : links_[i]) mark(i, l, w, close);
     remote_.publish(i, w, close);
+  }
+
+  // The watermark of output `port` of node i alone.
+  void publishPort(int i, int port, Timestamp w) {
+    for (const Link& l : links_[i])
+      if (l.port == port) mark(i, l, w, false);
+    remote_.publishPort(i, port, w);
+  }
+
+  void mark(int i, const Link& l, Timestamp w, bool close) {
+    if (Outbox* o = outboxTo(thread_of_[static_cast<std::size_t>(i)], l.node)) {
+      o->marks.push_back({l.flat, w, close});
+      return;
+    }
+    Inbox& inbox = *inboxes_[l.node];
+    InboxLock lock(inbox);
+    Channel& ch = inbox.channels[l.flat];
+    if (close) ch.closed = true;
+    else if (w > ch.watermark) ch.watermark = w;
+    inbox.touched = true;
+  }
+
+  // The ports of node i that answer an input and owe nothing: nothing comes
+  // on them before the input's next message (PortSpec::answers). True if a
+  // watermark moved.
+  bool publishAnswers(int i, NodeRun& run) {
+    const auto& answers = answers_[static_cast<std::size_t>(i)];
+    if (answers.empty()) return false;
+    bool moved = false;
+    for (std::size_t k = 0; k < answers.size(); ++k) {
+      const AnswerPort& a = answers[k];
+      Timestamp w = run.published;
+      if (!graph_->nodes()[i].node->owesAnswer(a.port)) {
+        Inbox& inbox = *inboxes_[i];
+        InboxLock lock(inbox);
+        w = std::max(w, nextMessageTime(inbox, a.input) - 1);
+      }
+      if (w <= run.answered[k]) continue;
+      run.answered[k] = w;
+      publishPort(i, a.port, w);
+      moved = true;
+    }
+    return moved;
+  }
+
+  // The earliest time a message can still have on input port `port`.
+  static Timestamp nextMessageTime(const Inbox& inbox, int port) {
+    Timestamp next = kEnd;
+    for (const Channel& c : inbox.channels) {
+      if (c.port != port) continue;
+      if (!c.ring.empty()) next = std::min(next, header(c.ring.front()).t);
+      else if (!c.closed && c.watermark != kEnd) next = std::min(next, c.watermark + 1);
+    }
+    return next;
   }
 
   // The thread's loop: steps its nodes until all of them are done.
@@ -626,7 +711,10 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
         NodeRun& run = runs_[static_cast<std::size_t>(i)];
         if (run.done) continue;
         SourceNode* src = graph_->nodes()[i].node->asSource();
-        if (!src && !inboxes_[i]->touched.exchange(false)) continue;
+        if (!src && !inboxes_[i]->touched.exchange(false)) {
+          full = full || run.full;  // still held back: its queues may have to grow (sleep())
+          continue;
+        }
         // A live source's or real-time epoch is handed over at once.
         const bool at_once = spec_.realtime || (src && src->live());
         for (int b = 0; b < kBurst; ++b) {
@@ -714,7 +802,8 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
         Inbox& inbox = *inboxes_[l.node];
         InboxLock lock(inbox);
         Channel& ch = inbox.channels[l.flat];
-        if (!ch.ring.full() || !inbox.consumer_waiting) continue;
+        // A consumer on this very thread is as stuck as its producer.
+        if (!ch.ring.full() || (!inbox.consumer_waiting && inbox.thread != t.index)) continue;
         ch.ring.grow();
         inboxes_[i]->touched = true;
         graph_->nodes()[l.node].context.log->debug("input queue grown to {} messages to keep the graph moving",
@@ -885,11 +974,14 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
       // cannot emit, and a loop whose queues are all full moves on by it.
       if (pick == -1 || (pick >= 0 && !room && !inbox.channels[static_cast<std::size_t>(pick)].feedback)) {
         const Timestamp bound = ordinaryBound(inbox);
-        if (bound <= run.published) return pick == -1 ? Step::Blocked : Step::Full;
-        run.published = bound;
-        inbox.promised = std::max(inbox.promised, bound);
+        const bool more = bound > run.published;
+        if (more) {
+          run.published = bound;
+          inbox.promised = std::max(inbox.promised, bound);
+        }
         lock.unlock();
-        publish(i, bound, false);
+        if (more) publish(i, bound, false);
+        if (!publishAnswers(i, run) && !more) return pick == -1 ? Step::Blocked : Step::Full;
         return Step::Progress;
       }
       notice = takeNotice(inbox, notice_port, notice_channel);
@@ -919,8 +1011,12 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
     stats.last_time = t;
     out.now_ = t;
     out.in_feedback_ = ch.feedback;
+    out.no_answer_ = 0;
+    for (const AnswerPort& a : answers_[static_cast<std::size_t>(i)])
+      if (ch.port != a.input && !n.node->owesAnswer(a.port)) out.no_answer_ |= std::uint64_t{1} << a.port;
     n.node->process(Input{ch.port, ch.channel, m}, out);
     out.in_feedback_ = false;
+    out.no_answer_ = 0;
     ++stats.delivered;
     if (inbox.in_place) {
       take(inbox, ch, t, low, producer);
@@ -930,6 +1026,7 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
       run.published = low;
       publish(i, low, false);
     }
+    publishAnswers(i, run);
     return Step::Progress;
   }
 
@@ -966,6 +1063,7 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
   std::vector<std::unique_ptr<Inbox>> inboxes_;
   std::vector<InputIndex> indices_;
   std::vector<std::vector<Link>> links_;
+  std::vector<std::vector<AnswerPort>> answers_;  // per node
   std::vector<NodeRun> runs_;
   std::mutex schedule_mutex_;
   std::optional<RealtimeSchedule> schedule_;  // real time: shared by the sources, set by the first to start

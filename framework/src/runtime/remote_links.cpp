@@ -181,6 +181,15 @@ void RemoteLinks::publish(int node, Timestamp w, bool close) {
   }
 }
 
+void RemoteLinks::publishPort(int node, int port, Timestamp w) {
+  if (sinks_.empty()) return;
+  for (SinkLink& l : sinks_[static_cast<std::size_t>(node)]) {
+    if (l.port != port || w <= l.watermark) continue;
+    l.watermark = w;
+    l.watermark_pending = true;
+  }
+}
+
 void RemoteLinks::flush(int node) {
   if (sinks_.empty()) return;
   for (SinkLink& l : sinks_[static_cast<std::size_t>(node)]) {

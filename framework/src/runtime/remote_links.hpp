@@ -118,6 +118,8 @@ class RemoteLinks {
   // A watermark is sent with the next flush(node) (or before the end):
   // several per batch of hand-overs cost one sample.
   void publish(int node, Timestamp w, bool close);
+  // Watermark `w` of output `port` of local node `node` alone (sent as publish()'s).
+  void publishPort(int node, int port, Timestamp w);
   void flush(int node);
 
  private:

@@ -90,6 +90,12 @@ class Node {
   // here. inputResumed: the producer came back; its messages follow.
   virtual void inputEnded(int port, int channel) {}
   virtual void inputResumed(int port, int channel) {}
+  // For an output port that answers an input (PortSpec::answers): whether
+  // the node may still emit on it before it takes another message of that
+  // input (an answer is owed, e.g. a GNSS fix held for the next epoch). True,
+  // the safe answer, by default; the threaded executor checks a false one
+  // (an emission on the port then throws a RuntimeFault).
+  virtual bool owesAnswer(int output_port) const { return true; }
   // Number of channels of a multi output port once configured, or -1 if
   // any index is acceptable.
   virtual int outputChannels(int port) const { return -1; }

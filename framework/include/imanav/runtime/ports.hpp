@@ -24,6 +24,15 @@ struct PortSpec {
   // that caused it and before its inputs stamped > t. A node must not emit
   // while it handles a feedback input (executors raise a RuntimeFault).
   bool feedback = false;
+  // Outputs only: the name of an input port this output answers (e.g. the
+  // joint filter's `feedback` answers `gnss`: it re-centres the array after
+  // a fix). While Node::owesAnswer(port) is false, the node emits nothing
+  // on this port until it takes its next message on that input, and then
+  // nothing stamped before that message; so the executors tell the port's
+  // consumers, in advance, that nothing comes before the next such message,
+  // instead of making them wait for the node epoch by epoch (a loop closed
+  // through the port no longer runs in lockstep between answers).
+  std::string answers{};
 
   static PortSpec input(std::string name, MessageType type, std::string doc, bool required = true) {
     return {std::move(name), PortDirection::Input, type, false, required, std::move(doc)};
@@ -41,6 +50,11 @@ struct PortSpec {
   }
   static PortSpec outputs(std::string name, MessageType type, std::string doc) {
     return {std::move(name), PortDirection::Output, type, true, false, std::move(doc)};
+  }
+  // This output answers input `input` (see `answers`).
+  PortSpec answering(std::string input) && {
+    answers = std::move(input);
+    return std::move(*this);
   }
 };
 
