@@ -15,6 +15,8 @@ std::string defaultText(const ParamSpec& p) {
 std::string portText(const PortSpec& p) {
   std::string s = p.name + (p.multi ? "[]" : "") + " : " + std::string(messageTypeName(p.type));
   if (p.direction == PortDirection::Input && !p.required) s += " (optional)";
+  if (p.feedback) s += " (feedback)";
+  if (!p.answers.empty()) s += " (answers " + p.answers + ")";
   return s;
 }
 
@@ -66,7 +68,9 @@ std::string describePluginsMarkdown(const std::vector<const PluginDescriptor*>& 
       for (const auto& p : d->ports) {
         o << "| `" << p.name << (p.multi ? "[]" : "") << "` | "
           << (p.direction == PortDirection::Input ? (p.required ? "in" : "in (optional)") : "out") << " | "
-          << messageTypeName(p.type) << " | " << escapePipes(p.doc) << " |\n";
+          << messageTypeName(p.type) << " | " << escapePipes(p.doc)
+          << (p.feedback ? " (feedback input)" : "")
+          << (p.answers.empty() ? "" : " (answers `" + p.answers + "`: nothing between its messages)") << " |\n";
       }
       o << "\n";
     }
