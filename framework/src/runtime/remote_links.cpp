@@ -70,19 +70,6 @@ bool readByChannel(const Graph& g, int i, int port) {
   return true;
 }
 
-// Calls f(route) for every local route of `link`, or of its channel `channel` only.
-template <class F>
-void forRoutes(const SourceLink& link, int channel, F&& f) {
-  if (channel >= 0) {
-    if (channel < static_cast<int>(link.by_channel.size()))
-      for (const Route& r : link.by_channel[static_cast<std::size_t>(channel)]) f(r);
-  } else {
-    for (const auto& c : link.by_channel)
-      for (const Route& r : c) f(r);
-  }
-  for (const Route& r : link.every_channel) f(r);
-}
-
 }  // namespace
 
 void RemoteLinks::open(const Graph& g, const Deployment* deployment, const std::vector<bool>& local) {

@@ -7,8 +7,8 @@
 #include <atomic>
 #include <condition_variable>
 #include <exception>
-#include <limits>
 #include <deque>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -22,9 +22,8 @@ namespace imanav::detail {
 class LocalInputs {
  public:
   virtual bool shouldAbort() const = 0;
-  // Whether the channel of `r` takes a message now: it has room, or its
-  // consumer sleeps (it waits for another input, which may be behind this
-  // very source) and the queue grows for it (Parks' rule).
+  // Whether the queue of `r` has room for a message now (else the source
+  // holds it until the consumer takes, or lets the queue grow).
   virtual bool hasRoom(const Route& r) = 0;
   // Never waits: a full queue grows (or, with overflow drop_oldest, drops
   // its oldest message). Call after hasRoom().
@@ -64,7 +63,7 @@ struct SourceLink {  // an output port of a remote node read here
   std::vector<Route> every_channel;            // into local nodes, whole port
   std::mutex mutex;  // one drain() at a time
   bool lost = false;   // its producer was lost and has not come back
-  bool ended = false;  // END (or the run's stop) came
+  bool ended = false;  // its END came
   std::uint64_t refused = 0;
   // A message its consumer had no room for: it waits here, and the rest in
   // the transport (whose reliable writer then waits: flow control across
@@ -73,6 +72,19 @@ struct SourceLink {  // an output port of a remote node read here
   bool held = false;
   std::atomic<bool> stalled{false};
 };
+
+// Calls f(route) for every local route of `link`, or of its channel `channel` only.
+template <class F>
+void forRoutes(const SourceLink& link, int channel, F&& f) {
+  if (channel >= 0) {
+    if (channel < static_cast<int>(link.by_channel.size()))
+      for (const Route& r : link.by_channel[static_cast<std::size_t>(channel)]) f(r);
+  } else {
+    for (const auto& c : link.by_channel)
+      for (const Route& r : c) f(r);
+  }
+  for (const Route& r : link.every_channel) f(r);
+}
 
 class RemoteLinks {
  public:
@@ -95,10 +107,7 @@ class RemoteLinks {
   // The local routes source k feeds.
   template <class F>
   void forEachRoute(std::size_t k, F&& f) const {
-    const SourceLink& link = sources_[k];
-    for (const auto& c : link.by_channel)
-      for (const Route& r : c) f(r);
-    for (const Route& r : link.every_channel) f(r);
+    forRoutes(sources_[k], -1, f);
   }
   // A consumer of source k took from a queue it had filled, or went to
   // sleep: the source goes on if it was held back.
