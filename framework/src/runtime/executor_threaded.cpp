@@ -795,9 +795,13 @@ class ThreadedExecutor final : public Executor, private LocalInputs {
     }
   }
 
+  // Every node of t held back by a full queue is stepped again (a queue
+  // that grew may have passed its low-water mark without telling its
+  // producer), and queues whose consumers sleep, or are on t, grow.
   void growHeldQueues(NodeThread& t) {
     for (int i : t.nodes) {
       if (!runs_[static_cast<std::size_t>(i)].full) continue;
+      inboxes_[i]->touched = true;
       for (const Link& l : links_[i]) {
         Inbox& inbox = *inboxes_[l.node];
         InboxLock lock(inbox);
